@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(tooluse VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: experiments are the main use.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every build directory gets bin/tooluse (and bin/ for tests and benchmarks).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# Results must not depend on whether the compiler fuses a*b+c (DESIGN.md §4):
+# keep the contraction off for every target, whatever -march a user adds.
+add_compile_options(-ffp-contract=off)
+
+option(TOOLUSE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TOOLUSE_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Where the profiles and the scene's colours live; TOOLUSE_ASSETS overrides at run time.
+set(TOOLUSE_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(apps)
+
+if(TOOLUSE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(TOOLUSE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,90 @@
+// `tooluse execute`: motor vectors in (CSV), sensory vectors out (CSV).
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/environment_options.h"
+#include "apps/motor_csv.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tooluse::apps {
+
+namespace {
+
+struct ExecuteOptions {
+  EnvironmentOptions environment;
+  std::string input;   // empty: stdin
+  std::string output;  // empty: stdout
+  bool final_state = false;
+  bool header = false;
+};
+
+void write_header(std::ostream& out, const sim::Environment& env, bool final_state) {
+  bool first = true;
+  for (const auto& name : env.layout().column_names()) {
+    out << (first ? "" : ",") << name;
+    first = false;
+  }
+  if (final_state) {
+    out << ",final_hand_x,final_hand_y,final_stick1_x,final_stick1_y,final_stick2_x,"
+           "final_stick2_y,final_sphere_x,final_sphere_y,held,box";
+  }
+  out << "\n";
+}
+
+void run_execute(const ExecuteOptions& o) {
+  sim::Environment env = o.environment.make();
+  std::vector<MotorRow> rows;
+  if (o.input.empty()) {
+    rows = read_motor_rows(std::cin, "<stdin>", env.motor_dims());
+  } else {
+    std::ifstream in(o.input);
+    if (!in) throw core::InputError("cannot read '" + o.input + "'");
+    rows = read_motor_rows(in, o.input, env.motor_dims());
+  }
+  // Everything is computed before anything is written, so a failure leaves no output file.
+  std::ostringstream text;
+  if (o.header) write_header(text, env, o.final_state);
+  sim::Outcome outcome;
+  for (const MotorRow& row : rows) {
+    env.execute(row.values, false, outcome);
+    bool first = true;
+    for (double v : outcome.sensory) {
+      text << (first ? "" : ",") << format_number(v);
+      first = false;
+    }
+    if (o.final_state) {
+      for (double v : sim::final_state_columns(outcome.final)) text << "," << format_number(v);
+    }
+    text << "\n";
+  }
+  if (o.output.empty()) {
+    std::cout << text.str();
+    std::cout.flush();
+  } else {
+    core::write_file_atomically(o.output, text.str());
+  }
+}
+
+}  // namespace
+
+void add_execute_command(CLI::App& app) {
+  auto options = std::make_shared<ExecuteOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "execute",
+      "Execute motor vectors and print their sensory vectors.\n"
+      "Input: CSV, one motor vector (12 numbers) a line; '#' comments and blank lines allowed.\n"
+      "Output: one CSV line of 25 numbers (17 significant digits) per movement.");
+  options->environment.add_to(*cmd);
+  cmd->add_option("--input", options->input, "motor vectors CSV file (default: stdin)");
+  cmd->add_option("--output", options->output, "output CSV file (default: stdout)");
+  cmd->add_flag("--final-state", options->final_state,
+                "append the 10 final-state columns: hand x,y, stick 1 far end x,y, stick 2 far "
+                "end x,y, sphere x,y, held (0 none, 1, 2, 3 both), box id");
+  cmd->add_flag("--header", options->header, "write a header line with the column names");
+  cmd->callback([options] { run_execute(*options); });
+}
+
+}  // namespace tooluse::apps

@@ -1,0 +1,27 @@
+#pragma once
+// Motor vectors as CSV text: one vector a line, numbers separated by commas,
+// '#' comments and blank lines allowed. Errors name the source, the line and
+// the value ("moves.csv:7: value 3 'abc' is not a number").
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace tooluse::apps {
+
+struct MotorRow {
+  int line = 0;                 // 1-based line number in the source
+  std::vector<double> values;
+};
+
+// Reads every row; each must have exactly `dims` finite numbers.
+std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& source, int dims);
+
+// Parses one line's numbers (no comment handling); throws InputError with
+// source:line on a non-number, NaN, infinity or a wrong count.
+std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
+                                     int dims);
+
+// Formats a double with 17 significant digits (round-trips exactly).
+std::string format_number(double v);
+
+}  // namespace tooluse::apps

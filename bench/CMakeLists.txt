@@ -1,0 +1,5 @@
+# Google Benchmark suite: `build/bin/tooluse_bench`. Figures go to docs/benchmarks.md.
+add_executable(tooluse_bench
+  sim_bench.cc
+)
+target_link_libraries(tooluse_bench PRIVATE sim benchmark::benchmark_main)

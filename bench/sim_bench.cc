@@ -1,0 +1,49 @@
+// Per-movement cost of each engine (issue: analytic <= 5 us including the DMP).
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "sim/environment.h"
+
+namespace {
+
+using namespace tooluse::sim;
+
+std::vector<std::vector<double>> random_motors(int n, int dims, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::vector<double>> m(n, std::vector<double>(dims));
+  for (auto& v : m)
+    for (double& x : v) x = u(rng);
+  return m;
+}
+
+void BM_Dmp(benchmark::State& state, const char* profile) {
+  Dmp dmp(load_profile(profile)->environment.dmp);
+  auto motors = random_motors(1024, dmp.def().motor_dims(), 1);
+  CommandTrajectory q;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    dmp.rollout(motors[i++ & 1023], q);
+    benchmark::DoNotOptimize(q.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_Dmp, paper, "paper");
+BENCHMARK_CAPTURE(BM_Dmp, cogsci2016, "cogsci2016");
+
+void BM_Execute(benchmark::State& state, const char* profile, EngineKind kind,
+                std::optional<ContactMode> contact) {
+  Environment env(load_profile(profile), kind, contact);
+  auto motors = random_motors(1024, env.motor_dims(), 2);
+  Outcome out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    env.execute(motors[i++ & 1023], false, out);
+    benchmark::DoNotOptimize(out.sensory.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_Execute, analytic_paper, "paper", EngineKind::analytic, std::nullopt);
+BENCHMARK_CAPTURE(BM_Execute, analytic_cogsci2016, "cogsci2016", EngineKind::analytic,
+                  std::nullopt);
+
+}  // namespace

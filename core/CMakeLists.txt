@@ -1,0 +1,8 @@
+# tooluse::core — what every layer shares: typed input errors, atomic file
+# output, the validating TOML reader.
+add_library(core STATIC
+  atomic_file.cc
+  toml_reader.cc
+)
+target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(core PUBLIC tomlplusplus::tomlplusplus)

@@ -1,0 +1,36 @@
+#pragma once
+// A file that appears whole or not at all: written to "<path>.tmp-<pid>",
+// renamed onto <path> by commit(). Destroyed without commit() (an error was
+// thrown on the way), the temporary is removed and <path> is untouched.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace tooluse::core {
+
+class AtomicFile {
+ public:
+  // Opens the temporary; throws InputError naming the path if it cannot.
+  explicit AtomicFile(std::filesystem::path path);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile();
+
+  std::ostream& stream() { return out_; }
+  // Flushes, checks the stream and renames into place; throws on failure.
+  void commit();
+
+  const std::filesystem::path& path() const { return path_; }
+  const std::filesystem::path& temporary_path() const { return tmp_; }
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+// Writes `contents` to `path` atomically.
+void write_file_atomically(const std::filesystem::path& path, const std::string& contents);
+
+}  // namespace tooluse::core

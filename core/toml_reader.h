@@ -1,0 +1,64 @@
+#pragma once
+// A validating view of one TOML table. Every read names the key; every
+// error names the file, the line and the dotted key ("file:12: dmp.tau: ...").
+// finish() rejects the keys nobody read, so a typo is an error, not a default.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace tooluse::core {
+
+class TableReader {
+ public:
+  // `file` is for messages; `prefix` is the dotted path of `table` ("" at the root).
+  TableReader(const toml::table& table, std::string file, std::string prefix);
+
+  // Parses `path` (throws InputError with file:line on a syntax error) and
+  // returns the document; the reader of its root refers into it.
+  static std::shared_ptr<const toml::table> parse_file(const std::string& path);
+
+  bool has(std::string_view key) const;
+  // Required values. Integers are accepted where a float is asked.
+  double number(std::string_view key);
+  std::int64_t integer(std::string_view key);
+  bool boolean(std::string_view key);
+  std::string string(std::string_view key);
+  // An array of numbers; `count` = 0 accepts any non-empty length.
+  std::vector<double> numbers(std::string_view key, std::size_t count = 0);
+  std::vector<std::int64_t> integers(std::string_view key, std::size_t count = 0);
+  // An array of arrays of `width` numbers each ([[x, y], ...]).
+  std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t width);
+  TableReader table(std::string_view key);
+  std::vector<TableReader> tables(std::string_view key);  // array of tables
+
+  // Constrained reads (the constraint is part of the message).
+  double positive(std::string_view key);      // > 0
+  double non_negative(std::string_view key);  // >= 0
+  std::int64_t integer_in(std::string_view key, std::int64_t lo, std::int64_t hi);
+
+  // Throws InputError("file:line: prefix.key: message"); the line is the key's
+  // if it exists, else the table's.
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // Rejects every key of the table that was not read.
+  void finish() const;
+
+  const std::string& file() const { return file_; }
+  const std::string& prefix() const { return prefix_; }
+  const toml::table& raw() const { return *table_; }
+
+ private:
+  const toml::node& require(std::string_view key);
+  std::string dotted(std::string_view key) const;
+  int line_of(std::string_view key) const;
+
+  const toml::table* table_;
+  std::string file_;
+  std::string prefix_;
+  std::vector<std::string> read_;
+};
+
+}  // namespace tooluse::core

@@ -1,0 +1,17 @@
+# tooluse::sim — profile, DMP, engines, sensory vector. Box2D is PRIVATE:
+# nothing outside this folder can include it.
+add_library(sim STATIC
+  profile.cc
+  box2d_settings.cc
+  dmp.cc
+  kinematics.cc
+  sensory.cc
+  outcome.cc
+  engine_kind.cc
+  analytic_engine.cc
+  box2d_engine.cc
+  environment.cc
+)
+target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim PUBLIC core PRIVATE box2d::box2d)
+target_compile_definitions(sim PRIVATE TOOLUSE_ASSETS_DIR="${TOOLUSE_ASSETS_DIR}")

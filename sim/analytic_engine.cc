@@ -1,0 +1,88 @@
+#include "sim/analytic_engine.h"
+
+#include <algorithm>
+
+namespace tooluse::sim {
+
+AnalyticEngine::AnalyticEngine(const EnvironmentDef& env) : env_(env), layout_(env) {}
+
+void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, Outcome& out) {
+  const int steps = static_cast<int>(commands.size());
+  observations_.resize(steps);
+  const double tol2 = env_.grasp_tolerance * env_.grasp_tolerance;
+  const double catch2 = env_.sphere.catch_radius * env_.sphere.catch_radius;
+
+  SceneState s = rest_state(env_);
+  std::array<Vec2, kSticks> ends;
+  for (int i = 0; i < kSticks; ++i) ends[i] = env_.sticks[i].far_end();
+  out.states.clear();
+  if (record_states) out.states.push_back(s);
+
+  // Which steps are observed: the hand is needed there, at a gripper closing
+  // (a grasp test) and while a stick is held; elsewhere the trigonometry is
+  // skipped, which is most of the cost of a movement.
+  std::vector<char>& sampled = sampled_;
+  sampled.assign(steps, 0);
+  for (int t : env_.sensory.sample_steps) {
+    if (t < steps) sampled[t] = 1;
+  }
+  if (steps > 0) sampled[steps - 1] = 1;
+
+  double previous_gripper = 0;  // the state before step 0: no grasp or release at step 0
+  ArmPose pose{};
+  for (int t = 0; t < steps; ++t) {
+    for (int j = 0; j < kJoints; ++j) s.joints[j] = std::clamp(commands[t][j], -1.0, 1.0);
+    const double gripper = std::clamp(commands[t][kJoints], -1.0, 1.0) >= 0 ? 1.0 : -1.0;
+    const double change = (previous_gripper - gripper) / 2;  // +1 closes now, -1 opens now
+    const bool any_held = s.sticks[0].held || s.sticks[1].held;
+    const bool need_hand = sampled[t] || change == 1 || (any_held && change == 0);
+    if (need_hand) pose = arm_pose(env_.arm, s.joints);
+    const Vec2 hand = pose.hand();
+
+    for (int i = 0; i < kSticks; ++i) {
+      StickState& st = s.sticks[i];
+      bool moved = false;
+      if (!st.held) {
+        if (change == 1 && squared_norm(hand - st.handle) < tol2) {
+          st.held = true;
+          moved = true;
+        }
+      } else if (change == 0) {
+        moved = true;
+      } else {
+        st.held = false;  // released: it stays where it was at the previous step
+      }
+      if (moved) {
+        st.handle = hand;
+        st.angle = pose.hand_angle;
+        ends[i] = far_end(st.handle, st.angle, env_.sticks[i].length);
+      }
+    }
+
+    // The sphere: caught by a far end within the catch radius, then carried.
+    if (s.sphere_caught_by == 1 ||
+        (s.sphere_caught_by != 2 && squared_norm(ends[0] - s.sphere) < catch2)) {
+      s.sphere = ends[0];
+      s.sphere_caught_by = 1;
+    }
+    if (s.sphere_caught_by == 2 ||
+        (s.sphere_caught_by != 1 && squared_norm(ends[1] - s.sphere) < catch2)) {
+      s.sphere = ends[1];
+      s.sphere_caught_by = 2;
+    }
+
+    s.gripper = gripper;
+    previous_gripper = gripper;
+    if (sampled[t]) observations_[t] = {hand, gripper, ends};
+    if (record_states) out.states.push_back(s);
+  }
+
+  assemble_sensory(env_, layout_, observations_, s.sphere, out.sensory);
+  out.final.hand = arm_pose(env_.arm, s.joints).hand();  // cheap: once per movement
+  out.final.stick_ends = ends;
+  out.final.sphere = s.sphere;
+  out.final.held = (s.sticks[0].held ? 1 : 0) + (s.sticks[1].held ? 2 : 0);
+  out.final.box = box_containing(env_.boxes, s.sphere);
+}
+
+}  // namespace tooluse::sim

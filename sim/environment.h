@@ -1,0 +1,60 @@
+#pragma once
+// The Box2D-free face of the simulator: motor vector in, outcome out.
+// One Environment per thread (an engine keeps scratch state and a world).
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "sim/dmp.h"
+#include "sim/engine_kind.h"
+#include "sim/outcome.h"
+#include "sim/profile.h"
+#include "sim/sensory.h"
+
+namespace tooluse::sim {
+
+// Throws InputError if `motor` has the wrong length or a NaN or infinite
+// value, naming the index and the value.
+void validate_motor(std::span<const double> motor, int dims);
+
+class Engine;
+
+class Environment {
+ public:
+  // `contact` must be empty for analytic (it has none: an error otherwise);
+  // for box2d it defaults to kinematic.
+  Environment(std::shared_ptr<const Profile> profile, EngineKind engine,
+              std::optional<ContactMode> contact = std::nullopt);
+  ~Environment();
+  Environment(Environment&&) noexcept;
+  Environment& operator=(Environment&&) noexcept;
+
+  // Validates, clips to [-1,1], rolls out the DMP and executes.
+  Outcome execute(std::span<const double> motor, bool record_states = false);
+  // Same, reusing `out`'s storage (the learning loop's path).
+  void execute(std::span<const double> motor, bool record_states, Outcome& out);
+  // Executes a command trajectory directly (tests: degenerate commands).
+  // It must have exactly `steps` rows of finite values.
+  Outcome execute_commands(const CommandTrajectory& commands, bool record_states = false);
+
+  CommandTrajectory commands(std::span<const double> motor) const;  // the DMP rollout
+  const Profile& profile() const { return *profile_; }
+  std::shared_ptr<const Profile> shared_profile() const { return profile_; }
+  const SensoryLayout& layout() const { return layout_; }
+  int motor_dims() const { return profile_->environment.dmp.motor_dims(); }
+  EngineKind engine() const { return kind_; }
+  std::optional<ContactMode> contact() const { return contact_; }
+
+ private:
+  std::shared_ptr<const Profile> profile_;
+  EngineKind kind_;
+  std::optional<ContactMode> contact_;
+  SensoryLayout layout_;
+  Dmp dmp_;
+  std::unique_ptr<Engine> engine_;
+  CommandTrajectory scratch_;
+};
+
+}  // namespace tooluse::sim

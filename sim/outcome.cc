@@ -1,0 +1,21 @@
+#include "sim/outcome.h"
+
+namespace tooluse::sim {
+
+SceneState rest_state(const EnvironmentDef& env) {
+  SceneState s;
+  for (int i = 0; i < kSticks; ++i) {
+    s.sticks[i].handle = env.sticks[i].handle;
+    s.sticks[i].angle = env.sticks[i].angle;
+  }
+  s.sphere = env.sphere.rest;
+  return s;
+}
+
+std::array<double, kFinalStateColumns> final_state_columns(const FinalState& f) {
+  return {f.hand.x,          f.hand.y,          f.stick_ends[0].x, f.stick_ends[0].y,
+          f.stick_ends[1].x, f.stick_ends[1].y, f.sphere.x,        f.sphere.y,
+          static_cast<double>(f.held), static_cast<double>(f.box)};
+}
+
+}  // namespace tooluse::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The sensory vector (SPEC §2.6): its layout in named spaces with their
+// bounds, and its assembly from what the engines observe at every step.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/outcome.h"
+
+namespace tooluse::sim {
+
+// A named group of sensory dimensions: hand, stick1, stick2, object, boxes.
+struct Space {
+  std::string name;
+  int offset = 0;
+  int size = 0;
+};
+
+class SensoryLayout {
+ public:
+  explicit SensoryLayout(const EnvironmentDef& env);
+  int dims() const { return static_cast<int>(bounds_.size()); }
+  const std::vector<Interval>& bounds() const { return bounds_; }
+  const std::vector<Space>& spaces() const { return spaces_; }
+  // Throws core::InputError listing the known names.
+  const Space& space(std::string_view name) const;
+  // The names of each dimension ("hand_x_12", ..., "box_distance").
+  const std::vector<std::string>& column_names() const { return names_; }
+
+ private:
+  std::vector<Interval> bounds_;
+  std::vector<Space> spaces_;
+  std::vector<std::string> names_;
+};
+
+// The 7 channels recorded after each step.
+struct StepObservation {
+  Vec2 hand;
+  double gripper = 0;  // G', +1 open, -1 closed
+  std::array<Vec2, kSticks> stick_ends;
+};
+
+// id of the first box containing p (closed squares), 0 if none.
+int box_containing(const BoxesDef& boxes, Vec2 p);
+// min(cap, distance from p to the nearest box centre).
+double box_distance(const BoxesDef& boxes, Vec2 p);
+
+// Samples the channels at the profile's steps, channel by channel, appends
+// the final sphere position, box id and distance, clips to the bounds.
+void assemble_sensory(const EnvironmentDef& env, const SensoryLayout& layout,
+                      std::span<const StepObservation> steps, Vec2 sphere,
+                      std::vector<double>& out);
+
+}  // namespace tooluse::sim

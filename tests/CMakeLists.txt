@@ -1,0 +1,32 @@
+include(GoogleTest)
+# One test binary per layer; the files mirror the sources.
+function(tooluse_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE TOOLUSE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             TOOLUSE_BIN="$<TARGET_FILE:tooluse>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tooluse_test(core_tests
+  core/atomic_file_test.cc
+  core/toml_reader_test.cc
+)
+target_link_libraries(core_tests PRIVATE core)
+
+tooluse_test(sim_tests
+  sim/profile_test.cc
+  sim/dmp_test.cc
+  sim/kinematics_test.cc
+  sim/sensory_test.cc
+  sim/analytic_engine_test.cc
+  sim/environment_test.cc
+)
+target_link_libraries(sim_tests PRIVATE sim)
+
+tooluse_test(apps_tests
+  apps/motor_csv_test.cc
+  apps/execute_command_test.cc
+)
+target_link_libraries(apps_tests PRIVATE cli)
+add_dependencies(apps_tests tooluse)

@@ -1,0 +1,97 @@
+#include "sim/dmp.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/profile.h"
+
+namespace tooluse::sim {
+namespace {
+
+// SPEC §8: the motor vector of the reference rows.
+const std::vector<double> kReference = {0.48981662,  -0.23193498, 0.26313222,  -0.29216035,
+                                        0.28578779,  -0.63969026, 0.82305975,  0.86425687,
+                                        -0.05611152, -0.34211432, -0.60495534, -0.93206953};
+
+TEST(Dmp, BasisCentresAndWidthsMatchTheSpec) {
+  Dmp three(load_profile("paper")->environment.dmp);
+  ASSERT_EQ(three.centres().size(), 3u);
+  EXPECT_NEAR(three.centres()[0], 1.000000, 1e-6);
+  EXPECT_NEAR(three.centres()[1], 0.644357, 1e-6);
+  EXPECT_NEAR(three.centres()[2], 0.382549, 1e-6);
+  EXPECT_NEAR(three.widths()[0], 5.196152, 1e-6);
+  EXPECT_NEAR(three.widths()[1], 8.064089, 1e-6);
+  EXPECT_NEAR(three.widths()[2], 13.582977, 1e-6);
+  Dmp two(load_profile("cogsci2016")->environment.dmp);
+  ASSERT_EQ(two.centres().size(), 2u);
+  EXPECT_NEAR(two.centres()[0], 1.000000, 1e-6);
+  EXPECT_NEAR(two.centres()[1], 0.382549, 1e-6);
+  EXPECT_NEAR(two.widths()[0], 2.828427, 1e-6);
+  EXPECT_NEAR(two.widths()[1], 7.393636, 1e-6);
+}
+
+TEST(Dmp, PhaseDecaysByAlphaXDtPerStep) {
+  Dmp dmp(load_profile("cogsci2016")->environment.dmp);
+  EXPECT_NEAR(dmp.phase(0), 0.960000, 1e-6);
+  EXPECT_NEAR(dmp.phase(1), 0.921600, 1e-6);
+  EXPECT_NEAR(dmp.phase(15), 0.520403, 1e-6);
+  EXPECT_NEAR(dmp.phase(32), 0.259986, 1e-6);
+  EXPECT_NEAR(dmp.phase(49), 0.129886, 1e-6);
+}
+
+TEST(Dmp, Cogsci2016ReferenceRows) {
+  Dmp dmp(load_profile("cogsci2016")->environment.dmp);
+  CommandTrajectory q = dmp.rollout(kReference);
+  ASSERT_EQ(q.size(), 50u);
+  struct Row {
+    int step;
+    CommandRow expected;
+  };
+  const Row rows[] = {{0, {-0.032690, -0.143190, -0.250201, -0.824507}},
+                      {1, {-0.055640, -0.244429, -0.422554, -1.420005}},
+                      {15, {-0.067519, -0.322219, -0.377869, -2.391928}},
+                      {32, {-0.052021, -0.285941, -0.351593, -1.689843}},
+                      {49, {-0.053069, -0.309363, -0.464537, -1.311734}}};
+  for (const Row& r : rows) {
+    for (int d = 0; d < kDofs; ++d) {
+      EXPECT_NEAR(q[r.step][d], r.expected[d], 1e-5) << "step " << r.step << " dof " << d;
+    }
+  }
+}
+
+TEST(Dmp, PaperReferenceRows) {
+  Dmp dmp(load_profile("paper")->environment.dmp);
+  CommandTrajectory q = dmp.rollout(kReference);
+  struct Row {
+    int step;
+    CommandRow expected;
+  };
+  const Row rows[] = {{0, {0.081495, -0.035727, 0.254742, -0.131376}},
+                      {12, {0.069754, -0.056164, 0.558863, -0.483905}},
+                      {25, {0.055800, -0.141292, 0.178662, -0.383831}},
+                      {49, {0.031037, -0.080674, 0.033736, -0.159365}}};
+  for (const Row& r : rows) {
+    for (int d = 0; d < kDofs; ++d) {
+      EXPECT_NEAR(q[r.step][d], r.expected[d], 1e-5) << "step " << r.step << " dof " << d;
+    }
+  }
+}
+
+TEST(Dmp, ZeroMotorStaysAtRest) {
+  Dmp dmp(load_profile("paper")->environment.dmp);
+  for (const CommandRow& row : dmp.rollout(std::vector<double>(12, 0.0))) {
+    for (double v : row) EXPECT_EQ(v, 0.0);
+  }
+}
+
+TEST(Dmp, MotorValuesAreClippedToUnitRange) {
+  Dmp dmp(load_profile("paper")->environment.dmp);
+  std::vector<double> big(12, 0.0), one(12, 0.0);
+  big[0] = 7.5;
+  one[0] = 1.0;
+  big[5] = -3.0;
+  one[5] = -1.0;
+  EXPECT_EQ(dmp.rollout(big), dmp.rollout(one));
+}
+
+}  // namespace
+}  // namespace tooluse::sim
