@@ -31,6 +31,12 @@ set(TOOLUSE_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+# Layers above the simulator; each folder owns its CMakeLists.txt.
+foreach(layer learning render)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 add_subdirectory(apps)
 
 if(TOOLUSE_BUILD_TESTS)

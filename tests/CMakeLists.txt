@@ -30,3 +30,10 @@ tooluse_test(apps_tests
 )
 target_link_libraries(apps_tests PRIVATE cli)
 add_dependencies(apps_tests tooluse)
+
+# The learning and render layers register their test binaries in their own folders.
+foreach(layer learning render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
