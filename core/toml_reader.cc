@@ -1,6 +1,7 @@
 #include "core/toml_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -22,11 +23,11 @@ std::string type_name(const toml::node& n) {
   }
 }
 
+// Shortest text that reads back as v: what the user wrote, not 17 digits.
 std::string show(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
 }
 
 }  // namespace
@@ -211,15 +212,23 @@ std::int64_t TableReader::integer_in(std::string_view key, std::int64_t lo, std:
 }
 
 void TableReader::finish() const {
+  // Report the first unknown key in file order (the table itself is sorted by name).
+  int first_line = 0;
+  std::string first_key;
   for (auto&& [k, v] : *table_) {
     std::string_view key = k.str();
-    if (std::find(read_.begin(), read_.end(), key) == read_.end()) {
-      std::ostringstream msg;
-      int line = k.source().begin.line > 0 ? static_cast<int>(k.source().begin.line)
-                                           : static_cast<int>(v.source().begin.line);
-      msg << file_ << ":" << line << ": " << dotted(key) << ": unknown key";
-      throw InputError(msg.str());
+    if (std::find(read_.begin(), read_.end(), key) != read_.end()) continue;
+    int line = k.source().begin.line > 0 ? static_cast<int>(k.source().begin.line)
+                                         : static_cast<int>(v.source().begin.line);
+    if (first_key.empty() || line < first_line) {
+      first_line = line;
+      first_key = key;
     }
+  }
+  if (!first_key.empty()) {
+    std::ostringstream msg;
+    msg << file_ << ":" << first_line << ": " << dotted(first_key) << ": unknown key";
+    throw InputError(msg.str());
   }
 }
 

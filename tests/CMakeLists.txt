@@ -4,7 +4,8 @@ function(tooluse_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE TOOLUSE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                             TOOLUSE_BIN="$<TARGET_FILE:tooluse>")
+                                             TOOLUSE_BIN="$<TARGET_FILE:tooluse>"
+                                             TOOLUSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -32,7 +33,7 @@ target_link_libraries(apps_tests PRIVATE cli)
 add_dependencies(apps_tests tooluse)
 
 # The learning and render layers register their test binaries in their own folders.
-foreach(layer learning render)
+foreach(layer ${TOOLUSE_LAYERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

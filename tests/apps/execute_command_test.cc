@@ -1,1 +1,140 @@
+// `tooluse execute` as a user runs it: the binary, its files and exit codes.
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.h"
+
+namespace tooluse::apps {
+namespace {
+
+using testing::run_tooluse;
+namespace fs = std::filesystem;
+
+const std::string kExamples = std::string(TOOLUSE_SOURCE_DIR) + "/assets/examples/movements.csv";
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+std::vector<double> numbers(const std::string& line) {
+  std::vector<double> v;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) v.push_back(std::stod(f));
+  return v;
+}
+
+TEST(ExecuteCommand, ReproducesTheSpecReferenceVectorFromStdin) {
+  auto r = run_tooluse("execute --profile cogsci2016",
+                       "0.924197,-0.569363,-0.875116,-0.910702,0.439348,0.291507,-0.806210,"
+                       "-0.388741,0.269785,-0.623245,-0.310115,-0.730651\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto v = numbers(lines(r.out).at(0));
+  ASSERT_EQ(v.size(), 25u);
+  EXPECT_NEAR(v[0], -0.78186590, 1e-8);
+  EXPECT_NEAR(v[13], 1.17375506, 1e-8);
+  EXPECT_EQ(v[23], 9);
+  EXPECT_NEAR(v[24], 0.09466617, 1e-8);
+}
+
+TEST(ExecuteCommand, FinalStateAndHeader) {
+  auto r = run_tooluse("execute --profile cogsci2016 --final-state --header --input " + kExamples);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto l = lines(r.out);
+  ASSERT_EQ(l.size(), 5u) << "a header and one line per movement";
+  EXPECT_EQ(l[0].rfind("hand_x_15,hand_x_32,hand_x_49,hand_y_15", 0), 0u) << l[0];
+  EXPECT_NE(l[0].find(",held,box"), std::string::npos);
+  auto v = numbers(l[2]);
+  ASSERT_EQ(v.size(), 35u);
+  EXPECT_EQ(v[33], 1) << "stick 1 held at the end";
+  EXPECT_EQ(v[34], 9) << "box 9";
+  EXPECT_EQ(v[31], v[21]) << "final sphere x, unclipped, equals the sensory value here";
+}
+
+TEST(ExecuteCommand, SameInputSameBytesAcrossProcesses) {
+  auto a = run_tooluse("execute --final-state --input " + kExamples);
+  auto b = run_tooluse("execute --final-state --input " + kExamples);
+  ASSERT_EQ(a.exit_code, 0);
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(ExecuteCommand, OutputFileIsWrittenWholeOrNotAtAll) {
+  fs::path dir = fs::path(::testing::TempDir()) / "execute_output";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::path out = dir / "s.csv";
+  auto ok = run_tooluse("execute --input " + kExamples + " --output " + out.string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out, "");
+  EXPECT_EQ(lines(testing::slurp(out)).size(), 4u);
+
+  fs::path bad_in = dir / "bad.csv";
+  std::ofstream(bad_in) << "0,0,0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,nan,0,0,0,0,0,0\n";
+  fs::path out2 = dir / "never.csv";
+  auto bad = run_tooluse("execute --input " + bad_in.string() + " --output " + out2.string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err, "tooluse: error: " + bad_in.string() +
+                         ":2: value 6 'nan' is not finite (NaN and infinity are not motor "
+                         "values)\n");
+  EXPECT_FALSE(fs::exists(out2)) << "no output file when the command fails";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2)
+      << "no temporary left behind";
+}
+
+TEST(ExecuteCommand, BadInputGivesAMessageAndExitCodeOne) {
+  struct Case {
+    std::string args, stdin_text, message;
+  };
+  const std::string zero12 = "0,0,0,0,0,0,0,0,0,0,0,0\n";
+  const Case cases[] = {
+      {"execute", "0,0,0\n", "tooluse: error: <stdin>:1: expected 12 motor values, found 3\n"},
+      {"execute", zero12 + "# c\n0,0,0,0,x,0,0,0,0,0,0,0\n",
+       "tooluse: error: <stdin>:3: value 5 'x' is not a number\n"},
+      {"execute", "0,0,0,0,0,0,0,0,0,0,0,inf\n",
+       "tooluse: error: <stdin>:1: value 12 'inf' is not finite (NaN and infinity are not motor "
+       "values)\n"},
+      {"execute --contact physical", zero12,
+       "tooluse: error: the analytic engine has no contact mode (got 'physical'); use --engine "
+       "box2d\n"},
+      {"execute --engine ode", zero12,
+       "tooluse: error: unknown engine 'ode' (known: analytic, box2d)\n"},
+      {"execute --profile nope", zero12,
+       "tooluse: error: unknown profile 'nope' (known: cogsci2016, paper; or give a path to a "
+       ".toml file)\n"},
+      {"execute --input /no/such.csv", "", "tooluse: error: cannot read '/no/such.csv'\n"},
+  };
+  for (const Case& c : cases) {
+    auto r = run_tooluse(c.args, c.stdin_text);
+    EXPECT_EQ(r.exit_code, 1) << c.args;
+    EXPECT_EQ(r.err, c.message) << c.args;
+    EXPECT_EQ(r.out, "") << c.args;
+  }
+}
+
+TEST(ExecuteCommand, BadProfileFileNamesFileLineAndKey) {
+  fs::path p = fs::path(::testing::TempDir()) / "broken_profile.toml";
+  std::ifstream in(std::string(TOOLUSE_SOURCE_DIR) + "/assets/profiles/paper.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("weight_scale = 200.0"), 20, "weight_scale = -200.0");
+  std::ofstream(p) << s;
+  auto r = run_tooluse("execute --profile " + p.string(), "0,0,0,0,0,0,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(p.string() + ":8: environment.dmp.weight_scale: must be > 0, got -200"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(ExecuteCommand, UnknownOptionIsAUsageError) {
+  auto r = run_tooluse("execute --frobnicate");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace tooluse::apps

@@ -1,1 +1,94 @@
+#include "core/toml_reader.h"
+
 #include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace tooluse::core {
+namespace {
+
+// Runs `f` and returns the InputError message (fails the test if none).
+template <typename F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error thrown";
+  return "";
+}
+
+const char* kDoc = R"(top = 1
+[t]
+x = 1.5
+n = 3
+flag = true
+name = "a"
+pair = [1, 2.5]
+rows = [[1, 2], [3, 4]]
+ints = [1, 2, 3]
+[t.sub]
+y = -2
+)";
+
+struct Fixture : ::testing::Test {
+  toml::table doc = toml::parse(std::string_view(kDoc), std::string_view("f.toml"));
+  TableReader root{doc, "f.toml", ""};
+};
+
+TEST_F(Fixture, ReadsTypedValues) {
+  TableReader t = root.table("t");
+  EXPECT_EQ(t.number("x"), 1.5);
+  EXPECT_EQ(t.number("n"), 3.0) << "an integer is accepted where a float is asked";
+  EXPECT_EQ(t.integer("n"), 3);
+  EXPECT_TRUE(t.boolean("flag"));
+  EXPECT_EQ(t.string("name"), "a");
+  EXPECT_EQ(t.numbers("pair", 2), (std::vector<double>{1, 2.5}));
+  EXPECT_EQ(t.number_rows("rows", 2).size(), 2u);
+  EXPECT_EQ(t.integers("ints").size(), 3u);
+  EXPECT_EQ(t.table("sub").number("y"), -2);
+}
+
+TEST_F(Fixture, MissingKeyNamesTheTableAndItsLine) {
+  TableReader t = root.table("t");
+  EXPECT_EQ(error_of([&] { t.number("absent"); }), "f.toml:2: [t]: missing key 'absent'");
+}
+
+TEST_F(Fixture, WrongTypeNamesFileLineAndKey) {
+  TableReader t = root.table("t");
+  EXPECT_EQ(error_of([&] { t.number("name"); }),
+            "f.toml:6: t.name: expected a number, found a string");
+  EXPECT_EQ(error_of([&] { t.integer("x"); }),
+            "f.toml:3: t.x: expected an integer, found a float");
+  EXPECT_EQ(error_of([&] { t.numbers("pair", 3); }),
+            "f.toml:7: t.pair: expected 3 numbers, found 2");
+}
+
+TEST_F(Fixture, ConstraintsAreChecked) {
+  TableReader t = root.table("t");
+  TableReader sub = t.table("sub");
+  EXPECT_EQ(error_of([&] { sub.positive("y"); }), "f.toml:11: t.sub.y: must be > 0, got -2");
+  EXPECT_EQ(error_of([&] { t.integer_in("n", 0, 2); }), "f.toml:4: t.n: must be in 0..2, got 3");
+}
+
+TEST_F(Fixture, UnreadKeysAreUnknown) {
+  TableReader t = root.table("t");
+  t.number("x");
+  std::string e = error_of([&] { t.finish(); });
+  EXPECT_NE(e.find("f.toml:4: t.n: unknown key"), std::string::npos) << e;
+}
+
+TEST(TableReader, SyntaxErrorsCarryTheLine) {
+  std::string path = testing::TempDir() + "/bad_syntax.toml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("[a]\nx = 1\ny = = 2\n", f);
+    std::fclose(f);
+  }
+  std::string e = error_of([&] { TableReader::parse_file(path); });
+  EXPECT_EQ(e.rfind(path + ":3: ", 0), 0u) << e;
+}
+
+}  // namespace
+}  // namespace tooluse::core
