@@ -3,8 +3,9 @@
 namespace tooluse::apps {
 
 void EnvironmentOptions::add_to(CLI::App& command) {
-  command.add_option("--profile", profile,
-                     "profile name (paper, cogsci2016) or path to a profile .toml file")
+  command
+      .add_option("--profile", profile,
+                  "profile name (paper, cogsci2016) or path to a profile .toml file")
       ->capture_default_str();
   command.add_option("--engine", engine, "analytic (closed form, the reference) or box2d")
       ->capture_default_str();

@@ -1,11 +1,10 @@
 #pragma once
 // The --profile, --engine and --contact options shared by every command
 // that executes movements, and the Environment they describe.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "sim/environment.h"
 

@@ -72,11 +72,15 @@ void run_execute(const ExecuteOptions& o) {
 
 void add_execute_command(CLI::App& app) {
   auto options = std::make_shared<ExecuteOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "execute",
-      "Execute motor vectors and print their sensory vectors.\n"
-      "Input: CSV, one motor vector (12 numbers) a line; '#' comments and blank lines allowed.\n"
-      "Output: one CSV line of 25 numbers (17 significant digits) per movement.");
+  CLI::App* cmd =
+      app.add_subcommand("execute", "Execute motor vectors, print their sensory vectors (CSV)");
+  cmd->footer(
+      "Input: CSV, one motor vector (12 numbers in [-1,1]) a line; '#' comments and blank\n"
+      "lines allowed. Output: one CSV line of 25 numbers (17 significant digits) per movement,\n"
+      "in the order of the README (hand x, y, gripper at the 3 sample steps, stick 1 and 2 far\n"
+      "ends, sphere x, y, box id, distance to the nearest box; --header names them). A\n"
+      "malformed line stops the command with its line number; --output is then not created.\n"
+      "Example: tooluse execute --profile cogsci2016 --final-state < moves.csv");
   options->environment.add_to(*cmd);
   cmd->add_option("--input", options->input, "motor vectors CSV file (default: stdin)");
   cmd->add_option("--output", options->output, "output CSV file (default: stdout)");

@@ -1,8 +1,7 @@
 // tooluse: the command line of the laboratory. Thin: every subcommand parses
 // its options and calls the libraries; errors print one line and exit 1.
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "apps/commands.h"
 #include "core/error.h"

@@ -30,8 +30,8 @@ std::vector<double> parse_motor_line(const std::string& text, const std::string&
   int index = 0;
   while (true) {
     std::size_t comma = text.find(',', start);
-    std::string field = trim(text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                          : comma - start));
+    std::string field =
+        trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     ++index;
     double v = 0;
     const char* first = field.data();

@@ -9,7 +9,7 @@
 namespace tooluse::apps {
 
 struct MotorRow {
-  int line = 0;                 // 1-based line number in the source
+  int line = 0;  // 1-based line number in the source
   std::vector<double> values;
 };
 

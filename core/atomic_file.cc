@@ -11,8 +11,7 @@
 namespace tooluse::core {
 
 AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)),
-      tmp_(path_.string() + ".tmp-" + std::to_string(::getpid())) {
+    : path_(std::move(path)), tmp_(path_.string() + ".tmp-" + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     throw InputError("cannot write '" + path_.string() + "': " + std::strerror(errno));

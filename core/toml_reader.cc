@@ -13,13 +13,20 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -69,8 +76,8 @@ const toml::node& TableReader::require(std::string_view key) {
   if (!n) {
     std::ostringstream msg;
     msg << file_ << ":" << line_of(key) << ": "
-        << (prefix_.empty() ? std::string("top level") : "[" + prefix_ + "]")
-        << ": missing key '" << key << "'";
+        << (prefix_.empty() ? std::string("top level") : "[" + prefix_ + "]") << ": missing key '"
+        << key << "'";
     throw InputError(msg.str());
   }
   if (std::find(read_.begin(), read_.end(), key) == read_.end()) read_.emplace_back(key);
@@ -144,8 +151,7 @@ std::vector<std::int64_t> TableReader::integers(std::string_view key, std::size_
   return out;
 }
 
-std::vector<std::vector<double>> TableReader::number_rows(std::string_view key,
-                                                          std::size_t width) {
+std::vector<std::vector<double>> TableReader::number_rows(std::string_view key, std::size_t width) {
   const toml::node& n = require(key);
   const toml::array* a = n.as_array();
   if (!a) fail(key, "expected an array of arrays, found " + type_name(n));

@@ -2,13 +2,13 @@
 // A validating view of one TOML table. Every read names the key; every
 // error names the file, the line and the dotted key ("file:12: dmp.tau: ...").
 // finish() rejects the keys nobody read, so a typo is an error, not a default.
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace tooluse::core {
 

@@ -31,11 +31,11 @@ class Dmp {
 
  private:
   DmpDef def_;
-  std::vector<double> centres_;   // c_i
-  std::vector<double> widths_;    // h_i
-  std::vector<double> phases_;    // x_k, one per step
-  std::vector<double> psi_;       // psi_i(x_k), row-major [k][i]
-  std::vector<double> psi_sum_;   // sum_i psi_i(x_k)
+  std::vector<double> centres_;  // c_i
+  std::vector<double> widths_;   // h_i
+  std::vector<double> phases_;   // x_k, one per step
+  std::vector<double> psi_;      // psi_i(x_k), row-major [k][i]
+  std::vector<double> psi_sum_;  // sum_i psi_i(x_k)
 };
 
 }  // namespace tooluse::sim

@@ -9,7 +9,7 @@ namespace tooluse::sim {
 using JointAngles = std::array<double, kJoints>;  // relative, units of pi
 
 struct ArmPose {
-  std::array<Vec2, kJoints + 1> points;  // base, joint 2, joint 3, hand
+  std::array<Vec2, kJoints + 1> points;     // base, joint 2, joint 3, hand
   std::array<double, kJoints> link_angles;  // absolute, units of pi
   Vec2 hand() const { return points[kJoints]; }
   // Direction of the last link, wrapped to [-1, 1): ((a3 + 1) mod 2) - 1.

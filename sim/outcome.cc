@@ -13,9 +13,16 @@ SceneState rest_state(const EnvironmentDef& env) {
 }
 
 std::array<double, kFinalStateColumns> final_state_columns(const FinalState& f) {
-  return {f.hand.x,          f.hand.y,          f.stick_ends[0].x, f.stick_ends[0].y,
-          f.stick_ends[1].x, f.stick_ends[1].y, f.sphere.x,        f.sphere.y,
-          static_cast<double>(f.held), static_cast<double>(f.box)};
+  return {f.hand.x,
+          f.hand.y,
+          f.stick_ends[0].x,
+          f.stick_ends[0].y,
+          f.stick_ends[1].x,
+          f.stick_ends[1].y,
+          f.sphere.x,
+          f.sphere.y,
+          static_cast<double>(f.held),
+          static_cast<double>(f.box)};
 }
 
 }  // namespace tooluse::sim

@@ -16,12 +16,12 @@ struct StickState {
 
 // The scene at one instant (the rest state, or after a movement step).
 struct SceneState {
-  JointAngles joints{};   // relative joint positions of the arm, units of pi
-  double gripper = 0;     // +1 open, -1 closed, 0 before step 0
+  JointAngles joints{};  // relative joint positions of the arm, units of pi
+  double gripper = 0;    // +1 open, -1 closed, 0 before step 0
   std::array<StickState, kSticks> sticks;
   Vec2 sphere;
-  double sphere_angle = 0;  // radians, physical contact mode only
-  int sphere_caught_by = 0; // 0 free, 1 stick 1, 2 stick 2 (rule of SPEC §2.4)
+  double sphere_angle = 0;   // radians, physical contact mode only
+  int sphere_caught_by = 0;  // 0 free, 1 stick 1, 2 stick 2 (rule of SPEC §2.4)
 };
 
 // The 10 final-state columns of `tooluse execute --final-state`.
@@ -35,9 +35,9 @@ struct FinalState {
 inline constexpr int kFinalStateColumns = 10;
 
 struct Outcome {
-  std::vector<double> sensory;       // the clipped sensory vector (25 values)
+  std::vector<double> sensory;  // the clipped sensory vector (25 values)
   FinalState final;
-  std::vector<SceneState> states;    // empty, or the rest state then one per step
+  std::vector<SceneState> states;  // empty, or the rest state then one per step
 };
 
 // The scene before step 0, as the profile describes it.

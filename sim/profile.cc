@@ -84,8 +84,8 @@ SensoryDef read_sensory(TableReader t, int steps) {
   SensoryDef s;
   for (auto step : t.integers("sample_steps")) {
     if (step < 0 || step >= steps) {
-      t.fail("sample_steps", "step " + std::to_string(step) + " is outside 0.." +
-                                 std::to_string(steps - 1));
+      t.fail("sample_steps",
+             "step " + std::to_string(step) + " is outside 0.." + std::to_string(steps - 1));
     }
     if (!s.sample_steps.empty() && step <= s.sample_steps.back()) {
       t.fail("sample_steps", "steps must be strictly increasing");

@@ -3,19 +3,19 @@
 // assets/profiles/<name>.toml, then const (MuJoCo's model/data split: this is
 // the model). The [learning] table is kept raw for the learning layer, which
 // validates it; the simulator never reads it.
+#include <toml++/toml.h>
+
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "sim/box2d_settings.h"
 #include "sim/vec2.h"
 
 namespace tooluse::sim {
 
-inline constexpr int kDofs = 4;    // joint 1, joint 2, joint 3, gripper
+inline constexpr int kDofs = 4;  // joint 1, joint 2, joint 3, gripper
 inline constexpr int kJoints = 3;
 inline constexpr int kSticks = 2;
 
@@ -28,21 +28,21 @@ struct DmpDef {
   double alpha_x = 1;
   double tau = 1;
   double dt = 0.04;
-  int steps = 50;              // output rows
+  int steps = 50;  // output rows
   int motor_dims() const { return basis_per_dof * kDofs + (goal_in_motor ? kDofs : 0); }
 };
 
 struct ArmDef {
-  Vec2 base;                                // (0, 0)
-  double base_angle = 0.5;                  // units of pi; 0.5 = vertical
+  Vec2 base;                // (0, 0)
+  double base_angle = 0.5;  // units of pi; 0.5 = vertical
   std::array<double, kJoints> link_lengths{0.5, 0.3, 0.2};
   double reach() const { return link_lengths[0] + link_lengths[1] + link_lengths[2]; }
 };
 
 struct StickDef {
   double length = 0;
-  Vec2 handle;          // at rest
-  double angle = 0;     // at rest, units of pi
+  Vec2 handle;           // at rest
+  double angle = 0;      // at rest, units of pi
   Vec2 far_end() const;  // at rest
 };
 
@@ -52,18 +52,18 @@ struct SphereDef {
 };
 
 struct BoxesDef {
-  double side = 0.2;                 // closed squares
-  std::vector<Vec2> centres;         // ids 1..N in this order
-  double distance_cap = 0.3;         // d = min(cap, distance to nearest centre)
+  double side = 0.2;          // closed squares
+  std::vector<Vec2> centres;  // ids 1..N in this order
+  double distance_cap = 0.3;  // d = min(cap, distance to nearest centre)
 };
 
 struct SensoryDef {
-  std::vector<int> sample_steps;     // of 0..steps-1, increasing
-  Interval hand;                     // hand x and y
+  std::vector<int> sample_steps;  // of 0..steps-1, increasing
+  Interval hand;                  // hand x and y
   Interval gripper;
-  Interval stick_x;                  // far end x of either stick
+  Interval stick_x;  // far end x of either stick
   Interval stick_y;
-  Interval sphere;                   // final x and y
+  Interval sphere;  // final x and y
   Interval box_id;
   Interval box_distance;
 };
@@ -71,7 +71,7 @@ struct SensoryDef {
 struct EnvironmentDef {
   DmpDef dmp;
   ArmDef arm;
-  double grasp_tolerance = 0.1;      // |hand - handle| < this when the gripper closes
+  double grasp_tolerance = 0.1;  // |hand - handle| < this when the gripper closes
   std::array<StickDef, kSticks> sticks;
   SphereDef sphere;
   BoxesDef boxes;
@@ -80,8 +80,8 @@ struct EnvironmentDef {
 };
 
 struct Profile {
-  std::string name;                  // file stem: "paper", "cogsci2016", ...
-  std::string source;                // the file it was read from
+  std::string name;    // file stem: "paper", "cogsci2016", ...
+  std::string source;  // the file it was read from
   EnvironmentDef environment;
   std::shared_ptr<const toml::table> document;  // the whole file, for [learning]
   const toml::table& learning() const;          // the [learning] table

@@ -13,9 +13,9 @@ SensoryLayout::SensoryLayout(const EnvironmentDef& env) {
     const char* name;
     Interval bounds;
   };
-  const Channel channels[] = {{"hand_x", s.hand},        {"hand_y", s.hand},
-                              {"gripper", s.gripper},    {"stick1_x", s.stick_x},
-                              {"stick1_y", s.stick_y},   {"stick2_x", s.stick_x},
+  const Channel channels[] = {{"hand_x", s.hand},      {"hand_y", s.hand},
+                              {"gripper", s.gripper},  {"stick1_x", s.stick_x},
+                              {"stick1_y", s.stick_y}, {"stick2_x", s.stick_x},
                               {"stick2_y", s.stick_y}};
   for (const Channel& c : channels) {
     for (int step : s.sample_steps) {

@@ -27,8 +27,8 @@ inline std::string slurp(const std::string& path) {
 // `args` is shell text appended to the binary path (quote what needs it).
 inline CliResult run_tooluse(const std::string& args, const std::string& stdin_text = "") {
   static int counter = 0;
-  const std::string base = ::testing::TempDir() + "/cli_" + std::to_string(::getpid()) + "_" +
-                           std::to_string(counter++);
+  const std::string base =
+      ::testing::TempDir() + "/cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   std::ofstream(base + ".in") << stdin_text;
   const std::string cmd = std::string(TOOLUSE_BIN) + " " + args + " <" + base + ".in >" + base +
                           ".out 2>" + base + ".err";

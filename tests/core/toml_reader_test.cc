@@ -59,8 +59,7 @@ TEST_F(Fixture, WrongTypeNamesFileLineAndKey) {
   TableReader t = root.table("t");
   EXPECT_EQ(error_of([&] { t.number("name"); }),
             "f.toml:6: t.name: expected a number, found a string");
-  EXPECT_EQ(error_of([&] { t.integer("x"); }),
-            "f.toml:3: t.x: expected an integer, found a float");
+  EXPECT_EQ(error_of([&] { t.integer("x"); }), "f.toml:3: t.x: expected an integer, found a float");
   EXPECT_EQ(error_of([&] { t.numbers("pair", 3); }),
             "f.toml:7: t.pair: expected 3 numbers, found 2");
 }

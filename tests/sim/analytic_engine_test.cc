@@ -35,7 +35,7 @@ TEST_F(Analytic, Cogsci2016NoToolContact) {
       0.48981662, -0.23193498, 0.26313222, -0.29216035, 0.28578779, -0.63969026, 0.82305975,
       0.86425687, -0.05611152, -0.34211432, -0.60495534, -0.93206953});
   std::vector<double> expected = {0.52083210, 0.50888542, 0.45883422, 0.44162417, 0.52735919,
-                                  0.44755169, -1, -1, -1};
+                                  0.44755169, -1,         -1,         -1};
   for (double v : repeat3(-1.17426407, 0.67426407)) expected.push_back(v);
   for (double v : repeat3(0.96213203, 0.46213203)) expected.push_back(v);
   for (double v : {0.0, 1.2, 0.0, 0.2}) expected.push_back(v);
@@ -46,25 +46,24 @@ TEST_F(Analytic, Cogsci2016NoToolContact) {
 
 TEST_F(Analytic, Cogsci2016Stick1GraspedSphereInBox9) {
   Outcome o = cogsci.execute(std::vector<double>{0.924197, -0.569363, -0.875116, -0.910702,
-                                                 0.439348, 0.291507, -0.806210, -0.388741,
-                                                 0.269785, -0.623245, -0.310115, -0.730651});
-  expect_vector_near(
-      o.sensory,
-      {-0.78186590, -0.25329714, -0.01181577, 0.16098930, 0.80221000, 0.66350265, 1, -1, -1,
-       -1.17426407, 0.21782308, 0.58741748, 0.67426407, 1.17375506, 0.69382624, 0.96213203,
-       0.96213203, 0.96213203, 0.46213203, 0.46213203, 0.46213203, 0.58741748, 0.69382624, 9,
-       0.09466617},
-      1e-5);
+                                                 0.439348, 0.291507, -0.806210, -0.388741, 0.269785,
+                                                 -0.623245, -0.310115, -0.730651});
+  expect_vector_near(o.sensory, {-0.78186590, -0.25329714, -0.01181577, 0.16098930, 0.80221000,
+                                 0.66350265,  1,           -1,          -1,         -1.17426407,
+                                 0.21782308,  0.58741748,  0.67426407,  1.17375506, 0.69382624,
+                                 0.96213203,  0.96213203,  0.96213203,  0.46213203, 0.46213203,
+                                 0.46213203,  0.58741748,  0.69382624,  9,          0.09466617},
+                     1e-5);
   EXPECT_EQ(o.final.box, 9);
   EXPECT_EQ(o.final.held, 1);
 }
 
 TEST_F(Analytic, Cogsci2016Stick2GraspedSphereMoved) {
-  Outcome o = cogsci.execute(std::vector<double>{-0.854725, -0.538114, 0.310424, 0.705024,
-                                                 0.984553, -0.027951, -0.969783, 0.722635,
-                                                 0.662129, 0.150674, -0.287250, -0.215244});
-  std::vector<double> expected = {0.39599747, -0.79283264, -0.93818742, 0.73509763, 0.46780624,
-                                  -0.03753271, -1, -1, -1};
+  Outcome o = cogsci.execute(std::vector<double>{-0.854725, -0.538114, 0.310424, 0.705024, 0.984553,
+                                                 -0.027951, -0.969783, 0.722635, 0.662129, 0.150674,
+                                                 -0.287250, -0.215244});
+  std::vector<double> expected = {0.39599747,  -0.79283264, -0.93818742, 0.73509763, 0.46780624,
+                                  -0.03753271, -1,          -1,          -1};
   for (double v : repeat3(-1.17426407, 0.67426407)) expected.push_back(v);
   for (double v : {0.68934621, -0.95430165, -1.21244464, 0.79791893, 0.72064564, 0.08405256,
                    -1.21244464, 0.08405256, 0.0, 0.20552821}) {
@@ -74,9 +73,9 @@ TEST_F(Analytic, Cogsci2016Stick2GraspedSphereMoved) {
 }
 
 TEST_F(Analytic, PaperStick1GraspedSphereMoved) {
-  Outcome o = paper.execute(std::vector<double>{0.553673, 0.525472, 0.075942, 0.920128,
-                                                -0.269087, -0.038070, -0.377085, -0.703693,
-                                                -0.730274, 0.434418, -0.070703, -0.767364});
+  Outcome o = paper.execute(std::vector<double>{0.553673, 0.525472, 0.075942, 0.920128, -0.269087,
+                                                -0.038070, -0.377085, -0.703693, -0.730274,
+                                                0.434418, -0.070703, -0.767364});
   std::vector<double> expected = {-0.74966869, -0.20628216, -0.05073021, 0.40953061, 0.88175002,
                                   0.95811577,  -1,          -1,          -1,         -0.72165881,
                                   0.17433261,  0.25135587,  1.00887646,  1.34557369, 1.47652101};
@@ -111,7 +110,7 @@ TEST_F(Analytic, GraspEachStickThenCarryIt) {
     CommandScript s;
     s.hold(at_handle, kOpen, 10).hold(at_handle, kClosed, 10).hold(up, kClosed, 30);
     Outcome o = paper.execute_commands(s.done(), true);
-    const SceneState& before = o.states[10];  // after step 9: gripper open, not held
+    const SceneState& before = o.states[10];   // after step 9: gripper open, not held
     const SceneState& grasped = o.states[11];  // after step 10: the gripper closed
     EXPECT_FALSE(before.sticks[i].held);
     EXPECT_TRUE(grasped.sticks[i].held) << "stick " << i + 1;
@@ -175,16 +174,16 @@ TEST_F(Analytic, BothSticksHeldWhenBothHandlesAreInReach) {
   const StickDef& s2 = env().sticks[1];
   JointAngles at_s1 = solve_arm(env().arm, s1.handle, -0.75, env().arm.link_lengths[2]);
   Vec2 beside = s2.handle + Vec2{-0.05, 0.0};
-  JointAngles at_beside_high = solve_arm(env().arm, beside + Vec2{0, 0.3}, 0.25,
-                                         env().arm.link_lengths[2]);
+  JointAngles at_beside_high =
+      solve_arm(env().arm, beside + Vec2{0, 0.3}, 0.25, env().arm.link_lengths[2]);
   JointAngles at_beside = solve_arm(env().arm, beside, -0.25, env().arm.link_lengths[2]);
   CommandScript s;
   s.hold(at_s1, kOpen, 5)
-      .hold(at_s1, kClosed, 10)            // grasp stick 1
-      .hold(at_beside_high, kClosed, 10)   // carry it over
-      .hold(at_beside, kClosed, 5)         // handle 1 now 0.05 from handle 2
-      .hold(at_beside, kOpen, 5)           // drop it there
-      .hold(at_beside, kClosed, 15);       // close: both handles within 0.1
+      .hold(at_s1, kClosed, 10)           // grasp stick 1
+      .hold(at_beside_high, kClosed, 10)  // carry it over
+      .hold(at_beside, kClosed, 5)        // handle 1 now 0.05 from handle 2
+      .hold(at_beside, kOpen, 5)          // drop it there
+      .hold(at_beside, kClosed, 15);      // close: both handles within 0.1
   Outcome o = paper.execute_commands(s.done(), true);
   EXPECT_EQ(o.states[35].sticks[0].held, false);
   EXPECT_EQ(o.final.held, 3) << "both sticks held at once";
@@ -194,8 +193,8 @@ TEST_F(Analytic, SphereCaughtByEachStickAndDroppedIntoABox) {
   for (int i = 0; i < kSticks; ++i) {
     const StickDef& stick = env().sticks[i];
     const double reach = env().arm.link_lengths[2] + stick.length;  // the stick extends link 3
-    JointAngles at_handle = solve_arm(env().arm, stick.handle, i == 0 ? -0.75 : -0.25,
-                                      env().arm.link_lengths[2]);
+    JointAngles at_handle =
+        solve_arm(env().arm, stick.handle, i == 0 ? -0.75 : -0.25, env().arm.link_lengths[2]);
     // Bring the far end onto the sphere, then over box 8 (0, 0.9) with the short stick or
     // box 7 (-0.6, 0.6) with the long one.
     JointAngles on_sphere = solve_arm(env().arm, env().sphere.rest, 0.5, reach);

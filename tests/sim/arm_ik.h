@@ -18,8 +18,8 @@ inline JointAngles solve_arm(const ArmDef& arm, Vec2 target, double last_angle,
                              double last_length) {
   constexpr double kPi = 3.14159265358979323846;
   const double l1 = arm.link_lengths[0], l2 = arm.link_lengths[1];
-  const Vec2 w = target - arm.base - last_length * Vec2{std::cos(kPi * last_angle),
-                                                          std::sin(kPi * last_angle)};
+  const Vec2 w = target - arm.base -
+                 last_length * Vec2{std::cos(kPi * last_angle), std::sin(kPi * last_angle)};
   const double d2 = squared_norm(w);
   const double c2 = (d2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
   if (c2 < -1 || c2 > 1) throw std::runtime_error("solve_arm: target out of reach");

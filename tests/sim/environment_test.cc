@@ -80,10 +80,10 @@ TEST(Environment, SameInputSameBitsWithinAProcess) {
 
 TEST(Environment, RecordedStatesAgreeWithTheSensoryVector) {
   Environment env(load_profile("cogsci2016"), EngineKind::analytic);
-  Outcome o = env.execute(std::vector<double>{0.924197, -0.569363, -0.875116, -0.910702,
-                                              0.439348, 0.291507, -0.806210, -0.388741, 0.269785,
-                                              -0.623245, -0.310115, -0.730651},
-                          true);
+  Outcome o = env.execute(
+      std::vector<double>{0.924197, -0.569363, -0.875116, -0.910702, 0.439348, 0.291507, -0.806210,
+                          -0.388741, 0.269785, -0.623245, -0.310115, -0.730651},
+      true);
   ASSERT_EQ(o.states.size(), 51u);
   const SceneState& last = o.states.back();
   EXPECT_EQ(last.sphere, o.final.sphere);

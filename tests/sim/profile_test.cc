@@ -23,8 +23,8 @@ std::string edited_profile(const std::string& from, const std::string& to) {
   std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "not in paper.toml: " << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  std::string path = testing::TempDir() + "/edited_" + std::to_string(std::hash<std::string>{}(to)) +
-                     ".toml";
+  std::string path =
+      testing::TempDir() + "/edited_" + std::to_string(std::hash<std::string>{}(to)) + ".toml";
   std::ofstream(path) << text;
   return path;
 }
@@ -92,9 +92,8 @@ TEST(Profile, NameOrPath) {
 
 TEST(Profile, UnknownKeyIsAnErrorWithFileLineAndKey) {
   std::string path = edited_profile("dt = 0.04", "dt = 0.04\ndtt = 1.0");
-  EXPECT_EQ(load_error(path),
-            path + ":" + std::to_string(line_of("dt = 0.04") + 1) +
-                ": environment.dmp.dtt: unknown key");
+  EXPECT_EQ(load_error(path), path + ":" + std::to_string(line_of("dt = 0.04") + 1) +
+                                  ": environment.dmp.dtt: unknown key");
 }
 
 TEST(Profile, MissingKeyNamesItsTable) {
