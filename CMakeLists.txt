@@ -26,18 +26,24 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The report runs on Debian's interpreter: another python3 may come first on
+# PATH without matplotlib, pandas and scipy (DESIGN.md §3). Checked here.
+set(TOOLUSE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, pandas, scipy, numpy")
+execute_process(COMMAND ${TOOLUSE_PYTHON} -c "import matplotlib, pandas, scipy, numpy"
+                RESULT_VARIABLE tooluse_python_ok OUTPUT_QUIET ERROR_QUIET)
+if(NOT tooluse_python_ok EQUAL 0)
+  message(FATAL_ERROR "${TOOLUSE_PYTHON} lacks matplotlib, pandas, scipy or numpy: run "
+                      "scripts/install-deps (or apt-get install python3-matplotlib "
+                      "python3-pandas python3-scipy python3-numpy python3-pytest)")
+endif()
+
 # Where the profiles and the scene's colours live; TOOLUSE_ASSETS overrides at run time.
 set(TOOLUSE_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
 
 add_subdirectory(core)
 add_subdirectory(sim)
-# Layers above the simulator; each folder owns its CMakeLists.txt.
-set(TOOLUSE_LAYERS "learning;render" CACHE STRING "Layers above sim to build (all by default)")
-foreach(layer ${TOOLUSE_LAYERS})
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+add_subdirectory(learning)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(TOOLUSE_BUILD_TESTS)

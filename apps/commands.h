@@ -5,5 +5,9 @@
 namespace tooluse::apps {
 
 void add_execute_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace tooluse::apps

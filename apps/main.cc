@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
       "a 2-D arm, two sticks, a sphere and ten boxes; learners that explore them."};
   app.require_subcommand(1);
   tooluse::apps::add_execute_command(app);
+  tooluse::apps::add_run_command(app);
+  tooluse::apps::add_render_command(app);
+  tooluse::apps::add_sweep_command(app);
+  tooluse::apps::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 # output, the validating TOML reader.
 add_library(core STATIC
   atomic_file.cc
+  host.cc
   toml_reader.cc
 )
 target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,19 +22,25 @@ tooluse_test(sim_tests
   sim/sensory_test.cc
   sim/analytic_engine_test.cc
   sim/environment_test.cc
+  sim/box2d_engine_test.cc
 )
 target_link_libraries(sim_tests PRIVATE sim)
 
 tooluse_test(apps_tests
   apps/motor_csv_test.cc
   apps/execute_command_test.cc
+  apps/sweep_command_test.cc
 )
 target_link_libraries(apps_tests PRIVATE cli)
 add_dependencies(apps_tests tooluse)
 
 # The learning and render layers register their test binaries in their own folders.
-foreach(layer ${TOOLUSE_LAYERS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+add_subdirectory(learning)
+add_subdirectory(render)
+
+# The report (Python): pytest on a tiny generated sweep, with Debian's interpreter.
+add_test(NAME report_pytest
+         COMMAND ${TOOLUSE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/report)
+set_tests_properties(report_pytest PROPERTIES
+                     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/apps/report;MPLBACKEND=Agg")

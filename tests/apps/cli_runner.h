@@ -40,4 +40,18 @@ inline CliResult run_tooluse(const std::string& args, const std::string& stdin_t
   return r;
 }
 
+// Starts `tooluse args` in the background in its own process group, output
+// to `log`; returns its pid (kill it with kill(-pid, SIGKILL)).
+inline pid_t spawn_tooluse(const std::string& args, const std::string& log) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    const std::string cmd = "exec " + std::string(TOOLUSE_BIN) + " " + args + " >" + log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  return pid;
+}
+
 }  // namespace tooluse::apps::testing

@@ -1,0 +1,341 @@
+// `tooluse render`: pictures of the scene and of movements (PNG), drawn off
+// screen: a frame at one step, a snapshot of a whole movement, or every
+// step as a frame sequence for ffmpeg.
+#include <unistd.h>
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "apps/commands.h"
+#include "apps/environment_options.h"
+#include "apps/motor_csv.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "render/gl_context.h"
+#include "render/painter.h"
+#include "render/png_writer.h"
+#include "render/scene_builder.h"
+#include "render/style.h"
+#include "render/view.h"
+#include "sim/sensory.h"
+
+namespace tooluse::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+  EnvironmentOptions environment;
+  std::string motor;   // "v1,...,v12"
+  std::string input;   // a motor CSV file
+  int line = 0;        // the line-th motor vector of `input`, 1-based; 0: not given
+  std::string step;    // "rest" or 0..steps-1; empty: the last step
+  int snapshots = -1;  // given: a snapshot with this many ghosted poses; -1: not given
+  std::string frames;  // a folder: every step as a frame
+  std::string size = "800x800";
+  std::string view;   // "xmin,xmax,ymin,ymax"; empty: the style's default
+  std::string style;  // empty: assets/render/style.toml
+  std::string output;
+  bool no_caption = false;
+};
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const std::string bad = "--size '" + text + "': expected WxH with W and H in " +
+                          std::to_string(render::kMinImageSide) + ".." +
+                          std::to_string(render::kMaxImageSide) + " (e.g. 800x800)";
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw core::InputError(bad);
+  auto number = [&](std::string_view s) {
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty()) throw core::InputError(bad);
+    if (v < render::kMinImageSide || v > render::kMaxImageSide) throw core::InputError(bad);
+    return static_cast<int>(v);
+  };
+  const std::string_view all(text);
+  return {number(all.substr(0, x)), number(all.substr(x + 1))};
+}
+
+render::ViewBox parse_view(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    item = trim(item);
+    double d = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size()) {
+      throw core::InputError("--view '" + text + "': '" + item + "' is not a number");
+    }
+    v.push_back(d);
+  }
+  if (v.size() != 4) {
+    throw core::InputError("--view '" + text + "': expected 4 numbers xmin,xmax,ymin,ymax");
+  }
+  render::ViewBox box{v[0], v[1], v[2], v[3]};
+  render::validate_view_box(box, "--view '" + text + "'");
+  return box;
+}
+
+// The index into Outcome::states (0 = rest, t + 1 = after step t).
+int parse_step(const std::string& text, int steps) {
+  if (text == "rest") return 0;
+  int t = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), t);
+  if (ec != std::errc() || end != text.data() + text.size() || t < 0 || t >= steps) {
+    throw core::InputError("--step '" + text + "': expected 'rest' or a step in 0.." +
+                           std::to_string(steps - 1));
+  }
+  return t + 1;
+}
+
+std::optional<std::vector<double>> read_motor(const RenderOptions& o, int dims) {
+  if (!o.motor.empty()) return parse_motor_line(o.motor, "--motor", 1, dims);
+  if (o.input.empty()) return std::nullopt;
+  std::ifstream in(o.input);
+  if (!in) throw core::InputError("cannot read '" + o.input + "'");
+  const std::vector<MotorRow> rows = read_motor_rows(in, o.input, dims);
+  const int n = o.line == 0 ? 1 : o.line;
+  if (n < 1 || n > static_cast<int>(rows.size())) {
+    throw core::InputError("--line " + std::to_string(n) + ": '" + o.input + "' holds " +
+                           std::to_string(rows.size()) + " motor vector(s)");
+  }
+  return rows[n - 1].values;
+}
+
+std::string engine_words(const sim::Environment& env) {
+  std::string s = std::string(sim::to_string(env.engine())) + " engine";
+  if (env.contact()) s += " (" + std::string(sim::to_string(*env.contact())) + " contact)";
+  return s;
+}
+
+// What the picture shows, in words: what is held and where the sphere is.
+std::string state_words(const sim::EnvironmentDef& env, const sim::SceneState& s) {
+  std::vector<std::string> parts;
+  const bool long_held = s.sticks[0].held;
+  const bool short_held = s.sticks[1].held;
+  if (long_held && short_held) parts.push_back("holding both sticks");
+  if (long_held != short_held) {
+    parts.push_back(std::string("holding the ") + (long_held ? "long" : "short") + " stick");
+  }
+  std::string sphere;
+  if (s.sphere_caught_by != 0) {
+    sphere =
+        std::string("sphere on the ") + (s.sphere_caught_by == 1 ? "long" : "short") + " stick";
+  }
+  if (const int box = sim::box_containing(env.boxes, s.sphere); box > 0) {
+    sphere += (sphere.empty() ? "sphere in box " : ", in box ") + std::to_string(box);
+  }
+  if (!sphere.empty()) parts.push_back(sphere);
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : " \u00b7 ") + p;
+  return out;
+}
+
+// Frames are written whole into a staging folder inside DIR (same file
+// system), then renamed into place only once every frame is encoded: a
+// failure on the way leaves DIR as it was (and removes DIR if this command
+// created it).
+class FrameStaging {
+ public:
+  explicit FrameStaging(fs::path dir) : dir_(std::move(dir)) {
+    std::error_code ec;
+    if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) {
+      throw core::InputError("--frames '" + dir_.string() + "' exists and is not a folder");
+    }
+    created_dir_ = fs::create_directories(dir_, ec);
+    if (ec) throw core::InputError("cannot create '" + dir_.string() + "': " + ec.message());
+    staging_ = dir_ / (".tooluse-frames.tmp-" + std::to_string(::getpid()));
+    fs::create_directory(staging_, ec);
+    if (ec) {
+      cleanup();
+      throw core::InputError("cannot write into '" + dir_.string() + "': " + ec.message());
+    }
+  }
+  ~FrameStaging() {
+    if (!committed_) cleanup();
+  }
+  FrameStaging(const FrameStaging&) = delete;
+  FrameStaging& operator=(const FrameStaging&) = delete;
+
+  fs::path stage(const std::string& name) {
+    names_.push_back(name);
+    return staging_ / name;
+  }
+  void commit() {
+    for (const std::string& name : names_) {
+      std::error_code ec;
+      fs::rename(staging_ / name, dir_ / name, ec);
+      if (ec) throw core::InputError("cannot rename onto '" + (dir_ / name).string() + "'");
+    }
+    std::error_code ignored;
+    fs::remove(staging_, ignored);
+    committed_ = true;
+  }
+
+ private:
+  void cleanup() {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+    if (created_dir_) fs::remove(dir_, ignored);  // only removes it if empty
+  }
+  fs::path dir_;
+  fs::path staging_;
+  std::vector<std::string> names_;
+  bool created_dir_ = false;
+  bool committed_ = false;
+};
+
+std::string frame_name(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", index);
+  return name;
+}
+
+void run_render(const RenderOptions& o) {
+  // Every option is checked before anything is computed or written.
+  const bool snapshot = o.snapshots != -1;
+  const int modes = (!o.step.empty()) + snapshot + (!o.frames.empty());
+  if (modes > 1) throw core::InputError("choose one of --step, --snapshots and --frames");
+  if (!o.frames.empty() && !o.output.empty()) {
+    throw core::InputError("--frames writes a folder of frames: --output is not used with it");
+  }
+  if (o.frames.empty() && o.output.empty()) {
+    throw core::InputError("--output FILE is required (or --frames DIR for a frame sequence)");
+  }
+  if (o.line != 0 && o.input.empty()) throw core::InputError("--line needs --input FILE");
+  const auto [width, height] = parse_size(o.size);
+  const render::Style style =
+      render::load_style(o.style.empty() ? render::default_style_path() : o.style);
+  const render::View view(o.view.empty() ? style.default_view : parse_view(o.view), width, height);
+
+  sim::Environment env = o.environment.make();
+  const sim::EnvironmentDef& def = env.profile().environment;
+  const int steps = def.dmp.steps;
+  const std::optional<std::vector<double>> motor = read_motor(o, env.motor_dims());
+  std::optional<int> shown;  // index into the states of a frame
+  if (!o.step.empty()) shown = parse_step(o.step, steps);
+  if (snapshot && (o.snapshots < 1 || o.snapshots > steps)) {
+    throw core::InputError("--snapshots " + std::to_string(o.snapshots) + ": expected 1.." +
+                           std::to_string(steps) + " ghosted poses");
+  }
+  if (!motor && ((shown && *shown != 0) || snapshot || !o.frames.empty())) {
+    throw core::InputError(
+        "no movement given: --motor or --input is needed for a step, a snapshot or frames "
+        "(without them the picture is the scene at rest)");
+  }
+
+  std::vector<sim::SceneState> states;
+  if (motor) {
+    states = env.execute(*motor, /*record_states=*/true).states;
+  } else {
+    states = {sim::rest_state(def)};
+  }
+  const std::string head = env.profile().name + " profile \u00b7 " + engine_words(env);
+  auto caption = [&](std::string what, const sim::SceneState& s) {
+    std::vector<std::string> lines;
+    if (o.no_caption) return lines;
+    lines.push_back(head + " \u00b7 " + what);
+    if (std::string facts = state_words(def, s); !facts.empty()) lines.push_back(facts);
+    return lines;
+  };
+  auto step_words = [](int index) {
+    return index == 0 ? std::string("rest") : "step " + std::to_string(index - 1);
+  };
+
+  const render::SceneBuilder builder(def, style);
+  render::Painter painter(render::process_context(), style);
+  if (snapshot) {
+    const std::string what = "steps 0-" + std::to_string(steps - 1) + ", " +
+                             std::to_string(o.snapshots) + " earlier poses";
+    const render::DrawList list =
+        builder.snapshot(states, o.snapshots, view.box(), caption(what, states.back()));
+    render::save_png(painter.paint(list, view), o.output);
+  } else if (!o.frames.empty()) {
+    FrameStaging staging(o.frames);
+    for (int t = 0; t < steps; ++t) {
+      const sim::SceneState& s = states[t + 1];
+      const render::DrawList list = builder.frame(s, view.box(), caption(step_words(t + 1), s));
+      render::save_png(painter.paint(list, view), staging.stage(frame_name(t)));
+    }
+    staging.commit();
+  } else {
+    const int index = shown.value_or(static_cast<int>(states.size()) - 1);
+    const sim::SceneState& s = states[index];
+    const render::DrawList list = builder.frame(s, view.box(), caption(step_words(index), s));
+    render::save_png(painter.paint(list, view), o.output);
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Draw the scene, or a movement, as PNG (off screen: OSMesa, no display, no GPU).\n"
+      "Three kinds of picture:\n"
+      "  a frame      the scene at one step (--step T, T in 0..49 or 'rest'; default: the last)\n"
+      "  a snapshot   the whole movement in one image: K earlier poses of the arm, fainter the\n"
+      "               older, the paths of the hand, of the far ends of the sticks that moved\n"
+      "               and of the sphere (--snapshots K)\n"
+      "  frames       every step as DIR/frame_0000.png ... DIR/frame_0049.png (--frames DIR),\n"
+      "               e.g. then: ffmpeg -framerate 25 -i DIR/frame_%04d.png movement.mp4\n"
+      "The movement is one motor vector (--motor, or --input and --line); the picture shows\n"
+      "what the chosen engine did with it. Without a movement: the scene at rest.\n"
+      "Colours, sizes and the default view: assets/render/style.toml (--style to use another).");
+  options->environment.add_to(*cmd);
+  cmd->add_option("--motor", options->motor,
+                  "the motor vector, comma-separated (\"v1,...,v12\", each in [-1,1])")
+      ->type_name("V,...");
+  CLI::Option* input =
+      cmd->add_option("--input", options->input, "a motor-vector CSV file (as for execute)")
+          ->type_name("FILE");
+  cmd->add_option("--line", options->line,
+                  "with --input: take the N-th motor vector of the file (1-based; comment and "
+                  "blank lines not counted; default 1)")
+      ->type_name("N")
+      ->needs(input);
+  CLI::Option* step = cmd->add_option(
+      "--step", options->step, "a frame at step T (0..49) or 'rest' (default: the last step)");
+  step->type_name("T");
+  CLI::Option* snapshots = cmd->add_option(
+      "--snapshots", options->snapshots, "a snapshot of the movement with K ghosted poses (1..50)");
+  snapshots->type_name("K");
+  CLI::Option* frames = cmd->add_option(
+      "--frames", options->frames, "write every step as a frame into DIR (created if missing)");
+  frames->type_name("DIR");
+  step->excludes(snapshots)->excludes(frames);
+  snapshots->excludes(frames);
+  cmd->add_option("--size", options->size, "image size in pixels, 16..4096 per side")
+      ->type_name("WxH")
+      ->capture_default_str();
+  cmd->add_option("--view", options->view,
+                  "the scene rectangle shown (default: the style's, every box visible); it grows "
+                  "to the image's aspect, keeping discs round. Write --view=-1,1,0,1.5 when it "
+                  "starts with a minus sign")
+      ->type_name("XMIN,XMAX,YMIN,YMAX");
+  cmd->add_option("--output", options->output, "the PNG file (frame or snapshot)")
+      ->type_name("FILE");
+  cmd->add_option("--style", options->style, "a style file (default: assets/render/style.toml)")
+      ->type_name("FILE");
+  cmd->add_flag("--no-caption", options->no_caption,
+                "leave out the caption (profile, engine, step, what is held, where the sphere is)");
+  cmd->callback([options] { run_render(*options); });
+}
+
+}  // namespace tooluse::apps

@@ -1,0 +1,166 @@
+"""The report's figures (matplotlib, Agg backend): Figs. 3, 4, 5 of the
+draft, the behaviour waves and the comparison of settings."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from .runs import SPACES, Run  # noqa: E402
+
+CONDITION_ORDER = ["H0-MB", "H0-GB", "H0-TR", "H1", "H1-GR", "H1-CL", "H1-RMB"]
+COLOURS = {"H0-MB": "#7f7f7f", "H0-GB": "#1f77b4", "H0-TR": "#17becf", "H1": "#d62728",
+           "H1-GR": "#ff7f0e", "H1-CL": "#2ca02c", "H1-RMB": "#9467bd"}
+SPACE_TITLES = {"hand": "$S_{Hand}$", "stick1": "$S_{Stick_1}$", "stick2": "$S_{Stick_2}$",
+                "object": "$S_{Object}$", "boxes": "$S_{Boxes}$"}
+TOOL_COLOURS = {"stick1": "#1f4fd8", "stick2": "#d62728"}  # blue = long, red = short
+DPI = 110
+
+
+def ordered_conditions(names) -> list[str]:
+    known = [c for c in CONDITION_ORDER if c in names]
+    return known + sorted(set(names) - set(known))
+
+
+def exploration_curves(runs: list[Run]) -> pd.DataFrame:
+    """iteration x space -> mean, std (in %), n over the trials given."""
+    frames = []
+    for r in runs:
+        e = r.tables["exploration"][["iteration", "space", "fraction"]].copy()
+        e["seed"] = r.seed
+        frames.append(e)
+    e = pd.concat(frames)
+    g = e.groupby(["space", "iteration"])["fraction"]
+    out = pd.DataFrame({"mean": g.mean() * 100, "std": g.std(ddof=0) * 100, "n": g.count()})
+    return out.reset_index()
+
+
+def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str) -> None:
+    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), 3.4))
+    for ax, space in zip(axes, SPACES):
+        for cond in ordered_conditions(by_condition):
+            c = exploration_curves(by_condition[cond])
+            c = c[c["space"] == space]
+            colour = COLOURS.get(cond)
+            ax.plot(c["iteration"], c["mean"], label=cond, color=colour, lw=1.6)
+            ax.fill_between(c["iteration"], c["mean"] - c["std"], c["mean"] + c["std"],
+                            color=colour, alpha=0.18, lw=0)
+        ax.set_title(SPACE_TITLES[space])
+        ax.set_xlabel("iterations")
+        ax.grid(alpha=0.3)
+        ax.ticklabel_format(axis="x", style="sci", scilimits=(3, 3))
+    axes[0].set_ylabel("exploration (% of cells)")
+    axes[-1].legend(loc="best", fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def _draw_boxes(ax, boxes=None) -> None:
+    centres = boxes or [(-1.4, 0), (-1.1, 1.1), (0, 1.4), (1.1, 1.1), (1.4, 0), (-0.9, 0),
+                        (-0.6, 0.6), (0, 0.9), (0.6, 0.6), (0.9, 0)]
+    for i, (x, y) in enumerate(centres):
+        ax.add_patch(plt.Rectangle((x - 0.1, y - 0.1), 0.2, 0.2, fill=False, lw=0.8,
+                                   ec="#555555"))
+        ax.text(x, y, str(i + 1), ha="center", va="center", fontsize=6, color="#555555")
+
+
+def fig4_trial(run: Run, path: Path) -> None:
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.6, 1]})
+    i = run.tables["interests"]
+    for module, rows in i.groupby("module", sort=True):
+        a.plot(rows["iteration"], rows["interest"], label=module, lw=1.2)
+    a.set_xlabel("iterations")
+    a.set_ylabel("interest")
+    a.set_title(f"(a) interest of each module, {run.condition} seed {run.seed}")
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    s = run.tables["sphere_positions"]
+    _draw_boxes(b)
+    b.scatter(s["x"], s["y"], s=3, color="#b8860b", alpha=0.5, lw=0)
+    b.plot([0], [1.2], marker="o", color="#e6b800", ms=8, mec="k", mew=0.5)
+    b.set_xlim(-2, 2)
+    b.set_ylim(-2, 2)
+    b.set_aspect("equal")
+    b.set_title(f"(b) final sphere positions ({len(s)} movements)")
+    b.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def fig5_tools(runs: dict[str, Run], path: Path, max_points: int = 20000) -> None:
+    names = [c for c in ("H1", "H1-CL") if c in runs]
+    fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.4), squeeze=False)
+    for ax, cond in zip(axes[0], names):
+        t = runs[cond].tables["tool_choices"]
+        if len(t) > max_points:
+            t = t.iloc[np.linspace(0, len(t) - 1, max_points).astype(int)]
+        for tool, rows in t.groupby("tool"):
+            label = "long stick (stick 1)" if tool == "stick1" else "short stick (stick 2)"
+            ax.scatter(rows["goal_x"], rows["goal_y"], s=2, alpha=0.35, lw=0,
+                       color=TOOL_COLOURS.get(tool, "k"), label=label)
+        _draw_boxes(ax)
+        ax.add_patch(plt.Circle((0, 0), 1.3, fill=False, ls="--", lw=0.8, ec="k"))
+        ax.set_xlim(-2, 2)
+        ax.set_ylim(-2, 2)
+        ax.set_aspect("equal")
+        ax.set_title(f"{cond} (seed {runs[cond].seed}): tool chosen for each goal")
+        ax.legend(fontsize=7, loc="lower left", markerscale=4)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def behaviour_waves(runs: dict[str, Run], path: Path, smooth: int = 10) -> None:
+    names = ordered_conditions(runs)
+    fig, axes = plt.subplots(len(names), 1, figsize=(9, 2.3 * len(names)), squeeze=False,
+                             sharex=True)
+    for ax, cond in zip(axes[:, 0], names):
+        b = runs[cond].tables["behaviours"]
+        b = b[b["phase"] == "main"]
+        total = (b["hand"] + b["stick"] + b["object"]).replace(0, np.nan)
+        for kind, colour in (("hand", "#1f77b4"), ("stick", "#2ca02c"), ("object", "#d62728")):
+            share = (b[kind] / total * 100).rolling(smooth, min_periods=1).mean()
+            ax.plot(b["iteration"], share, label=kind, color=colour, lw=1.2)
+        ax.set_ylabel("% of iterations")
+        ax.set_title(f"{cond} (seed {runs[cond].seed})", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel(f"iterations (windows of 100, rolling mean over {smooth})")
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> None:
+    """Final exploration per condition under each setting (labels -> condition -> runs)."""
+    labels = list(curves)
+    conditions = ordered_conditions({c for by in curves.values() for c in by})
+    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), 3.6))
+    width = 0.8 / max(1, len(labels))
+    for ax, space in zip(axes, SPACES):
+        for k, label in enumerate(labels):
+            means, stds = [], []
+            for cond in conditions:
+                values = [r.final_exploration()[space] * 100 for r in curves[label].get(cond, [])]
+                means.append(np.mean(values) if values else np.nan)
+                stds.append(np.std(values) if values else np.nan)
+            x = np.arange(len(conditions)) + (k - (len(labels) - 1) / 2) * width
+            ax.bar(x, means, width, yerr=stds, label=label, capsize=2)
+        ax.set_xticks(np.arange(len(conditions)))
+        ax.set_xticklabels(conditions, rotation=45, fontsize=8)
+        ax.set_title(SPACE_TITLES[space])
+        ax.grid(alpha=0.3, axis="y")
+    axes[0].set_ylabel("final exploration (% of cells)")
+    axes[-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)

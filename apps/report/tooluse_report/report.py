@@ -1,0 +1,232 @@
+"""`tooluse report DIR [--out REPORT]`: reads every run under DIR and writes
+REPORT/report.md with its figures and tables (default REPORT = DIR/report)."""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import figures, tables
+from .runs import SPACES, ReportError, Run, find_runs, group_by_setting, median_trial, setting_label
+
+HIERARCHICAL = ["H1", "H1-GR", "H1-CL", "H1-RMB"]
+
+
+def _slug(label: str) -> str:
+    return "".join(ch if ch.isalnum() else "-" for ch in label).strip("-").lower()
+
+
+def _render_scene(tooluse: str | None, profile: str, path: Path) -> str | None:
+    """Fig. 1 through the renderer; returns an error text if it cannot."""
+    if not tooluse:
+        return "no tooluse binary given (--tooluse)"
+    cmd = [tooluse, "render", "--profile", profile, "--step", "rest", "--output", str(path)]
+    try:
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    except OSError as e:
+        return f"{' '.join(cmd)}: {e}"
+    if done.returncode != 0:
+        return f"{' '.join(cmd)}: {done.stderr.strip()}"
+    return None
+
+
+def _provenance(runs: list[Run], root: Path) -> list[str]:
+    lines = []
+    manifest = root / "sweep.json"
+    if manifest.exists():
+        m = json.loads(manifest.read_text())
+        for key in ("command", "version", "host", "jobs", "started", "finished", "wall_seconds"):
+            if key in m:
+                lines.append(f"- sweep {key.replace('_', ' ')}: `{m[key]}`")
+    versions = sorted({str(r.provenance.get("version", "?")) for r in runs})
+    hosts = sorted({str(r.provenance.get("host", "?")) for r in runs})
+    seconds = sum(float(r.provenance.get("seconds", 0) or 0) for r in runs)
+    lines.append(f"- runs: {len(runs)}; tooluse version(s): {', '.join(versions)}; "
+                 f"host(s): {', '.join(hosts)}")
+    lines.append(f"- trial compute time, summed over runs: {seconds:.1f} s")
+    return lines
+
+
+def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
+             scene_note: list[str]) -> tuple[list[str], dict[str, pd.DataFrame]]:
+    slug = _slug(label)
+    md = [f"## {label}", ""]
+    conds = figures.ordered_conditions(by_condition)
+    trials = {c: len(by_condition[c]) for c in conds}
+    seeds = sorted({r.seed for rs in by_condition.values() for r in rs})
+    md.append("Conditions and trials: " + ", ".join(f"{c} x {trials[c]}" for c in conds) +
+              f". Seeds: {seeds[0]}..{seeds[-1]}." if seeds else "")
+    md.append("")
+
+    fig3 = fig_dir / f"fig3-{slug}.png"
+    figures.fig3_exploration(by_condition, fig3, label)
+    md += ["### Fig. 3: exploration of each sensory space", "",
+           "Mean over trials with a band of one standard deviation; one curve per condition. "
+           "Iterations count after the 100 bootstrap iterations of motor babbling.", "",
+           f"![Fig. 3]({fig3.relative_to(out)})", ""]
+
+    out_tables: dict[str, pd.DataFrame] = {}
+    summary = tables.exploration_summary(by_condition)
+    out_tables["exploration_final"] = summary
+    pivot = summary.pivot(index="condition", columns="space", values="mean")
+    pivot = pivot.reindex(index=conds, columns=SPACES)
+    md += ["### Final exploration (% of cells)", "",
+           "Mean, standard deviation and median over trials, at the last measurement row.", ""]
+    md.append(tables.markdown(summary.assign(space=pd.Categorical(summary["space"], SPACES))))
+    md.append("")
+
+    tests = tables.condition_tests(by_condition)
+    out_tables["mann_whitney"] = tests
+    md += ["### Mann-Whitney U tests (final exploration)", "",
+           "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
+           "column says which one scipy used (exact for small samples without ties, otherwise "
+           "the normal approximation with tie and continuity corrections). `p_holm`: "
+           "Holm-adjusted over the pairs of one space. `rank_biserial` = 2U/(n_a n_b) - 1 "
+           "(+1: every trial of a explored more than every trial of b). Stars: **** < 1e-4, "
+           "*** < 1e-3, ** < 0.01, * < 0.05. Medians in % of cells.", ""]
+    md.append(tables.markdown(tests))
+    md.append("")
+
+    babbling = tables.babbling_counts(by_condition)
+    tools = tables.tool_counts(by_condition)
+    out_tables["babbling_counts"] = babbling
+    out_tables["tool_counts"] = tools
+    if not babbling.empty:
+        md += ["### How often each module babbled (mean per trial)", "",
+               tables.markdown(babbling, ".1f"), ""]
+    if not tools.empty:
+        md += ["### Tool choices (mean per trial)", "", tables.markdown(tools, ".1f"), ""]
+
+    # Figs. 4 and 5 and the waves: one trial each, by a stated rule.
+    medians = {c: median_trial(by_condition[c]) for c in conds}
+    rule = ("the trial whose final object-space exploration is the median of its condition "
+            "(the lower median for an even number of trials; ties: smaller seed)")
+    if "H1" in medians:
+        fig4 = fig_dir / f"fig4-{slug}.png"
+        figures.fig4_trial(medians["H1"], fig4)
+        md += ["### Fig. 4: one H1 trial", "", f"Trial: seed {medians['H1'].seed}, {rule}.", "",
+               f"![Fig. 4]({fig4.relative_to(out)})", ""]
+    if "H1" in medians or "H1-CL" in medians:
+        fig5 = fig_dir / f"fig5-{slug}.png"
+        figures.fig5_tools({c: medians[c] for c in ("H1", "H1-CL") if c in medians}, fig5)
+        md += ["### Fig. 5: tool chosen against the goal position", "",
+               f"Blue: long stick (stick 1), red: short stick (stick 2); one trial per condition "
+               f"({rule}). Inside the dashed circle (|goal| <= {tables.BOTH_STICKS_REACH}) both "
+               "sticks can reach the goal.", "", f"![Fig. 5]({fig5.relative_to(out)})", ""]
+        per_trial, test = tables.fig5_statistic(by_condition)
+        out_tables["long_stick_share"] = per_trial
+        if not per_trial.empty:
+            means = per_trial.groupby("condition")["long_stick_share"].agg(["mean", "std", "count"])
+            md += ["Share of long-stick choices among goals both sticks can reach, per trial "
+                   "(mean, std, trials):", "", tables.markdown(means.reset_index()), ""]
+            if not test.empty:
+                md += [tables.markdown(test.drop(columns=["space"])), ""]
+    hier = {c: medians[c] for c in HIERARCHICAL if c in medians}
+    if hier:
+        waves = fig_dir / f"waves-{slug}.png"
+        figures.behaviour_waves(hier, waves)
+        md += ["### Behaviour waves", "",
+               "Share of iterations whose final state shows a hand-only, stick or object "
+               f"behaviour, per 100 iterations; one trial per condition ({rule}).", "",
+               f"![waves]({waves.relative_to(out)})", ""]
+    return md, out_tables
+
+
+def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path, fig_dir: Path) -> list[str]:
+    labelled = {setting_label(s): by for s, by in groups.items()}
+    path = fig_dir / "settings-comparison.png"
+    figures.settings_comparison(labelled, path)
+    md = ["## Comparison of settings", "",
+          "Final exploration of each condition under each setting (engine and contact mode, "
+          "learning rule and interest measure, profile, iterations), mean and standard "
+          "deviation over trials.", "", f"![settings]({path.relative_to(out)})", ""]
+    rows = []
+    for (la, a), (lb, b) in itertools.combinations(labelled.items(), 2):
+        for cond in figures.ordered_conditions(set(a) & set(b)):
+            groups_by_space = {space: {la: [r.final_exploration()[space] for r in a[cond]],
+                                       lb: [r.final_exploration()[space] for r in b[cond]]}
+                               for space in SPACES}
+            t = tables.mann_whitney_table(groups_by_space, [(la, lb)])
+            t.insert(0, "condition", cond)
+            rows.append(t)
+    if rows:
+        t = pd.concat(rows, ignore_index=True)
+        md += ["Mann-Whitney U tests between settings, per condition and space (Holm over the "
+               "spaces of one condition and pair):", "", tables.markdown(t), ""]
+    return md
+
+
+def write_report(root: Path, out: Path, tooluse: str | None) -> Path:
+    start = time.time()
+    runs, warnings = find_runs(root)
+    groups = group_by_setting(runs)
+    tmp = out.with_name(out.name + f".tmp-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    fig_dir = tmp / "figures"
+    fig_dir.mkdir(parents=True)
+    try:
+        md = ["# tooluse report", "",
+              f"Runs read from `{root}`: {len(runs)} in {len(groups)} setting(s).", ""]
+        md += ["## Provenance", ""] + _provenance(runs, root) + [""]
+        if warnings:
+            md += ["Left out:", ""] + [f"- {w}" for w in warnings] + [""]
+        profiles = sorted({r.config["profile"] for r in runs})
+        fig1 = fig_dir / "fig1-scene.png"
+        error = _render_scene(tooluse, profiles[0], fig1)
+        md += ["## Fig. 1: the scene", ""]
+        md += ([f"![Fig. 1]({fig1.relative_to(tmp)})", "",
+                f"Profile `{profiles[0]}` at rest: the arm, the long stick (left), the short "
+                "stick (right), the sphere and the ten boxes."] if error is None
+               else [f"(not rendered: {error})"]) + [""]
+        all_tables = []
+        for setting, by_condition in sorted(groups.items(), key=lambda kv: setting_label(kv[0])):
+            label = setting_label(setting)
+            section, tabs = _section(label, by_condition, tmp, fig_dir, [])
+            md += section
+            for name, df in tabs.items():
+                if not df.empty:
+                    all_tables.append((name, label, df))
+        if len(groups) > 1:
+            md += _comparison(groups, tmp, fig_dir)
+        for name in sorted({n for n, _, _ in all_tables}):
+            frames = [df.assign(setting=label) for n, label, df in all_tables if n == name]
+            pd.concat(frames, ignore_index=True).to_csv(tmp / f"{name}.csv", index=False)
+        md += ["## Files", "",
+               "Tables as CSV beside this file: " +
+               ", ".join(f"`{n}.csv`" for n in sorted({n for n, _, _ in all_tables})) + ".",
+               "", f"Report written in {time.time() - start:.1f} s."]
+        (tmp / "report.md").write_text("\n".join(md) + "\n")
+        if out.exists():
+            shutil.rmtree(out)
+        tmp.rename(out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out / "report.md"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="tooluse report", description=__doc__)
+    parser.add_argument("dir", type=Path, help="folder holding the run folders of a sweep")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="report folder (default: DIR/report); replaced as a whole")
+    parser.add_argument("--tooluse", default=None, help="the tooluse binary, for Fig. 1")
+    args = parser.parse_args(argv)
+    out = args.out if args.out is not None else args.dir / "report"
+    try:
+        path = write_report(args.dir, out, args.tooluse)
+    except ReportError as e:
+        print(f"tooluse: error: {e}", file=sys.stderr)
+        return 1
+    print(path)
+    return 0

@@ -1,0 +1,276 @@
+// `tooluse sweep`: many trials of many conditions, in parallel, into one
+// folder; re-running the same command skips finished trials and resumes
+// unfinished ones.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "apps/environment_options.h"
+#include "apps/sweep_plan.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/host.h"
+#include "learning/condition.h"
+#include "learning/experiment.h"
+
+namespace tooluse::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct SweepCommandOptions {
+  EnvironmentOptions environment;
+  SweepSettings settings;
+  int jobs = 0;  // 0: all cores
+};
+
+enum class TrialStatus { pending, running, finished, skipped, failed };
+
+struct TrialState {
+  std::atomic<std::int64_t> done{0};
+  TrialStatus status = TrialStatus::pending;
+  std::string error;
+  double seconds = 0;
+  double rate = 0;
+};
+
+const char* status_name(TrialStatus s) {
+  switch (s) {
+    case TrialStatus::pending: return "pending";
+    case TrialStatus::running: return "running";
+    case TrialStatus::finished: return "finished";
+    case TrialStatus::skipped: return "skipped (already finished)";
+    default: return "failed";
+  }
+}
+
+// Overall progress: a line rewritten in place on a terminal, a timestamped
+// line every 15 s otherwise, and one line per trial that ends.
+class SweepProgress {
+ public:
+  SweepProgress(std::int64_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+
+  void tick(std::int64_t done, int ended, int trials, int failed, bool force = false) {
+    std::lock_guard lock(mutex_);
+    const double t = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (!force && !tty_ && t < next_) return;
+    next_ = t + 15;
+    const std::int64_t fresh = done - first_done_;
+    const double rate = t > 0 ? double(fresh) / t : 0;
+    const double left = rate > 0 ? double(total_ - done) / rate : 0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "sweep: %d/%d trials ended (%d failed), %lld/%lld iterations, %.0f it/s, "
+                  "%s left",
+                  ended, trials, failed, static_cast<long long>(done),
+                  static_cast<long long>(total_), rate, duration(left).c_str());
+    if (tty_) {
+      std::fprintf(stderr, "\r%s   ", line);
+    } else {
+      std::fprintf(stderr, "%s %s\n", core::local_clock().c_str(), line);
+    }
+  }
+  void note(const std::string& text) {
+    std::lock_guard lock(mutex_);
+    if (tty_) std::fprintf(stderr, "\r\033[K");
+    std::fprintf(stderr, "%s%s\n", tty_ ? "" : (core::local_clock() + " ").c_str(), text.c_str());
+  }
+  void set_first_done(std::int64_t d) { first_done_ = d; }
+  void finish() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+  static std::string duration(double s) {
+    char b[32];
+    if (s >= 3600) {
+      std::snprintf(b, sizeof b, "%dh%02dm", int(s / 3600), int(s / 60) % 60);
+    } else if (s >= 60) {
+      std::snprintf(b, sizeof b, "%dm%02ds", int(s / 60), int(s) % 60);
+    } else {
+      std::snprintf(b, sizeof b, "%.0fs", s);
+    }
+    return b;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::int64_t total_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+  double next_ = 0;
+  std::int64_t first_done_ = 0;
+};
+
+void write_manifest(const SweepCommandOptions& o, const std::vector<PlannedTrial>& plan,
+                    const std::vector<std::unique_ptr<TrialState>>& states,
+                    const std::string& started, const std::string& finished, double wall) {
+  nlohmann::json m = sweep_settings_json(o.settings);
+  m["command"] = sweep_command_line(o.settings);
+  m["version"] = TOOLUSE_VERSION;
+  m["host"] = core::host_name();
+  m["jobs"] = o.jobs;
+  m["started"] = started;
+  if (!finished.empty()) {
+    m["finished"] = finished;
+    m["wall_seconds"] = wall;
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    nlohmann::json r = {{"condition", plan[i].condition},
+                        {"trial", plan[i].trial},
+                        {"seed", plan[i].seed},
+                        {"folder", plan[i].folder.string()},
+                        {"status", status_name(states[i]->status)}};
+    if (states[i]->status == TrialStatus::failed) r["error"] = states[i]->error;
+    if (states[i]->status == TrialStatus::finished) {
+      r["seconds"] = states[i]->seconds;
+      r["iterations_per_second"] = states[i]->rate;
+    }
+    runs.push_back(r);
+  }
+  m["runs"] = runs;
+  core::write_file_atomically(o.settings.out / kManifestName, m.dump(2) + "\n");
+}
+
+void run_sweep(SweepCommandOptions& o) {
+  SweepSettings& s = o.settings;
+  s.profile = o.environment.profile;
+  s.engine = o.environment.engine;
+  s.contact = o.environment.contact;
+  const std::vector<PlannedTrial> plan = plan_sweep(s);  // validates, checks an old manifest
+  if (o.jobs <= 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  std::vector<std::unique_ptr<TrialState>> states;
+  for (std::size_t i = 0; i < plan.size(); ++i) states.push_back(std::make_unique<TrialState>());
+  const std::int64_t per_trial = s.iterations + learning::Trial::kBootstrap;
+  SweepProgress progress(per_trial * static_cast<std::int64_t>(plan.size()));
+  const std::string started = core::utc_now_iso();
+  const auto t0 = Clock::now();
+  std::mutex manifest_mutex;
+  std::error_code ec;
+  fs::create_directories(s.out, ec);
+  if (ec) throw core::InputError("cannot create '" + s.out.string() + "': " + ec.message());
+  write_manifest(o, plan, states, started, "", 0);
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> ended{0}, failed{0};
+  auto total_done = [&] {
+    std::int64_t d = 0;
+    for (const auto& st : states) d += st->done.load();
+    return d;
+  };
+  auto worker = [&] {
+    for (std::size_t i = next++; i < plan.size(); i = next++) {
+      TrialState& st = *states[i];
+      st.status = TrialStatus::running;
+      learning::RunOptions run = run_options(s, plan[i]);
+      run.progress = [&st](std::int64_t done, std::int64_t, double) { st.done = done; };
+      try {
+        learning::RunResult r = learning::run_experiment(run);
+        st.done = per_trial;
+        if (r.already_complete) {
+          st.status = TrialStatus::skipped;
+        } else {
+          st.status = TrialStatus::finished;
+          st.seconds = r.seconds;
+          st.rate = r.iterations_per_second;
+          char msg[256];
+          std::snprintf(msg, sizeof msg, "sweep: %s finished in %.1f s (%.0f it/s)%s",
+                        plan[i].folder.string().c_str(), r.seconds, r.iterations_per_second,
+                        r.resumed_from > 0
+                            ? (", resumed from iteration " + std::to_string(r.resumed_from))
+                                  .c_str()
+                            : "");
+          progress.note(msg);
+        }
+      } catch (const std::exception& e) {
+        st.status = TrialStatus::failed;
+        st.error = e.what();
+        ++failed;
+        st.done = per_trial;  // counts as ended for the estimate
+        progress.note("sweep: " + plan[i].folder.string() + " FAILED: " + e.what());
+      }
+      ++ended;
+      std::lock_guard lock(manifest_mutex);
+      write_manifest(o, plan, states, started, "", 0);
+    }
+  };
+  std::vector<std::thread> pool;
+  const int workers = std::min<int>(o.jobs, static_cast<int>(plan.size()));
+  std::cerr << "sweep: " << plan.size() << " trials (" << s.conditions.size() << " conditions x "
+            << s.trials << ") of " << s.iterations << " iterations into '" << s.out.string()
+            << "', " << workers << " at a time\n";
+  for (int j = 0; j < workers; ++j) pool.emplace_back(worker);
+  while (ended.load() < static_cast<int>(plan.size())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    progress.tick(total_done(), ended, static_cast<int>(plan.size()), failed);
+  }
+  for (auto& t : pool) t.join();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  progress.tick(total_done(), ended, static_cast<int>(plan.size()), failed, true);
+  progress.finish();
+  write_manifest(o, plan, states, started, core::utc_now_iso(), wall);
+
+  int skipped = 0;
+  for (const auto& st : states) skipped += st->status == TrialStatus::skipped;
+  std::cerr << "sweep: " << plan.size() - failed - skipped << " trials run, " << skipped
+            << " already finished, " << failed << " failed, in "
+            << SweepProgress::duration(wall) << "; manifest: "
+            << (s.out / kManifestName).string() << "\n";
+  if (failed > 0) {
+    throw core::InputError(std::to_string(failed.load()) +
+                           " trial(s) failed (see above and sweep.json); re-run the same command "
+                           "to retry them");
+  }
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run many trials of many conditions in parallel into one folder");
+  cmd->footer(
+      "Layout: DIR/<condition>/trial-<k> (k = 00, 01, ...) with seed = --seed-base + k, so\n"
+      "trial k of every condition starts from the same seed. DIR/sweep.json is the manifest:\n"
+      "the settings, the command, and each trial's status, seed and timing. Re-running the\n"
+      "same command skips finished trials and resumes unfinished ones from their last\n"
+      "snapshot; a different command on the same DIR is refused. A failing trial is reported\n"
+      "and the others go on; the exit status is 1 if any failed.\n"
+      "Example: tooluse sweep --conditions paper --trials 10 --iterations 300000 --out sweeps/paper");
+  o->environment.add_to(*cmd);
+  cmd->add_option("--conditions", o->settings.conditions_text,
+                  "comma-separated names (H0-MB,H0-GB,H0-TR,H1,H1-GR,H1-CL,H1-RMB), 'paper' "
+                  "(the draft's six) or 'all' (the seven)")
+      ->required();
+  cmd->add_option("--trials", o->settings.trials, "trials per condition")->capture_default_str();
+  cmd->add_option("--iterations", o->settings.iterations, "N, iterations after the bootstrap")
+      ->required();
+  cmd->add_option("--out", o->settings.out, "sweep folder")->required();
+  cmd->add_option("--jobs", o->jobs, "trials run at a time (default: all cores)");
+  cmd->add_option("--seed-base", o->settings.seed_base, "seed of trial 0; trial k gets base + k")
+      ->capture_default_str();
+  cmd->add_option("--interest", o->settings.interest,
+                  "module interest measure: progress or deviation (default: the profile's)");
+  cmd->add_option("--learning-rule", o->settings.learning_rule,
+                  "which modules learn: informative or chain (default: the profile's)");
+  cmd->add_option("--measure-every", o->settings.measure_every,
+                  "iterations between exploration rows")
+      ->capture_default_str();
+  cmd->add_option("--checkpoint-every", o->settings.checkpoint_every,
+                  "iterations between resume snapshots of each trial (0: none)")
+      ->capture_default_str();
+  cmd->callback([o] { run_sweep(*o); });
+}
+
+}  // namespace tooluse::apps

@@ -1,0 +1,121 @@
+#include "apps/sweep_plan.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.h"
+#include "learning/condition.h"
+
+namespace tooluse::apps {
+
+namespace fs = std::filesystem;
+
+std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
+  s.conditions.clear();
+  // "H1,H1-CL" -> each name resolved; "paper" / "all" expand.
+  std::string text = s.conditions_text;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    std::string name = text.substr(start, comma == std::string::npos ? std::string::npos
+                                                                    : comma - start);
+    if (name.empty()) throw core::InputError("--conditions: empty name in '" + text + "'");
+    for (const std::string& c : learning::condition_names(name)) {
+      for (const std::string& seen : s.conditions) {
+        if (seen == c) throw core::InputError("--conditions: '" + c + "' is listed twice");
+      }
+      s.conditions.push_back(c);
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (s.trials < 1) throw core::InputError("--trials must be >= 1, got " + std::to_string(s.trials));
+  if (s.iterations < 1) {
+    throw core::InputError("--iterations must be >= 1, got " + std::to_string(s.iterations));
+  }
+  if (s.out.empty()) throw core::InputError("--out: a folder is needed");
+
+  const fs::path manifest = s.out / kManifestName;
+  if (fs::exists(manifest)) {
+    nlohmann::json old;
+    try {
+      std::ifstream in(manifest);
+      old = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw core::InputError("'" + manifest.string() + "' is not a readable sweep manifest: " +
+                             e.what());
+    }
+    const nlohmann::json now = sweep_settings_json(s);
+    for (const auto& [key, value] : now.items()) {
+      if (!old.contains(key) || old[key] != value) {
+        throw core::InputError("'" + s.out.string() + "' holds a sweep made with other settings (" +
+                               key + " was " + (old.contains(key) ? old[key].dump() : "absent") +
+                               ", now " + value.dump() + "); its command was: " +
+                               old.value("command", std::string("?")) +
+                               "\nuse another --out, or that command to resume it");
+      }
+    }
+  } else if (fs::exists(s.out) && !fs::is_empty(s.out)) {
+    throw core::InputError("'" + s.out.string() +
+                           "' is not empty and holds no sweep manifest (sweep.json); choose a new "
+                           "folder");
+  }
+
+  std::vector<PlannedTrial> plan;
+  for (const std::string& c : s.conditions) {
+    for (int k = 0; k < s.trials; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "trial-%02d", k);
+      plan.push_back({c, k, s.seed_base + static_cast<std::uint64_t>(k), s.out / c / name});
+    }
+  }
+  return plan;
+}
+
+nlohmann::json sweep_settings_json(const SweepSettings& s) {
+  return {{"conditions", s.conditions},
+          {"trials", s.trials},
+          {"iterations", s.iterations},
+          {"seed_base", s.seed_base},
+          {"profile", s.profile},
+          {"engine", s.engine},
+          {"contact", s.contact},
+          {"interest", s.interest},
+          {"learning_rule", s.learning_rule},
+          {"measure_every", s.measure_every},
+          {"checkpoint_every", s.checkpoint_every}};
+}
+
+std::string sweep_command_line(const SweepSettings& s) {
+  std::string conditions;
+  for (const auto& c : s.conditions) conditions += (conditions.empty() ? "" : ",") + c;
+  std::string cmd = "tooluse sweep --conditions " + conditions + " --trials " +
+                    std::to_string(s.trials) + " --iterations " + std::to_string(s.iterations) +
+                    " --out " + s.out.string() + " --seed-base " + std::to_string(s.seed_base) +
+                    " --profile " + s.profile + " --engine " + s.engine;
+  if (!s.contact.empty()) cmd += " --contact " + s.contact;
+  if (!s.interest.empty()) cmd += " --interest " + s.interest;
+  if (!s.learning_rule.empty()) cmd += " --learning-rule " + s.learning_rule;
+  cmd += " --measure-every " + std::to_string(s.measure_every) + " --checkpoint-every " +
+         std::to_string(s.checkpoint_every);
+  return cmd;
+}
+
+learning::RunOptions run_options(const SweepSettings& s, const PlannedTrial& t) {
+  learning::RunOptions r;
+  r.trial.profile = s.profile;
+  r.trial.condition = t.condition;
+  r.trial.engine = s.engine;
+  r.trial.contact = s.contact;
+  r.trial.learning_rule = s.learning_rule;
+  r.trial.interest = s.interest;
+  r.trial.iterations = s.iterations;
+  r.trial.seed = t.seed;
+  r.trial.measure_every = s.measure_every;
+  r.out = t.folder;
+  r.checkpoint_every = s.checkpoint_every;
+  r.resume = true;  // a fresh folder starts, a killed one resumes, a finished one is skipped
+  return r;
+}
+
+}  // namespace tooluse::apps

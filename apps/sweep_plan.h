@@ -1,0 +1,53 @@
+#pragma once
+// What a sweep runs: its settings, the list of (condition, trial, seed,
+// folder) it expands to, and its manifest. Shared by the local sweep and the
+// cluster scripts, so that both use the same folders, seeds and resume rules.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/experiment.h"
+
+namespace tooluse::apps {
+
+inline constexpr const char* kManifestName = "sweep.json";
+
+struct SweepSettings {
+  std::string conditions_text;          // as given: "H1,H1-CL", "paper" or "all"
+  std::vector<std::string> conditions;  // resolved by plan_sweep
+  int trials = 10;
+  std::int64_t iterations = 0;
+  std::filesystem::path out;
+  std::uint64_t seed_base = 0;
+  std::string profile = "paper";
+  std::string engine = "analytic";
+  std::string contact;
+  std::string interest;
+  std::string learning_rule;
+  std::int64_t measure_every = 5000;
+  std::int64_t checkpoint_every = 10000;
+};
+
+struct PlannedTrial {
+  std::string condition;
+  int trial = 0;                   // 0-based
+  std::uint64_t seed = 0;          // seed_base + trial
+  std::filesystem::path folder;    // out/<condition>/trial-<kk>
+};
+
+// Validates the settings (conditions, trials >= 1, iterations >= 1), resolves
+// the condition list and, if `out` already holds a manifest, checks that it
+// was made with the same settings (else core::InputError saying what differs).
+std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
+
+// The settings that define the sweep's results (not jobs, not timings).
+nlohmann::json sweep_settings_json(const SweepSettings& settings);
+// The canonical command line that re-creates (or resumes) this sweep.
+std::string sweep_command_line(const SweepSettings& settings);
+// The `tooluse run` options of one planned trial (always resumable).
+learning::RunOptions run_options(const SweepSettings& settings, const PlannedTrial& trial);
+
+}  // namespace tooluse::apps

@@ -1,0 +1,33 @@
+# tooluse::learning — sensorimotor and interest models, modules, agents,
+# conditions, measures, the trial runner and its outputs (SPEC §4-§7).
+find_package(nanoflann REQUIRED)
+find_package(cereal REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(learning STATIC
+  random.cc
+  space.cc
+  nearest_index.cc
+  nearest_neighbour_model.cc
+  competence.cc
+  random_interest.cc
+  progress_interest.cc
+  sagg_riac.cc
+  learning_params.cc
+  module.cc
+  module_choice.cc
+  tool_choice.cc
+  condition.cc
+  flat_agent.cc
+  hierarchical_agent.cc
+  exploration_measure.cc
+  behaviour_measure.cc
+  trial.cc
+  run_writer.cc
+  checkpoint.cc
+  experiment.cc
+)
+target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(learning PUBLIC sim core nlohmann_json::nlohmann_json
+                               PRIVATE nanoflann::nanoflann cereal::cereal)
+target_compile_definitions(learning PRIVATE TOOLUSE_VERSION="${PROJECT_VERSION}")

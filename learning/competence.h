@@ -1,0 +1,21 @@
+#pragma once
+// Competence and progress, the quantities the interest models are made of
+// (SPEC §4.3).
+#include <span>
+
+namespace tooluse::learning {
+
+// -max(0.1, |g - r|) / D: the floored competence of the `deviation` measure.
+double floored_competence(std::span<const double> goal, std::span<const double> reached,
+                          double diagonal);
+// -|g - r| / D: the competence of the `progress` measure (no floor).
+double plain_competence(std::span<const double> goal, std::span<const double> reached,
+                        double diagonal);
+// exp(-10 |g - r|): SAGG-RIAC's competence, in double precision.
+double sagg_competence(std::span<const double> goal, std::span<const double> reached);
+
+// |mean(later) - mean(earlier)| of values in time order, the earlier half
+// holding floor(n/2) of them; 0 for fewer than 2 values.
+double half_progress(std::span<const double> values);
+
+}  // namespace tooluse::learning

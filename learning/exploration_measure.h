@@ -1,0 +1,38 @@
+#pragma once
+// Exploration of a space (SPEC §6): reached cells / total cells, cumulative
+// over every trial of the run. hand, stick1, stick2, object: the final 2-D
+// position, clipped to its sensory bounds, on a 100 x 100 grid over
+// [-2,2]^2; boxes: the ids 1..10 reached ("no box" is not a cell).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/outcome.h"
+#include "sim/profile.h"
+
+namespace tooluse::learning {
+
+class ExplorationMeasure {
+ public:
+  static constexpr int kSpaces = 5;  // hand, stick1, stick2, object, boxes
+  static constexpr int kGrid = 100;
+  static constexpr double kGridMin = -2.0;
+  static constexpr double kCell = 0.04;
+  static const std::array<std::string, kSpaces>& names();
+
+  explicit ExplorationMeasure(const sim::EnvironmentDef& env);
+  void observe(const sim::FinalState& final);
+  int cells(int space) const { return counts_[space]; }
+  int total(int space) const { return static_cast<int>(reached_[space].size()); }
+  // The grid cell of a coordinate: trunc((v - min)/0.04), clipped to the grid.
+  static int cell(double v);
+
+ private:
+  void mark(int space, int index);
+  sim::Interval hand_, stick_x_, stick_y_, sphere_;
+  std::array<std::vector<std::uint8_t>, kSpaces> reached_;
+  std::array<int, kSpaces> counts_{};
+};
+
+}  // namespace tooluse::learning

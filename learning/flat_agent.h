@@ -1,0 +1,38 @@
+#pragma once
+// The flat architecture (SPEC §4.1): one module M (12) -> S (25), with
+// uniform motor commands (H0-MB), random goals (H0-GB) or SAGG-RIAC (H0-TR).
+#include <memory>
+
+#include "learning/agent.h"
+#include "learning/condition.h"
+#include "learning/module.h"
+#include "sim/sensory.h"
+
+namespace tooluse::learning {
+
+class FlatAgent final : public Agent {
+ public:
+  FlatAgent(FlatGoals goals, int motor_dims, const sim::SensoryLayout& layout);
+
+  void produce(bool bootstrap, Random& random, Production& out) override;
+  void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,
+                Random& random) override;
+  void replay(const Production& p, std::span<const double> sensory, bool bootstrap) override;
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) override;
+  std::vector<std::string> module_names() const override { return {}; }
+  void interests(std::vector<double>& out) const override { out.clear(); }
+  std::uint32_t learners() const override { return learners_; }
+
+  const Module& module() const { return module_; }
+
+ private:
+  void learn(const Production& p, std::span<const double> sensory);
+
+  FlatGoals goals_;
+  SpaceDef motor_;
+  Module module_;
+  std::uint32_t learners_ = 0;
+};
+
+}  // namespace tooluse::learning

@@ -1,0 +1,23 @@
+#pragma once
+// Which module babbles (SPEC §4.4), from the interests of all modules.
+#include <span>
+#include <string_view>
+
+#include "learning/random.h"
+
+namespace tooluse::learning {
+
+enum class ModuleChoice {
+  epsilon_prop,    // eps = 0.1 (or sum I = 0) uniform, else proportional to I
+  epsilon_greedy,  // eps = 0.1 uniform, else argmax I (ties at random)
+  random,          // uniform
+};
+std::string_view to_string(ModuleChoice c);
+
+inline constexpr double kModuleEpsilon = 0.1;
+
+// Draw order: epsilon-prop and epsilon-greedy draw u in [0,1) first; then
+// one uniform index (random choice, a tie) or one more u (proportional).
+int choose_module(ModuleChoice choice, std::span<const double> interests, Random& random);
+
+}  // namespace tooluse::learning

@@ -1,0 +1,92 @@
+#include "learning/run_writer.h"
+
+#include <charconv>
+#include <sstream>
+
+#include "core/atomic_file.h"
+
+namespace tooluse::learning {
+
+std::string format_number(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+namespace {
+
+const char* phase(bool bootstrap) { return bootstrap ? "bootstrap" : "main"; }
+
+void write_table(const std::filesystem::path& path, const std::string& text) {
+  core::write_file_atomically(path, text);
+}
+
+}  // namespace
+
+void write_tables(const Trial& trial, const std::filesystem::path& dir) {
+  const TrialTables& t = trial.tables();
+  {
+    std::ostringstream s;
+    s << "iteration,space,cells,total,fraction\n";
+    for (const ExplorationRow& row : t.exploration) {
+      for (int k = 0; k < ExplorationMeasure::kSpaces; ++k) {
+        s << row.iteration << ',' << ExplorationMeasure::names()[k] << ',' << row.cells[k] << ','
+          << t.totals[k] << ',' << format_number(double(row.cells[k]) / double(t.totals[k]))
+          << '\n';
+      }
+    }
+    write_table(dir / "exploration.csv", s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "phase,iteration,hand,stick,object\n";
+    for (const BehaviourRow& row : t.behaviours) {
+      s << phase(row.bootstrap) << ',' << row.iteration << ',' << row.counts[0] << ','
+        << row.counts[1] << ',' << row.counts[2] << '\n';
+    }
+    write_table(dir / "behaviours.csv", s.str());
+  }
+  const std::vector<std::string> modules = trial.module_names();
+  {
+    std::ostringstream s;
+    s << "iteration,module,interest\n";
+    for (const InterestRow& row : t.interests) {
+      for (std::size_t k = 0; k < row.interests.size(); ++k) {
+        s << row.iteration << ',' << modules[k] << ',' << format_number(row.interests[k]) << '\n';
+      }
+    }
+    write_table(dir / "interests.csv", s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "iteration,module\n";
+    for (std::size_t i = 0; i < t.babbling.size(); ++i) {
+      s << i + 1 << ',' << (t.babbling[i] >= 0 ? modules[t.babbling[i]] : std::string()) << '\n';
+    }
+    write_table(dir / "babbling.csv", s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "iteration,tool,goal_x,goal_y\n";
+    for (const ToolChoiceRow& row : t.tool_choices) {
+      s << row.iteration << ',' << (row.tool == 1 ? "stick1" : "stick2") << ','
+        << format_number(row.x) << ',' << format_number(row.y) << '\n';
+    }
+    write_table(dir / "tool_choices.csv", s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "phase,iteration,x,y,box\n";
+    for (const SpherePositionRow& row : t.sphere_positions) {
+      s << phase(row.bootstrap) << ',' << row.iteration << ',' << format_number(row.x) << ','
+        << format_number(row.y) << ',' << row.box << '\n';
+    }
+    write_table(dir / "sphere_positions.csv", s.str());
+  }
+}
+
+void write_json(const std::filesystem::path& path, const nlohmann::json& j) {
+  core::write_file_atomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace tooluse::learning

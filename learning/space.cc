@@ -1,0 +1,56 @@
+#include "learning/space.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace tooluse::learning {
+
+double SpaceDef::diagonal() const {
+  double s = 0;
+  for (const auto& b : bounds) s += b.width() * b.width();
+  return std::sqrt(s);
+}
+
+std::span<const double> SpaceDef::slice(std::span<const double> motor,
+                                        std::span<const double> sensory) const {
+  return (this->motor ? motor : sensory).subspan(offset, size);
+}
+
+SpaceDef motor_space(int dims) {
+  SpaceDef s;
+  s.name = "motor";
+  s.motor = true;
+  s.size = dims;
+  s.bounds.assign(dims, sim::Interval{-1.0, 1.0});
+  return s;
+}
+
+SpaceDef sensory_space(const sim::SensoryLayout& layout, const std::string& name) {
+  SpaceDef s;
+  s.name = name;
+  if (name == "sensory") {
+    s.size = layout.dims();
+  } else {
+    const sim::Space& sp = layout.space(name);
+    s.offset = sp.offset;
+    s.size = sp.size;
+  }
+  s.bounds.assign(layout.bounds().begin() + s.offset, layout.bounds().begin() + s.offset + s.size);
+  return s;
+}
+
+double squared_distance(std::span<const double> a, std::span<const double> b) {
+  assert(a.size() == b.size());
+  double s = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    const double d = a[j] - b[j];
+    s += d * d;
+  }
+  return s;
+}
+
+double distance(std::span<const double> a, std::span<const double> b) {
+  return std::sqrt(squared_distance(a, b));
+}
+
+}  // namespace tooluse::learning

@@ -1,0 +1,135 @@
+#pragma once
+// One trial (SPEC §5): 100 iterations of random motor babbling, then N
+// iterations of a condition, with the measures of SPEC §6. A trial is fully
+// determined by its resolved configuration.
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/agent.h"
+#include "learning/behaviour_measure.h"
+#include "learning/condition.h"
+#include "learning/exploration_measure.h"
+#include "learning/learning_params.h"
+#include "learning/random.h"
+#include "sim/environment.h"
+
+namespace tooluse::learning {
+
+struct TrialConfig {
+  std::string profile = "paper";   // name or path
+  std::string condition = "H1";
+  std::string engine = "analytic";
+  std::string contact;             // "" = none for analytic, kinematic for box2d
+  std::string learning_rule;       // "" = the profile's [learning] rule
+  std::string interest;            // "" = the profile's [learning] interest
+  std::int64_t iterations = 0;     // N, after the bootstrap
+  std::uint64_t seed = 0;
+  std::int64_t measure_every = 5000;  // exploration rows
+};
+
+// Throws core::InputError on bad values (N <= 0, measure_every <= 0, names).
+void validate(const TrialConfig& c);
+
+// One iteration as it happened: the dataset log's record.
+struct IterationRecord {
+  bool bootstrap = true;
+  std::int64_t iteration = 0;  // 1..100 in the bootstrap, 1..N after
+  Production production;
+  std::vector<double> sensory;
+  sim::FinalState final;
+};
+
+struct ExplorationRow {
+  std::int64_t iteration = 0;
+  std::array<int, ExplorationMeasure::kSpaces> cells{};
+};
+struct BehaviourRow {
+  bool bootstrap = false;
+  std::int64_t iteration = 0;  // last iteration of the window
+  std::array<int, 3> counts{};  // hand, stick, object
+};
+struct InterestRow {
+  std::int64_t iteration = 0;
+  std::vector<double> interests;
+};
+struct ToolChoiceRow {
+  std::int64_t iteration = 0;
+  int tool = 0;  // 1 = stick 1 (mod3), 2 = stick 2 (mod6)
+  double x = 0, y = 0;
+};
+struct SpherePositionRow {
+  bool bootstrap = false;
+  std::int64_t iteration = 0;
+  double x = 0, y = 0;
+  int box = 0;
+};
+
+// Everything a run reports (docs/run-outputs.md).
+struct TrialTables {
+  std::vector<ExplorationRow> exploration;
+  std::array<int, ExplorationMeasure::kSpaces> totals{};
+  std::vector<BehaviourRow> behaviours;
+  std::vector<InterestRow> interests;
+  std::vector<std::int8_t> babbling;  // per main iteration; -1 none
+  std::vector<ToolChoiceRow> tool_choices;
+  std::vector<SpherePositionRow> sphere_positions;
+};
+
+class Trial {
+ public:
+  static constexpr int kBootstrap = 100;
+  static constexpr int kInterestEvery = 100;
+
+  explicit Trial(const TrialConfig& config);
+
+  // The configuration with every default resolved (profile's rule, ...).
+  const TrialConfig& config() const { return config_; }
+  nlohmann::json resolved_json() const;
+  const Condition& condition() const { return condition_; }
+  const LearningParams& params() const { return params_; }
+
+  std::int64_t completed() const { return completed_; }  // bootstrap included
+  std::int64_t total() const { return kBootstrap + config_.iterations; }
+  bool finished() const { return completed_ >= total(); }
+
+  // One iteration (SPEC §4.7); last() is its record.
+  void step();
+  const IterationRecord& last() const { return record_; }
+
+  // Resuming: apply a logged iteration (the next one) without executing it.
+  void replay(const IterationRecord& r);
+  // The state that the log cannot rebuild: random state, interests, tables
+  // of interests. load_state() after replaying the log up to its point.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
+
+  const TrialTables& tables() const { return tables_; }
+  const Agent& agent() const { return *agent_; }
+  const sim::Environment& environment() const { return env_; }
+  std::vector<std::string> module_names() const { return agent_->module_names(); }
+
+ private:
+  void measure(const IterationRecord& r, bool replaying);
+
+  TrialConfig config_;
+  Condition condition_;
+  LearningParams params_;
+  sim::Environment env_;
+  std::vector<double> rest_sensory_;
+  std::unique_ptr<Agent> agent_;
+  Random random_;
+  ExplorationMeasure exploration_;
+  BehaviourMeasure behaviour_;
+  TrialTables tables_;
+  std::int64_t completed_ = 0;
+  IterationRecord record_;
+  sim::Outcome outcome_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace tooluse::learning

@@ -1,0 +1,112 @@
+import json
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+from matplotlib import image
+from scipy import stats as sps
+
+from tooluse_report import report, runs, tables
+from conftest import write_run
+
+
+def test_report_writes_every_figure_and_table(sweep):
+    root, finals, _ = sweep
+    md = report.write_report(root, root / "report", tooluse=None)
+    text = md.read_text()
+    out = md.parent
+    for fig in ["fig3-", "fig4-", "fig5-", "waves-"]:
+        pngs = list((out / "figures").glob(fig + "*.png"))
+        assert len(pngs) == 1, fig
+        assert f"figures/{pngs[0].name}" in text
+        pixels = image.imread(pngs[0])
+        assert pixels.shape[0] > 200 and pixels.std() > 0.01  # not blank
+    assert "not rendered: no tooluse binary given" in text
+    for name in ["exploration_final", "mann_whitney", "babbling_counts", "tool_counts",
+                 "long_stick_share"]:
+        assert (out / f"{name}.csv").exists(), name
+
+
+def test_final_exploration_table_holds_the_given_numbers(sweep):
+    root, finals, _ = sweep
+    report.write_report(root, root / "report", tooluse=None)
+    t = pd.read_csv(root / "report" / "exploration_final.csv")
+    for cond, values in finals.items():
+        row = t[(t["condition"] == cond) & (t["space"] == "hand")].iloc[0]
+        assert row["mean"] == pytest.approx(np.mean(values) * 100)
+        assert row["std"] == pytest.approx(np.std(values) * 100)
+        assert row["median"] == pytest.approx(np.median(values) * 100)
+        assert row["trials"] == 3
+
+
+def test_u_and_p_equal_scipy_on_the_same_numbers(sweep):
+    root, finals, objects = sweep
+    report.write_report(root, root / "report", tooluse=None)
+    t = pd.read_csv(root / "report" / "mann_whitney.csv")
+    pairs = {(r.space, r.a, r.b): r for r in t.itertuples()}
+    for a, b in [("H0-MB", "H0-GB"), ("H0-MB", "H1"), ("H1", "H1-CL"), ("H1", "H0-GB")]:
+        ref = sps.mannwhitneyu(finals[a], finals[b], alternative="two-sided")
+        row = pairs[("hand", a, b)]
+        assert row.U == ref.statistic
+        assert row.p == pytest.approx(ref.pvalue, rel=1e-12)
+        ref = sps.mannwhitneyu(objects[a], objects[b], alternative="two-sided")
+        assert pairs[("object", a, b)].U == ref.statistic
+    # Only the pairs whose two conditions ran: no H0-TR, no H1-GR.
+    assert not any("H0-TR" in (r.a, r.b) or "H1-GR" in (r.a, r.b) for r in t.itertuples())
+    # Holm within one space: the smallest p is multiplied by the family size.
+    hand = t[t["space"] == "hand"]
+    assert hand["p_holm"].min() == pytest.approx(min(1, hand["p"].min() * len(hand)))
+
+
+def test_counts_and_the_fig5_statistic(sweep):
+    root, _, _ = sweep
+    report.write_report(root, root / "report", tooluse=None)
+    share = pd.read_csv(root / "report" / "long_stick_share.csv")
+    assert share[share["condition"] == "H1"]["long_stick_share"].tolist() == [0.75] * 3
+    assert share[share["condition"] == "H1-CL"]["long_stick_share"].tolist() == [0.25] * 3
+    tools = pd.read_csv(root / "report" / "tool_counts.csv").set_index("condition")
+    assert tools.loc["H1", "stick1"] == 4 and tools.loc["H1", "stick2"] == 1
+    babbling = pd.read_csv(root / "report" / "babbling_counts.csv").set_index("condition")
+    assert babbling.loc["H1", "mod1"] == pytest.approx(1000 / 6, abs=1)
+
+
+def test_fig4_trial_rule_is_the_median_of_object_exploration(sweep):
+    root, _, objects = sweep
+    found, _ = runs.find_runs(root)
+    h1 = [r for r in found if r.condition == "H1"]
+    assert runs.median_trial(h1).seed == 2  # objects 0.02, 0.03, 0.025: median 0.025 is seed 2
+
+
+def test_two_contact_modes_are_reported_apart_and_compared(sweep, tmp_path):
+    root, _, _ = sweep
+    for k in range(3):
+        write_run(root / "physical" / "H1" / f"trial-{k:02d}", "H1", k,
+                  {"hand": 0.2, "stick1": 0.01, "stick2": 0.02, "object": 0.001 * k,
+                   "boxes": 0.0}, engine="box2d", contact="physical")
+    text = report.write_report(root, tmp_path / "r", tooluse=None).read_text()
+    assert "in 2 setting(s)" in text
+    assert "## paper, box2d-physical" in text
+    assert "## Comparison of settings" in text
+    assert (tmp_path / "r" / "figures" / "settings-comparison.png").exists()
+
+
+def test_unfinished_runs_are_left_out_with_a_warning(sweep):
+    root, _, _ = sweep
+    (root / "H1" / "trial-01" / ".checkpoint").mkdir()
+    text = report.write_report(root, root / "report", tooluse=None).read_text()
+    assert "trial-01: unfinished run, left out" in text
+
+
+def test_empty_or_foreign_folders_are_refused(tmp_path, capsys):
+    assert report.main([str(tmp_path)]) == 1
+    assert "no finished tooluse runs found" in capsys.readouterr().err
+    assert report.main([str(tmp_path / "missing")]) == 1
+    assert "not a folder" in capsys.readouterr().err
+    foreign = tmp_path / "foreign" / "x"
+    foreign.mkdir(parents=True)
+    (foreign / "config.json").write_text(json.dumps({"name": "something else"}))
+    (foreign / "exploration.csv").write_text("a,b\n1,2\n")
+    assert report.main([str(tmp_path / "foreign")]) == 1
+    assert "missing key 'condition' (not a tooluse run?)" in capsys.readouterr().err
+    assert not (tmp_path / "foreign" / "report").exists(), "nothing half-written"

@@ -1,0 +1,156 @@
+// `tooluse sweep` end to end: folders, manifest, skip and resume, bad input.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace tooluse::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_tooluse;
+using testing::slurp;
+
+fs::path fresh(const std::string& name) {
+  fs::path d = fs::path(::testing::TempDir()) / ("sweep_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// Every result file of a sweep (the CSV tables and config.json of every run), by relative path.
+std::map<std::string, std::string> result_files(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".csv" || e.path().filename() == "config.json")) {
+      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
+    }
+  }
+  return files;
+}
+
+TEST(SweepCommand, RunsEveryTrialIntoItsFolderWithAManifest) {
+  fs::path out = fresh("basic");
+  auto r = run_tooluse("sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
+                       "--seed-base 40 --measure-every 500 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* c : {"H0-MB", "H1"}) {
+    for (const char* t : {"trial-00", "trial-01"}) {
+      fs::path run = out / c / t;
+      EXPECT_TRUE(fs::exists(run / "exploration.csv")) << run;
+      EXPECT_FALSE(fs::exists(run / ".checkpoint")) << run;
+      auto config = nlohmann::json::parse(slurp((run / "config.json").string()));
+      EXPECT_EQ(config["condition"], c);
+      EXPECT_EQ(config["seed"], std::string(t) == "trial-00" ? 40 : 41);
+      EXPECT_EQ(config["iterations"], 1000);
+    }
+  }
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["runs"].size(), 4u);
+  for (const auto& run : manifest["runs"]) EXPECT_EQ(run["status"], "finished");
+  EXPECT_EQ(manifest["conditions"], (nlohmann::json{"H0-MB", "H1"}));
+  EXPECT_TRUE(manifest.contains("wall_seconds"));
+  EXPECT_NE(r.err.find("4 trials run, 0 already finished, 0 failed"), std::string::npos) << r.err;
+
+  // The same command again: nothing to do, the same files.
+  auto before = result_files(out);
+  auto again = run_tooluse("sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
+                           "--seed-base 40 --measure-every 500 --out " + out.string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("0 trials run, 4 already finished"), std::string::npos) << again.err;
+  EXPECT_EQ(result_files(out), before);
+}
+
+TEST(SweepCommand, KilledThenRerunCompletesWithoutRedoingFinishedTrials) {
+  const std::string args =
+      "sweep --conditions H0-GB,H1 --trials 2 --iterations 12000 --jobs 1 --measure-every 2000 "
+      "--checkpoint-every 1000 --out ";
+  fs::path reference = fresh("reference");
+  ASSERT_EQ(run_tooluse(args + reference.string()).exit_code, 0);
+
+  fs::path out = fresh("killed");
+  const std::string log = (fs::path(::testing::TempDir()) / "sweep_killed.log").string();
+  pid_t pid = testing::spawn_tooluse(args + out.string(), log);
+  // Kill it once the first trial has finished and the second is under way.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(out / "H0-GB/trial-01/.checkpoint/state.bin") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(-pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(fs::exists(out / "H0-GB/trial-00/provenance.json")) << slurp(log);
+  ASSERT_TRUE(fs::exists(out / "H0-GB/trial-01/.checkpoint")) << "killed mid-trial";
+
+  auto r = run_tooluse(args + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("3 trials run, 1 already finished, 0 failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("resumed from iteration"), std::string::npos) << r.err;
+  EXPECT_EQ(result_files(out), result_files(reference)) << "same files as an uninterrupted sweep";
+}
+
+TEST(SweepCommand, BadInputIsRefusedClearly) {
+  fs::path out = fresh("bad");
+  auto unknown = run_tooluse("sweep --conditions H1,H2 --iterations 10 --out " + out.string());
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("H2"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("H0-MB"), std::string::npos) << "lists the known ones: " << unknown.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  auto zero = run_tooluse("sweep --conditions H1 --trials 0 --iterations 10 --out " + out.string());
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_EQ(zero.err, "tooluse: error: --trials must be >= 1, got 0\n");
+
+  ASSERT_EQ(run_tooluse("sweep --conditions H1 --trials 1 --iterations 200 --out " + out.string())
+                .exit_code,
+            0);
+  auto other = run_tooluse("sweep --conditions H1 --trials 1 --iterations 300 --out " +
+                           out.string());
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("holds a sweep made with other settings (iterations was 200, now 300)"),
+            std::string::npos)
+      << other.err;
+
+  fs::path foreign = fresh("foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine\n";
+  auto f = run_tooluse("sweep --conditions H1 --iterations 10 --out " + foreign.string());
+  EXPECT_EQ(f.exit_code, 1);
+  EXPECT_NE(f.err.find("is not empty and holds no sweep manifest"), std::string::npos) << f.err;
+}
+
+TEST(ReportCommand, EmptyFolderIsAnError) {
+  fs::path empty = fresh("empty_report");
+  fs::create_directories(empty);
+  auto r = run_tooluse("report " + empty.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no finished tooluse runs found"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(empty / "report"));
+}
+
+TEST(ReportCommand, ReportsARealSweep) {
+  fs::path out = fresh("for_report");
+  ASSERT_EQ(run_tooluse("sweep --conditions H0-MB,H1,H1-CL --trials 2 --iterations 1000 --out " +
+                        out.string())
+                .exit_code,
+            0);
+  auto r = run_tooluse("report " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp((out / "report/report.md").string());
+  EXPECT_NE(md.find("## paper, analytic, informative/progress, N=1000"), std::string::npos);
+  EXPECT_NE(md.find("![Fig. 1](figures/fig1-scene.png)"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out / "report/figures/fig1-scene.png"));
+  EXPECT_NE(md.find("sweep command: `tooluse sweep --conditions H0-MB,H1,H1-CL"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tooluse::apps

@@ -1,0 +1,168 @@
+#include "learning/experiment.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "learning/checkpoint.h"
+
+namespace tooluse::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  fs::path p = fs::path(::testing::TempDir()) / ("experiment_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+RunOptions options(const fs::path& out, const std::string& condition = "H1",
+                   std::int64_t n = 3000) {
+  RunOptions o;
+  o.trial.condition = condition;
+  o.trial.iterations = n;
+  o.trial.seed = 42;
+  o.trial.measure_every = 1000;
+  o.checkpoint_every = 400;
+  o.out = out;
+  return o;
+}
+
+// Every file of the run but provenance.json (timings, host), by name.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename() == "provenance.json") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    m[e.path().filename().string()] = std::string((std::istreambuf_iterator<char>(in)), {});
+  }
+  return m;
+}
+
+std::string error_of(const RunOptions& o) {
+  try {
+    run_experiment(o);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Experiment, SameArgumentsSameFiles) {
+  for (const char* c : {"H1", "H0-TR"}) {
+    const fs::path a = fresh(std::string("det_a_") + c), b = fresh(std::string("det_b_") + c);
+    RunOptions oa = options(a, c, 1500), ob = options(b, c, 1500);
+    oa.log_samples = ob.log_samples = true;
+    ob.checkpoint_every = 0;  // snapshots do not change the results
+    run_experiment(oa);
+    run_experiment(ob);
+    const auto fa = contents(a);
+    EXPECT_EQ(fa, contents(b));
+    for (const char* f : {"config.json", "exploration.csv", "behaviours.csv", "interests.csv",
+                          "babbling.csv", "tool_choices.csv", "sphere_positions.csv",
+                          "samples.npy"}) {
+      EXPECT_TRUE(fa.count(f)) << f;
+    }
+    EXPECT_TRUE(fs::exists(a / "provenance.json"));
+    EXPECT_FALSE(fs::exists(Checkpoint::folder(a)));
+    EXPECT_EQ(fa.at("exploration.csv").substr(0, 37), "iteration,space,cells,total,fraction\n");
+  }
+}
+
+TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
+  const fs::path ref = fresh("ref");
+  run_experiment(options(ref));
+  std::mt19937 rng(7);
+  for (int k = 0; k < 3; ++k) {
+    const fs::path dir = fresh("stop" + std::to_string(k));
+    RunOptions o = options(dir);
+    o.stop_after = std::uniform_int_distribution<int>(1, 3099)(rng);
+    run_experiment(o);  // returns as if killed: a log past the last snapshot
+    o.stop_after = 0;
+    o.resume = true;
+    run_experiment(o);
+    EXPECT_EQ(contents(dir), contents(ref)) << "stopped at " << o.stop_after;
+  }
+}
+
+TEST(Experiment, SigkillAtARandomMomentThenResume) {
+  const fs::path ref = fresh("kill_ref");
+  run_experiment(options(ref, "H1", 6000));
+  const fs::path dir = fresh("kill");
+  std::mt19937 rng(std::random_device{}());
+  const int delay_us = std::uniform_int_distribution<int>(20000, 250000)(rng);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      run_experiment(options(dir, "H1", 6000));
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(0);
+  }
+  usleep(delay_us);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  RunOptions o = options(dir, "H1", 6000);
+  o.resume = true;
+  run_experiment(o);
+  EXPECT_EQ(contents(dir), contents(ref)) << "killed after " << delay_us << " us";
+}
+
+TEST(Experiment, BadInput) {
+  EXPECT_NE(error_of(options(fresh("bad1"), "H7")).find("known: H0-MB"), std::string::npos);
+  EXPECT_NE(error_of(options(fresh("bad2"), "H1", 0)).find("--iterations must be positive"),
+            std::string::npos);
+  EXPECT_NE(error_of(options(fresh("bad3"), "H1", -3)).find("positive"), std::string::npos);
+  EXPECT_FALSE(fs::exists(fresh("bad2")));  // nothing written on bad arguments
+  EXPECT_NE(error_of(options("/proc/self/no/such")).find("cannot create output folder"),
+            std::string::npos);
+  // A non-empty folder without --resume.
+  const fs::path full = fresh("full");
+  fs::create_directories(full);
+  std::ofstream(full / "notes.txt") << "mine";
+  EXPECT_NE(error_of(options(full)).find("is not empty"), std::string::npos);
+  // Resume with other arguments.
+  const fs::path dir = fresh("mismatch");
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 700;
+  run_experiment(o);
+  RunOptions other = options(dir, "H1", 1000);
+  other.trial.seed = 43;
+  other.resume = true;
+  EXPECT_NE(error_of(other).find("differs from these arguments"), std::string::npos);
+  // A truncated snapshot is refused, never silently reused.
+  const fs::path state = Checkpoint::folder(dir) / "state.bin";
+  ASSERT_TRUE(fs::exists(state));
+  fs::resize_file(state, fs::file_size(state) - 5);
+  o.stop_after = 0;
+  o.resume = true;
+  EXPECT_NE(error_of(o).find("truncated"), std::string::npos);
+  // A corrupt byte too.
+  const fs::path dir2 = fresh("corrupt");
+  RunOptions o2 = options(dir2, "H1", 1000);
+  o2.stop_after = 500;
+  run_experiment(o2);
+  {
+    std::fstream f(Checkpoint::folder(dir2) / "state.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(60);
+    f.put('\x7f');
+  }
+  o2.stop_after = 0;
+  o2.resume = true;
+  EXPECT_NE(error_of(o2).find("corrupt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tooluse::learning

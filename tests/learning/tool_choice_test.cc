@@ -1,0 +1,63 @@
+#include "learning/tool_choice.h"
+
+#include <gtest/gtest.h>
+
+#include "learning/progress_interest.h"
+
+namespace tooluse::learning {
+namespace {
+
+using V = std::vector<double>;
+
+SpaceDef plane(const std::string& name) {
+  SpaceDef s;
+  s.name = name;
+  s.size = 2;
+  s.bounds.assign(2, sim::Interval{-2, 2});
+  return s;
+}
+
+Module tool(const std::string& name) {
+  return Module(name, plane("stick"), plane("object"),
+                std::make_unique<ProgressInterest>(plane("object"), InterestMeasure::progress, 1000));
+}
+
+TEST(ToolChoice, ByCompetenceTakesTheNearestOutcomeNeverAtRandom) {
+  Module a = tool("mod3"), b = tool("mod6");
+  a.model.update(V{0, 0}, V{1, 1});
+  b.model.update(V{0, 0}, V{-1, 1});
+  Random r(1);
+  for (int i = 0; i < 200; ++i) {
+    EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{0.9, 1}, r), 0);
+    EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{-0.5, 1}, r), 1);
+  }
+  // Equidistant: a tie, at random.
+  int first = 0;
+  for (int i = 0; i < 2000; ++i) first += choose_tool(ToolChoice::competence, a, b, V{0, 1}, r) == 0;
+  EXPECT_NEAR(first / 2000.0, 0.5, 0.05);
+}
+
+TEST(ToolChoice, AModuleWithoutDataLosesByCompetence) {
+  Module a = tool("mod3"), b = tool("mod6");
+  b.model.update(V{0, 0}, V{-1, 1});
+  Random r(1);
+  EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{2, 2}, r), 1);
+}
+
+TEST(ToolChoice, ByInterestTakesTheLargerLocalInterestExceptTenPercent) {
+  Module a = tool("mod3"), b = tool("mod6");
+  Random r(2);
+  // a's goals near (1,1) with improving competence; b's flat.
+  for (int i = 0; i < 12; ++i) {
+    a.interest->update(V{1, 1 + 0.01 * i}, V{1 + 1.0 / (i + 1), 1}, r);
+    b.interest->update(V{1, 1 + 0.01 * i}, V{2, 2}, r);
+  }
+  ASSERT_GT(a.interest->local_interest(V{1, 1}), b.interest->local_interest(V{1, 1}));
+  int first = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) first += choose_tool(ToolChoice::interest, a, b, V{1, 1}, r) == 0;
+  EXPECT_NEAR(first / double(n), 0.9 + 0.05, 0.01);
+}
+
+}  // namespace
+}  // namespace tooluse::learning
