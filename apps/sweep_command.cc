@@ -38,8 +38,9 @@ struct SweepCommandOptions {
 enum class TrialStatus { pending, running, finished, skipped, failed };
 
 struct TrialState {
-  std::atomic<std::int64_t> done{0};
-  TrialStatus status = TrialStatus::pending;
+  std::atomic<std::int64_t> done{0};    // iterations completed (bootstrap included)
+  std::atomic<std::int64_t> start{-1};  // `done` when this process started it (a resume point)
+  std::atomic<TrialStatus> status{TrialStatus::pending};
   std::string error;
   double seconds = 0;
   double rate = 0;
@@ -61,14 +62,16 @@ class SweepProgress {
  public:
   SweepProgress(std::int64_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
 
-  void tick(std::int64_t done, int ended, int trials, int failed, bool force = false) {
+  // `done`: iterations of all trials, finished ones included; `fresh`: those
+  // stepped by this process (the rate); `remaining`: those still to step.
+  void tick(std::int64_t done, std::int64_t fresh, std::int64_t remaining, int ended, int trials,
+            int failed, bool force = false) {
     std::lock_guard lock(mutex_);
     const double t = std::chrono::duration<double>(Clock::now() - start_).count();
     if (!force && !tty_ && t < next_) return;
     next_ = t + 15;
-    const std::int64_t fresh = done - first_done_;
     const double rate = t > 0 ? double(fresh) / t : 0;
-    const double left = rate > 0 ? double(total_ - done) / rate : 0;
+    const double left = rate > 0 ? double(remaining) / rate : 0;
     char line[256];
     std::snprintf(line, sizeof line,
                   "sweep: %d/%d trials ended (%d failed), %lld/%lld iterations, %.0f it/s, "
@@ -86,7 +89,6 @@ class SweepProgress {
     if (tty_) std::fprintf(stderr, "\r\033[K");
     std::fprintf(stderr, "%s%s\n", tty_ ? "" : (core::local_clock() + " ").c_str(), text.c_str());
   }
-  void set_first_done(std::int64_t d) { first_done_ = d; }
   void finish() {
     if (tty_) std::fprintf(stderr, "\n");
   }
@@ -97,7 +99,7 @@ class SweepProgress {
     } else if (s >= 60) {
       std::snprintf(b, sizeof b, "%dm%02ds", int(s / 60), int(s) % 60);
     } else {
-      std::snprintf(b, sizeof b, "%.0fs", s);
+      std::snprintf(b, sizeof b, "%.1fs", s);
     }
     return b;
   }
@@ -108,7 +110,6 @@ class SweepProgress {
   bool tty_;
   Clock::time_point start_ = Clock::now();
   double next_ = 0;
-  std::int64_t first_done_ = 0;
 };
 
 void write_manifest(const SweepCommandOptions& o, const std::vector<PlannedTrial>& plan,
@@ -130,9 +131,9 @@ void write_manifest(const SweepCommandOptions& o, const std::vector<PlannedTrial
                         {"trial", plan[i].trial},
                         {"seed", plan[i].seed},
                         {"folder", plan[i].folder.string()},
-                        {"status", status_name(states[i]->status)}};
-    if (states[i]->status == TrialStatus::failed) r["error"] = states[i]->error;
-    if (states[i]->status == TrialStatus::finished) {
+                        {"status", status_name(states[i]->status.load())}};
+    if (states[i]->status.load() == TrialStatus::failed) r["error"] = states[i]->error;
+    if (states[i]->status.load() == TrialStatus::finished) {
       r["seconds"] = states[i]->seconds;
       r["iterations_per_second"] = states[i]->rate;
     }
@@ -164,45 +165,64 @@ void run_sweep(SweepCommandOptions& o) {
 
   std::atomic<std::size_t> next{0};
   std::atomic<int> ended{0}, failed{0};
-  auto total_done = [&] {
-    std::int64_t d = 0;
-    for (const auto& st : states) d += st->done.load();
-    return d;
+  auto tick = [&](bool force) {
+    std::int64_t done = 0, fresh = 0, remaining = 0;
+    for (const auto& st : states) {
+      const std::int64_t d = st->done.load(), from = st->start.load();
+      done += d;
+      if (from >= 0) fresh += d - from;
+      const TrialStatus status = st->status.load();
+      if (status == TrialStatus::pending || status == TrialStatus::running) {
+        remaining += per_trial - d;
+      }
+    }
+    progress.tick(done, fresh, remaining, ended, static_cast<int>(plan.size()), failed, force);
+  };
+  // Workers own a trial's fields while it runs; the status, error and timings
+  // are published under the manifest's lock (the manifest reads them all).
+  auto publish = [&](TrialState& st, TrialStatus status, std::string error, double seconds,
+                     double rate) {
+    std::lock_guard lock(manifest_mutex);
+    st.status = status;
+    st.error = std::move(error);
+    st.seconds = seconds;
+    st.rate = rate;
+    write_manifest(o, plan, states, started, "", 0);
   };
   auto worker = [&] {
     for (std::size_t i = next++; i < plan.size(); i = next++) {
       TrialState& st = *states[i];
-      st.status = TrialStatus::running;
+      publish(st, TrialStatus::running, "", 0, 0);
       learning::RunOptions run = run_options(s, plan[i]);
-      run.progress = [&st](std::int64_t done, std::int64_t, double) { st.done = done; };
+      run.progress = [&st](std::int64_t done, std::int64_t, double) {
+        std::int64_t unset = -1;
+        st.start.compare_exchange_strong(unset, done);
+        st.done = done;
+      };
       try {
         learning::RunResult r = learning::run_experiment(run);
-        st.done = per_trial;
         if (r.already_complete) {
-          st.status = TrialStatus::skipped;
+          st.start = per_trial;
+          st.done = per_trial;
+          publish(st, TrialStatus::skipped, "", 0, 0);
         } else {
-          st.status = TrialStatus::finished;
-          st.seconds = r.seconds;
-          st.rate = r.iterations_per_second;
-          char msg[256];
-          std::snprintf(msg, sizeof msg, "sweep: %s finished in %.1f s (%.0f it/s)%s",
-                        plan[i].folder.string().c_str(), r.seconds, r.iterations_per_second,
-                        r.resumed_from > 0
-                            ? (", resumed from iteration " + std::to_string(r.resumed_from))
-                                  .c_str()
-                            : "");
+          std::int64_t unset = -1;
+          st.start.compare_exchange_strong(unset, r.resumed_from);
+          st.done = per_trial;
+          publish(st, TrialStatus::finished, "", r.seconds, r.iterations_per_second);
+          std::string msg = "sweep: " + plan[i].folder.string() + " finished in " +
+                            SweepProgress::duration(r.seconds) + " (" +
+                            std::to_string(static_cast<long long>(r.iterations_per_second)) +
+                            " it/s)";
+          if (r.resumed_from > 0) msg += ", resumed from iteration " + std::to_string(r.resumed_from);
           progress.note(msg);
         }
       } catch (const std::exception& e) {
-        st.status = TrialStatus::failed;
-        st.error = e.what();
         ++failed;
-        st.done = per_trial;  // counts as ended for the estimate
+        publish(st, TrialStatus::failed, e.what(), 0, 0);
         progress.note("sweep: " + plan[i].folder.string() + " FAILED: " + e.what());
       }
       ++ended;
-      std::lock_guard lock(manifest_mutex);
-      write_manifest(o, plan, states, started, "", 0);
     }
   };
   std::vector<std::thread> pool;
@@ -213,16 +233,16 @@ void run_sweep(SweepCommandOptions& o) {
   for (int j = 0; j < workers; ++j) pool.emplace_back(worker);
   while (ended.load() < static_cast<int>(plan.size())) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    progress.tick(total_done(), ended, static_cast<int>(plan.size()), failed);
+    tick(false);
   }
   for (auto& t : pool) t.join();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  progress.tick(total_done(), ended, static_cast<int>(plan.size()), failed, true);
+  tick(true);
   progress.finish();
   write_manifest(o, plan, states, started, core::utc_now_iso(), wall);
 
   int skipped = 0;
-  for (const auto& st : states) skipped += st->status == TrialStatus::skipped;
+  for (const auto& st : states) skipped += st->status.load() == TrialStatus::skipped;
   std::cerr << "sweep: " << plan.size() - failed - skipped << " trials run, " << skipped
             << " already finished, " << failed << " failed, in "
             << SweepProgress::duration(wall) << "; manifest: "

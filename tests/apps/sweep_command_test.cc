@@ -149,7 +149,8 @@ TEST(ReportCommand, ReportsARealSweep) {
   EXPECT_NE(md.find("## paper, analytic, informative/progress, N=1000"), std::string::npos);
   EXPECT_NE(md.find("![Fig. 1](figures/fig1-scene.png)"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "report/figures/fig1-scene.png"));
-  EXPECT_NE(md.find("sweep command: `tooluse sweep --conditions H0-MB,H1,H1-CL"), std::string::npos);
+  EXPECT_NE(md.find("- sweep `.`: `tooluse sweep --conditions H0-MB,H1,H1-CL"), std::string::npos)
+      << md;
 }
 
 }  // namespace

@@ -42,12 +42,15 @@ def _render_scene(tooluse: str | None, profile: str, path: Path) -> str | None:
 
 def _provenance(runs: list[Run], root: Path) -> list[str]:
     lines = []
-    manifest = root / "sweep.json"
-    if manifest.exists():
+    for manifest in sorted(root.rglob("sweep.json")):
         m = json.loads(manifest.read_text())
-        for key in ("command", "version", "host", "jobs", "started", "finished", "wall_seconds"):
-            if key in m:
-                lines.append(f"- sweep {key.replace('_', ' ')}: `{m[key]}`")
+        where = manifest.parent.relative_to(root)
+        lines.append(f"- sweep `{where}`: `{m.get('command', '?')}`")
+        facts = [f"{k.replace('_', ' ')} {m[k]}" for k in ("version", "host", "jobs", "started",
+                                                           "finished") if k in m]
+        if "wall_seconds" in m:
+            facts.append(f"wall time {float(m['wall_seconds']):.0f} s")
+        lines.append("  (" + ", ".join(facts) + ")")
     versions = sorted({str(r.provenance.get("version", "?")) for r in runs})
     hosts = sorted({str(r.provenance.get("host", "?")) for r in runs})
     seconds = sum(float(r.provenance.get("seconds", 0) or 0) for r in runs)
