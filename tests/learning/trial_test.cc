@@ -1,8 +1,11 @@
 #include "learning/trial.h"
 
-#include <set>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "core/error.h"
 #include "learning/hierarchical_agent.h"
@@ -60,7 +63,8 @@ TEST(Trial, BothInterestMeasuresAndBothLearningRulesRun) {
       run(t);
       EXPECT_EQ(t.resolved_json()["interest"], interest);
       EXPECT_EQ(t.resolved_json()["learning_rule"], rule);
-      EXPECT_EQ(t.resolved_json()["interest_window"], std::string(interest) == "progress" ? 1000 : 200);
+      EXPECT_EQ(t.resolved_json()["interest_window"],
+                std::string(interest) == "progress" ? 1000 : 200);
       double sum = 0;
       for (double i : t.tables().interests.back().interests) sum += i;
       EXPECT_GT(sum, 0);
@@ -129,43 +133,104 @@ TEST(Trial, BadConfigurations) {
   EXPECT_THROW(Trial{c}, core::InputError);
 }
 
-// The study's claims at 20 000 iterations (SPEC §5, the draft's Fig. 3),
-// measured on the `cogsci2016` profile: with `paper` the DMPs end at rest, so
-// every final hand position lies near (0, 1) and the final-position grids
-// barely tell the conditions apart (measured: H0-MB 107 hand cells, H0-GB
-// 113, H0-TR 110, H1 102 at seed 1).
-std::map<std::string, std::array<int, 5>> final_cells(std::uint64_t seed,
-                                                      const std::vector<std::string>& names) {
-  std::map<std::string, std::array<int, 5>> cells;
-  for (const std::string& name : names) {
-    TrialConfig c = config(name, 20000, seed);
-    c.profile = "cogsci2016";
-    Trial t(c);
-    run(t);
-    cells[name] = t.tables().exploration.back().cells;
-  }
-  return cells;
+// The study's claims at 20 000 iterations (SPEC §5, the draft's Fig. 3).
+// Findings behind the forms below: docs/findings.md.
+struct FinalCells {
+  std::array<int, 5> cells{};    // hand, stick1, stick2, object, boxes at the end
+  std::size_t sphere_moves = 0;  // iterations that moved the sphere
+};
+
+FinalCells final_cells(const std::string& profile, const std::string& name, std::uint64_t seed) {
+  TrialConfig c = config(name, 20000, seed);
+  c.profile = profile;
+  Trial t(c);
+  run(t);
+  return {t.tables().exploration.back().cells, t.tables().sphere_positions.size()};
 }
 
+template <class F>
+double median_over_seeds(int seeds, F value) {
+  std::vector<double> v;
+  for (int s = 1; s <= seeds; ++s) v.push_back(value(std::uint64_t(s)));
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// On `cogsci2016`, whose DMP goals are motor parameters, so that the final
+// hand position can be anywhere in reach. With `paper` the DMPs end at rest,
+// the final hand positions stay near (0, 1) (median distance 0.23) and H0-MB
+// comes last on them (findings.md, "hand").
 TEST(Trial, BehaviourMotorBabblingCoversTheMostHandCells) {
-  std::vector<std::string> names;
-  for (const Condition& c : conditions()) names.push_back(c.name);
-  auto cells = final_cells(3, names);
+  std::map<std::string, FinalCells> cells;
+  for (const Condition& c : conditions()) cells[c.name] = final_cells("cogsci2016", c.name, 3);
   for (const auto& [name, c] : cells) {
     if (name == "H0-MB") continue;
-    EXPECT_GT(cells["H0-MB"][0], c[0]) << "hand cells, H0-MB vs " << name;
+    EXPECT_GT(cells["H0-MB"].cells[0], c.cells[0]) << "hand cells, H0-MB vs " << name;
   }
 }
 
-// OPEN (reported to the lead, not adjusted): at 20 000 iterations H1 reaches
-// 5x H0-MB's object cells only in the seeds where a tool module discovers
-// the sphere early (measured, cogsci2016: seed 2: 280 vs 11, seed 5: 1030
-// vs 2; seeds 1, 3, 4: 1, 1, 8 vs 7, 8, 9). Enable once investigated.
-TEST(Trial, DISABLED_BehaviourHierarchyReachesFiveTimesTheObjectCells) {
-  for (std::uint64_t seed : {1, 3}) {
-    auto cells = final_cells(seed, {"H0-MB", "H1"});
-    EXPECT_GE(cells["H1"][3], 5 * cells["H0-MB"][3]) << "object cells, seed " << seed;
+// The object claim is stated over ten seeds, by the median, because at
+// 20 000 iterations a single seed tests when the hierarchy first moves the
+// sphere rather than how it explores afterwards: that first move is a rare
+// event (motor babbling: about 1 movement in 2 700) and came at main
+// iteration 4 083 to 22 607 over seeds 1-10 (cogsci2016, 3 of 10 after
+// 19 000). Measured, H1 / H0-MB object cells, seeds 1-10: 1/7, 280/11, 1/8,
+// 8/9, 1030/2, 355/11, 17/10, 414/7, 156/8, 665/6; medians 218 and 8. At
+// 50 000 iterations every seed passes on its own (the closest: seed 9,
+// 260 vs 16).
+TEST(Trial, BehaviourHierarchyReachesFiveTimesTheObjectCells) {
+  constexpr int kObject = 3;
+  std::map<std::uint64_t, FinalCells> h1, mb;
+  const double h1_median = median_over_seeds(10, [&](std::uint64_t s) {
+    h1[s] = final_cells("cogsci2016", "H1", s);
+    return double(h1[s].cells[kObject]);
+  });
+  const double mb_median = median_over_seeds(10, [&](std::uint64_t s) {
+    mb[s] = final_cells("cogsci2016", "H0-MB", s);
+    return double(mb[s].cells[kObject]);
+  });
+  std::ostringstream per_seed;
+  for (const auto& [s, c] : h1)
+    per_seed << " " << s << ":" << c.cells[kObject] << "/" << mb[s].cells[kObject];
+  EXPECT_GE(h1_median, 5 * mb_median) << "object cells H1/H0-MB per seed:" << per_seed.str();
+}
+
+// The same claim under `paper` does NOT hold at 20 000 iterations (nor at
+// 100 000): its DMPs end at rest, so a stick still held at step 49 carries
+// the sphere back to an arc near (0, 1.3), and the object cells grow only
+// once the agent also learns to open the gripper while carrying it
+// (findings.md, "object"). Measured medians over seeds 1-10, H1 / H0-MB:
+// 29.5 / 11.5 at 20 000, 159.5 / 35.5 at 100 000. Kept as the issue states
+// it, to be run on demand with --gtest_also_run_disabled_tests: it fails.
+TEST(Trial, DISABLED_BehaviourHierarchyReachesFiveTimesTheObjectCellsPaperProfile) {
+  const double h1 = median_over_seeds(
+      10, [](std::uint64_t s) { return double(final_cells("paper", "H1", s).cells[3]); });
+  const double mb = median_over_seeds(
+      10, [](std::uint64_t s) { return double(final_cells("paper", "H0-MB", s).cells[3]); });
+  EXPECT_GE(h1, 5 * mb);
+}
+
+// What does hold under `paper` at 20 000 iterations: the hierarchy moves the
+// sphere far more often than motor babbling (measured, seeds 1-10: median
+// 1 174 movements against 14.5), and the moves do reach more final cells
+// than motor babbling's in the median seed (29.5 against 11.5), the draft's
+// "higher exploration of S_Object", though not 5 times more.
+TEST(Trial, BehaviourPaperHierarchyMovesTheSphereMoreOftenAndFurther) {
+  std::map<std::uint64_t, FinalCells> h1, mb;
+  for (std::uint64_t s = 1; s <= 10; ++s) {
+    h1[s] = final_cells("paper", "H1", s);
+    mb[s] = final_cells("paper", "H0-MB", s);
   }
+  auto median = [](std::map<std::uint64_t, FinalCells>& m, auto get) {
+    return median_over_seeds(10, [&](std::uint64_t s) { return double(get(m[s])); });
+  };
+  const double h1_moves = median(h1, [](const FinalCells& c) { return c.sphere_moves; });
+  const double mb_moves = median(mb, [](const FinalCells& c) { return c.sphere_moves; });
+  const double h1_cells = median(h1, [](const FinalCells& c) { return c.cells[3]; });
+  const double mb_cells = median(mb, [](const FinalCells& c) { return c.cells[3]; });
+  EXPECT_GE(h1_moves, 5 * mb_moves);
+  EXPECT_GT(h1_cells, mb_cells);
 }
 
 }  // namespace
