@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import figures, tables
+from . import claims, figures, tables
 from .runs import SPACES, ReportError, Run, find_runs, group_by_setting, median_trial, setting_label
 
 HIERARCHICAL = ["H1", "H1-GR", "H1-CL", "H1-RMB"]
@@ -100,6 +100,15 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     md.append(tables.markdown(tests))
     md.append("")
 
+    verdicts = claims.check(tests)
+    out_tables["claims"] = verdicts
+    md += ["### The draft's claims, tested", "",
+           "Each claim of the draft's Results section as comparisons of final exploration; "
+           f"a comparison is as expected when its Holm-adjusted p < {claims.ALPHA} in the "
+           "expected direction (or, for 'similar', when it is not significant). With few trials "
+           "the tests have little power: 'similar' then holds by default.", "",
+           tables.markdown(verdicts), ""]
+
     babbling = tables.babbling_counts(by_condition)
     tools = tables.tool_counts(by_condition)
     out_tables["babbling_counts"] = babbling
@@ -129,9 +138,13 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
         per_trial, test = tables.fig5_statistic(by_condition)
         out_tables["long_stick_share"] = per_trial
         if not per_trial.empty:
-            means = per_trial.groupby("condition")["long_stick_share"].agg(["mean", "std", "count"])
-            md += ["Share of long-stick choices among goals both sticks can reach, per trial "
-                   "(mean, std, trials):", "", tables.markdown(means.reset_index()), ""]
+            means = per_trial.groupby("condition")[["long_stick_share",
+                                                    "far_long_stick_share"]].agg(["mean", "std"])
+            means.columns = [f"{a} {b}" for a, b in means.columns]
+            md += ["Share of long-stick choices per trial (mean and std over trials): among "
+                   f"goals both sticks can reach (|goal| <= {tables.BOTH_STICKS_REACH}), and "
+                   "among far goals only the long stick reaches:", "",
+                   tables.markdown(means.reset_index()), ""]
             if not test.empty:
                 md += [tables.markdown(test.drop(columns=["space"])), ""]
     hier = {c: medians[c] for c in HIERARCHICAL if c in medians}

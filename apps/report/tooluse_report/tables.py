@@ -103,13 +103,24 @@ def long_stick_share(run: Run) -> float:
     return float((near["tool"] == "stick1").mean()) if len(near) else math.nan
 
 
+def far_long_stick_share(run: Run) -> float:
+    """Share of long-stick choices among goals only the long stick can reach
+    (|goal| > 1.3); NaN when there is none."""
+    t = run.tables["tool_choices"]
+    far = t[np.hypot(t["goal_x"], t["goal_y"]) > BOTH_STICKS_REACH]
+    return float((far["tool"] == "stick1").mean()) if len(far) else math.nan
+
+
 def fig5_statistic(by_condition: dict[str, list[Run]]) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Per trial share of long-stick choices (H1, H1-CL) and their U test."""
+    """Per trial share of long-stick choices (H1, H1-CL) among goals both
+    sticks reach, and among far goals; the U test of the first."""
     rows = []
     for cond in ("H1", "H1-CL"):
         for r in by_condition.get(cond, []):
-            rows.append({"condition": cond, "seed": r.seed, "long_stick_share": long_stick_share(r)})
-    per_trial = pd.DataFrame(rows, columns=["condition", "seed", "long_stick_share"])
+            rows.append({"condition": cond, "seed": r.seed, "long_stick_share": long_stick_share(r),
+                         "far_long_stick_share": far_long_stick_share(r)})
+    per_trial = pd.DataFrame(rows, columns=["condition", "seed", "long_stick_share",
+                                            "far_long_stick_share"])
     values = {c: [v for v in per_trial[per_trial["condition"] == c]["long_stick_share"]
                   if not math.isnan(v)] for c in ("H1", "H1-CL")}
     test = pd.DataFrame()

@@ -110,3 +110,20 @@ def test_empty_or_foreign_folders_are_refused(tmp_path, capsys):
     assert report.main([str(tmp_path / "foreign")]) == 1
     assert "missing key 'condition' (not a tooluse run?)" in capsys.readouterr().err
     assert not (tmp_path / "foreign" / "report").exists(), "nothing half-written"
+
+
+def test_claims_are_checked_against_the_tests():
+    from tooluse_report import claims
+    # H0-MB explores hand more than H1 (significant), object less: claim 1 as expected there.
+    tests = pd.DataFrame([
+        {"space": "hand", "a": "H0-MB", "b": "H1", "p_holm": 0.001, "rank_biserial": 1.0},
+        {"space": "object", "a": "H0-MB", "b": "H1", "p_holm": 0.001, "rank_biserial": -1.0},
+        {"space": "hand", "a": "H0-GB", "b": "H0-TR", "p_holm": 0.5, "rank_biserial": 0.2},
+        {"space": "hand", "a": "H1", "b": "H1-GR", "p_holm": 0.01, "rank_biserial": -0.8},
+    ])
+    v = claims.check(tests).set_index("claim")["verdict"].tolist()
+    assert v[0] == "holds"              # both comparisons present are as expected
+    assert v[1] == "holds"              # not significant: similar
+    assert v[2] == "not tested (conditions missing)"
+    assert v[3] == "does not hold"      # H1 explored less than H1-GR, expected more
+    assert v[4] == "not tested (conditions missing)"
