@@ -2,14 +2,7 @@
 add_executable(tooluse_bench
   sim_bench.cc
   box2d_engine_bench.cc
+  render_bench.cc
+  learning_bench.cc
 )
-target_link_libraries(tooluse_bench PRIVATE sim benchmark::benchmark_main)
-
-# The renderer's benchmarks, when the render layer is built.
-if(TARGET render)
-  target_sources(tooluse_bench PRIVATE render_bench.cc)
-  target_link_libraries(tooluse_bench PRIVATE render)
-endif()
-# The learning layer's benchmarks (whole trials).
-target_sources(tooluse_bench PRIVATE learning_bench.cc)
-target_link_libraries(tooluse_bench PRIVATE learning)
+target_link_libraries(tooluse_bench PRIVATE sim render learning benchmark::benchmark_main)

@@ -7,20 +7,14 @@
 
 #include <random>
 
+#include "bench/random_motors.h"
 #include "sim/environment.h"
 
 namespace {
 
 using namespace tooluse::sim;
 
-std::vector<std::vector<double>> random_motors(int n, int dims, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<std::vector<double>> m(n, std::vector<double>(dims));
-  for (auto& v : m)
-    for (double& x : v) x = u(rng);
-  return m;
-}
+using tooluse::bench::random_motors;
 
 // Random motor vectors with which the analytic engine grasps a stick.
 std::vector<std::vector<double>> tool_motors(const std::shared_ptr<const Profile>& profile, int n) {

@@ -3,20 +3,14 @@
 
 #include <random>
 
+#include "bench/random_motors.h"
 #include "sim/environment.h"
 
 namespace {
 
 using namespace tooluse::sim;
 
-std::vector<std::vector<double>> random_motors(int n, int dims, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<std::vector<double>> m(n, std::vector<double>(dims));
-  for (auto& v : m)
-    for (double& x : v) x = u(rng);
-  return m;
-}
+using tooluse::bench::random_motors;
 
 void BM_Dmp(benchmark::State& state, const char* profile) {
   Dmp dmp(load_profile(profile)->environment.dmp);

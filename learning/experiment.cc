@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/host.h"
 #include "learning/checkpoint.h"
 #include "learning/run_writer.h"
 
@@ -23,21 +24,6 @@ namespace tooluse::learning {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -109,7 +95,7 @@ RunResult run_experiment(const RunOptions& options) {
     checkpoint.start();
   }
 
-  const std::string started = now_iso();
+  const std::string started = core::utc_now_iso();
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -145,10 +131,10 @@ RunResult run_experiment(const RunOptions& options) {
   }
   nlohmann::json prov;
   prov["version"] = TOOLUSE_VERSION;
-  prov["host"] = host_name();
+  prov["host"] = core::host_name();
   prov["compiler"] = __VERSION__;
   prov["started"] = started;
-  prov["finished"] = now_iso();
+  prov["finished"] = core::utc_now_iso();
   prov["resumed_from_iteration"] = result.resumed_from;
   prov["iterations_stepped"] = stepped;
   prov["seconds"] = result.seconds;
