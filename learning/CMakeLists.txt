@@ -1,12 +1,13 @@
 # tooluse::learning — sensorimotor and interest models, modules, agents,
 # conditions, measures, the trial runner and its outputs (SPEC §4-§7).
-find_package(nanoflann REQUIRED)
 find_package(cereal REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_library(learning STATIC
   random.cc
   space.cc
+  tight_kd_tree.cc
+  bucketed_search.cc
   nearest_index.cc
   nearest_neighbour_model.cc
   competence.cc
@@ -29,5 +30,5 @@ add_library(learning STATIC
 )
 target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(learning PUBLIC sim core nlohmann_json::nlohmann_json
-                               PRIVATE nanoflann::nanoflann cereal::cereal)
+                               PRIVATE cereal::cereal)
 target_compile_definitions(learning PRIVATE TOOLUSE_VERSION="${PROJECT_VERSION}")

@@ -7,9 +7,10 @@
 // bucket the keyed dims are constant, so they add the same amount to the
 // distance of every member. Buckets are visited in order of a lower bound
 // (that amount plus the distance to the bucket's bounding box in its varying
-// dims) and skipped once the bound exceeds the k-th distance found; inside a
-// bucket a k-d tree (nanoflann 1.4) over the varying dims only, rebuilt in
-// batches, plus a scan of the newest members, proposes candidates.
+// dims) and skipped once the bound exceeds the k-th distance found. Inside a
+// bucket, k-d trees with tight node boxes over the varying dims only
+// (learning/tight_kd_tree.h), a few of them merged as the bucket grows, plus
+// a scan of the newest members, propose candidates.
 //
 // The frequent values are learned from the data and re-examined whenever it
 // doubles; data without such values make a single bucket, a plain k-d tree.
@@ -49,9 +50,9 @@ class BucketedSearch {
   // What the data taught the index, for tests and benchmarks.
   struct Stats {
     std::size_t buckets = 0;
-    std::size_t keyed_values = 0;     // frequent values over all dims
-    std::size_t largest_bucket = 0;   // members
-    int fewest_varying_dims = 0;      // among buckets of more than one member
+    std::size_t keyed_values = 0;    // frequent values over all dims
+    std::size_t largest_bucket = 0;  // members
+    int fewest_varying_dims = 0;     // among buckets of more than one member
   };
   Stats stats() const;
 
@@ -64,15 +65,19 @@ class BucketedSearch {
   static constexpr std::size_t kSample = 4096;
   static constexpr std::size_t kFrequentShare = 64;
   static constexpr std::size_t kMaxValues = 16;
-  // More buckets than this cost more in bounds than they save: keyed dims
-  // are dropped until the sample has at most this many keys.
+  // Every query bounds every bucket, so their number is capped: when the
+  // sample has more keys than this (many dims with frequent values, such as
+  // clipped motor dims), the dims that key the fewest points stop being
+  // keyed until it fits.
   static constexpr std::size_t kMaxBuckets = 256;
 
+ private:
   struct Bucket;  // bucketed_search.cc
 
- private:
-  void examine();
-  void place(std::uint32_t index);
+  // Re-learns the frequent values from a sample; when they changed, places
+  // every point anew and returns true.
+  bool examine();
+  Bucket& place(std::uint32_t index);
   std::string key_of(const double* p) const;
 
   const std::vector<double>& points_;
@@ -82,7 +87,7 @@ class BucketedSearch {
   // values_[j]: the frequent values of dim j; a point's key holds, per dim,
   // the position of its value in this list, or kVaries.
   std::vector<std::vector<double>> values_;
-  std::vector<std::unique_ptr<Bucket>> buckets_;  // behind pointers: trees keep references
+  std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
   std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
 };
 

@@ -1,9 +1,10 @@
 #pragma once
-// Exact nearest-neighbour search over a growing set of points (SPEC §4.2),
-// through nanoflann 1.4 (DESIGN §4): the dynamic adaptor in 2-D; in higher
-// dimensions a static k-d tree rebuilt in batches plus a scan of the points
-// added since. Results equal a brute-force scan of the points in insertion
-// order, ties included: of equally near points the oldest wins.
+// Exact nearest-neighbour search over a growing set of points (SPEC §4.2).
+// Results equal a brute-force scan of the points in insertion order, ties
+// included: of equally near points the oldest wins. The search itself is a
+// BucketedSearch (learning/bucketed_search.h), which splits the points along
+// the dims that take a few exact values (DESIGN §4) and falls back to a
+// plain k-d tree when the data have no such dims.
 //
 // With `deduplicate`, each distinct point is indexed once under the id of
 // its first insertion: later copies can never win a tie, and thousands of
@@ -15,12 +16,9 @@
 #include <unordered_map>
 #include <vector>
 
-namespace tooluse::learning {
+#include "learning/bucketed_search.h"
 
-struct Neighbour {
-  double squared_distance = 0;
-  std::uint32_t id = 0;  // insertion number, from 0
-};
+namespace tooluse::learning {
 
 class NearestIndex {
  public:
@@ -41,18 +39,19 @@ class NearestIndex {
   // With deduplication a distinct point appears once, under its first id.
   void knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const;
 
-  class Backend;  // the nanoflann side (nearest_index.cc)
+  // How the search split the points (tests, benchmarks).
+  BucketedSearch::Stats stats() const { return search_->stats(); }
 
  private:
   int dims_;
   bool deduplicate_;
   std::uint32_t count_ = 0;
   // The distinct points, flat, in first-seen order. Behind a pointer so that
-  // the backend's reference survives moving the index.
+  // the search's reference survives moving the index.
   std::unique_ptr<std::vector<double>> points_;
   std::vector<std::uint32_t> first_id_;  // insertion id of each distinct point
   std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash_;  // hash -> distinct index
-  std::unique_ptr<Backend> backend_;
+  std::unique_ptr<BucketedSearch> search_;
 };
 
 }  // namespace tooluse::learning

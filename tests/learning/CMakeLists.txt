@@ -1,5 +1,6 @@
 tooluse_test(learning_tests
   nearest_index_test.cc
+  bucketed_search_test.cc
   nearest_neighbour_model_test.cc
   competence_test.cc
   progress_interest_test.cc
