@@ -81,11 +81,19 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     out_tables: dict[str, pd.DataFrame] = {}
     summary = tables.exploration_summary(by_condition)
     out_tables["exploration_final"] = summary
-    pivot = summary.pivot(index="condition", columns="space", values="mean")
-    pivot = pivot.reindex(index=conds, columns=SPACES)
     md += ["### Final exploration (% of cells)", "",
            "Mean, standard deviation and median over trials, at the last measurement row.", ""]
-    md.append(tables.markdown(summary.assign(space=pd.Categorical(summary["space"], SPACES))))
+    wide = pd.DataFrame({"condition": conds})
+    for space in SPACES:
+        cells = []
+        for cond in conds:
+            r = summary[(summary["condition"] == cond) & (summary["space"] == space)].iloc[0]
+            cells.append(f"{r['mean']:.3g} ± {r['std']:.2g} ({r['median']:.3g})")
+        wide[space] = cells
+    wide["trials"] = [trials[c] for c in conds]
+    md.append("Each cell: mean ± std (median) over trials, in % of the space's cells.")
+    md.append("")
+    md.append(tables.markdown(wide))
     md.append("")
 
     tests = tables.condition_tests(by_condition)
