@@ -286,8 +286,8 @@ void run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Draw the scene, or a movement, as PNG (off screen: OSMesa, no display, no GPU).\n"
+      "render", "Draw the scene, or a movement, as PNG (off screen: no display, no GPU)");
+  cmd->footer(
       "Three kinds of picture:\n"
       "  a frame      the scene at one step (--step T, T in 0..49 or 'rest'; default: the last)\n"
       "  a snapshot   the whole movement in one image: K earlier poses of the arm, fainter the\n"

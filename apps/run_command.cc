@@ -78,12 +78,12 @@ void run(RunCommandOptions& o) {
 
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "run",
-      "Run one trial of a condition (100 bootstrap iterations of motor babbling, then N) and\n"
-      "write its tables into --out (see docs/run-outputs.md). Deterministic: the same\n"
-      "arguments give the same config.json and CSV files. Resumable: --resume continues a\n"
-      "killed run from its last snapshot and ends with the same files.");
+  CLI::App* cmd = app.add_subcommand("run", "Run one trial of a condition into a run folder");
+  cmd->footer(
+      "One trial: 100 bootstrap iterations of motor babbling, then N; its tables go to --out\n"
+      "(docs/run-outputs.md). Deterministic: the same arguments give the same config.json\n"
+      "and CSV files. Resumable: --resume continues a killed run from its last snapshot and\n"
+      "ends with the same files.");
   o->environment.add_to(*cmd);
   cmd->add_option("--condition", o->run.trial.condition, condition_help())->required();
   cmd->add_option("--iterations", o->run.trial.iterations, "N, iterations after the bootstrap")
