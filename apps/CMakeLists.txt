@@ -5,15 +5,20 @@ add_library(cli STATIC
   execute_command.cc
   run_command.cc
   render_command.cc
+  shell_words.cc
   sweep_plan.cc
+  trial_sizing.cc
+  slurm_scripts.cc
+  slurm_sweep.cc
   sweep_command.cc
   report_command.cc
 )
 target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli PUBLIC sim core render learning CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(cli PRIVATE TOOLUSE_VERSION="${PROJECT_VERSION}"
-                                       TOOLUSE_REPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report"
-                                       TOOLUSE_PYTHON="${TOOLUSE_PYTHON}")
+# The version is public: tests compare scripts and manifests that carry it.
+target_compile_definitions(cli PUBLIC TOOLUSE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(cli PRIVATE TOOLUSE_REPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report"
+                                   TOOLUSE_PYTHON="${TOOLUSE_PYTHON}")
 
 add_executable(tooluse main.cc)
 target_link_libraries(tooluse PRIVATE cli)

@@ -15,6 +15,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
+#include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -33,6 +34,9 @@ struct SweepCommandOptions {
   EnvironmentOptions environment;
   SweepSettings settings;
   int jobs = 0;  // 0: all cores
+  bool slurm = false;
+  SlurmOptions cluster;
+  int task = -1;  // >= 0: run only this trial of the plan (a cluster task)
 };
 
 enum class TrialStatus { pending, running, finished, skipped, failed };
@@ -143,11 +147,44 @@ void write_manifest(const SweepCommandOptions& o, const std::vector<PlannedTrial
   core::write_file_atomically(o.settings.out / kManifestName, m.dump(2) + "\n");
 }
 
+// One trial of a prepared sweep, as one task of a job array runs it: the
+// same plan, folders, seeds and resume rules as the local sweep. It does not
+// touch the manifest (tasks run at once); the run folder says how it went.
+void run_task(SweepCommandOptions& o) {
+  SweepSettings& s = o.settings;
+  if (!fs::exists(s.out / kManifestName)) {
+    throw core::InputError("--task: '" + (s.out / kManifestName).string() +
+                           "' is not found; prepare the sweep first (tooluse sweep ... --slurm)");
+  }
+  const std::vector<PlannedTrial> plan = plan_sweep(s);
+  if (o.task >= static_cast<int>(plan.size())) {
+    throw core::InputError("--task " + std::to_string(o.task) + ": the sweep has " +
+                           std::to_string(plan.size()) + " trials, numbered 0.." +
+                           std::to_string(plan.size() - 1));
+  }
+  const PlannedTrial& t = plan[static_cast<std::size_t>(o.task)];
+  std::cerr << core::local_clock() << " sweep: task " << o.task << " on " << core::host_name()
+            << ": " << t.condition << " trial " << t.trial << " (seed " << t.seed << ") into "
+            << t.folder.string() << "\n";
+  const learning::RunResult r = learning::run_experiment(run_options(s, t));
+  if (r.already_complete) {
+    std::cerr << core::local_clock() << " sweep: task " << o.task << ": already finished\n";
+    return;
+  }
+  std::cerr << core::local_clock() << " sweep: task " << o.task << " finished in "
+            << SweepProgress::duration(r.seconds) << " ("
+            << static_cast<long long>(r.iterations_per_second) << " it/s)";
+  if (r.resumed_from > 0) std::cerr << ", resumed from iteration " << r.resumed_from;
+  std::cerr << "\n";
+}
+
 void run_sweep(SweepCommandOptions& o) {
   SweepSettings& s = o.settings;
   s.profile = o.environment.profile;
   s.engine = o.environment.engine;
   s.contact = o.environment.contact;
+  if (o.task >= 0) return run_task(o);
+  if (o.slurm) return prepare_slurm_sweep(s, o.cluster, std::cout, std::cerr);
   const std::vector<PlannedTrial> plan = plan_sweep(s);  // validates, checks an old manifest
   if (o.jobs <= 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
@@ -267,6 +304,10 @@ void add_sweep_command(CLI::App& app) {
       "same command skips finished trials and resumes unfinished ones from their last\n"
       "snapshot; a different command on the same DIR is refused. A failing trial is reported\n"
       "and the others go on; the exit status is 1 if any failed.\n"
+      "With --slurm, nothing runs here: DIR/slurm/ gets a job-array script (one task per\n"
+      "condition and trial, resources sized from a measured trial) and a report job, and\n"
+      "--submit submits both with sbatch and prints their ids ('trials ID', 'report ID').\n"
+      "Re-running it submits only the unfinished trials. See docs/slurm.md.\n"
       "Example: tooluse sweep --conditions paper --trials 10 --iterations 300000 --out sweeps/paper");
   o->environment.add_to(*cmd);
   cmd->add_option("--conditions", o->settings.conditions_text,
@@ -290,6 +331,24 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->settings.checkpoint_every,
                   "iterations between resume snapshots of each trial (0: none)")
       ->capture_default_str();
+  CLI::Option* slurm =
+      cmd->add_flag("--slurm", o->slurm,
+                    "write Slurm scripts into DIR/slurm instead of running (see docs/slurm.md)");
+  cmd->add_flag("--submit", o->cluster.submit, "with --slurm: submit both jobs with sbatch")
+      ->needs(slurm);
+  cmd->add_option("--partition", o->cluster.partition, "with --slurm: the jobs' partition")
+      ->needs(slurm);
+  cmd->add_option("--time", o->cluster.time,
+                  "with --slurm: a trial task's time limit (default: from a measured trial)")
+      ->needs(slurm);
+  cmd->add_option("--mem", o->cluster.mem,
+                  "with --slurm: a trial task's memory (default: from a measured trial)")
+      ->needs(slurm);
+  cmd->add_option("--task", o->task,
+                  "run only trial TASK of the sweep (0-based, condition-major), as one array "
+                  "task does")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(slurm);
   cmd->callback([o] { run_sweep(*o); });
 }
 

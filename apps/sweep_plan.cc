@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "apps/shell_words.h"
 #include "core/error.h"
 #include "learning/condition.h"
 
@@ -86,19 +87,26 @@ nlohmann::json sweep_settings_json(const SweepSettings& s) {
           {"checkpoint_every", s.checkpoint_every}};
 }
 
-std::string sweep_command_line(const SweepSettings& s) {
+std::vector<std::string> sweep_arguments(const SweepSettings& s) {
   std::string conditions;
   for (const auto& c : s.conditions) conditions += (conditions.empty() ? "" : ",") + c;
-  std::string cmd = "tooluse sweep --conditions " + conditions + " --trials " +
-                    std::to_string(s.trials) + " --iterations " + std::to_string(s.iterations) +
-                    " --out " + s.out.string() + " --seed-base " + std::to_string(s.seed_base) +
-                    " --profile " + s.profile + " --engine " + s.engine;
-  if (!s.contact.empty()) cmd += " --contact " + s.contact;
-  if (!s.interest.empty()) cmd += " --interest " + s.interest;
-  if (!s.learning_rule.empty()) cmd += " --learning-rule " + s.learning_rule;
-  cmd += " --measure-every " + std::to_string(s.measure_every) + " --checkpoint-every " +
-         std::to_string(s.checkpoint_every);
-  return cmd;
+  std::vector<std::string> args = {"--conditions", conditions,
+                                   "--trials",     std::to_string(s.trials),
+                                   "--iterations", std::to_string(s.iterations),
+                                   "--out",        s.out.string(),
+                                   "--seed-base",  std::to_string(s.seed_base),
+                                   "--profile",    s.profile,
+                                   "--engine",     s.engine};
+  if (!s.contact.empty()) args.insert(args.end(), {"--contact", s.contact});
+  if (!s.interest.empty()) args.insert(args.end(), {"--interest", s.interest});
+  if (!s.learning_rule.empty()) args.insert(args.end(), {"--learning-rule", s.learning_rule});
+  args.insert(args.end(), {"--measure-every", std::to_string(s.measure_every),
+                           "--checkpoint-every", std::to_string(s.checkpoint_every)});
+  return args;
+}
+
+std::string sweep_command_line(const SweepSettings& s) {
+  return "tooluse sweep " + shell_join(sweep_arguments(s));
 }
 
 learning::RunOptions run_options(const SweepSettings& s, const PlannedTrial& t) {

@@ -45,7 +45,9 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
 
 // The settings that define the sweep's results (not jobs, not timings).
 nlohmann::json sweep_settings_json(const SweepSettings& settings);
-// The canonical command line that re-creates (or resumes) this sweep.
+// The canonical arguments of `tooluse sweep` that re-create (or resume) this
+// sweep, and the command line made of them.
+std::vector<std::string> sweep_arguments(const SweepSettings& settings);
 std::string sweep_command_line(const SweepSettings& settings);
 // The `tooluse run` options of one planned trial (always resumable).
 learning::RunOptions run_options(const SweepSettings& settings, const PlannedTrial& trial);

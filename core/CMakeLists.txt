@@ -3,6 +3,7 @@
 add_library(core STATIC
   atomic_file.cc
   host.cc
+  subprocess.cc
   toml_reader.cc
 )
 target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -45,6 +45,10 @@ nlohmann::json run_config_json(const Trial& trial, const RunOptions& options) {
   return j;
 }
 
+bool run_finished(const fs::path& out) {
+  return fs::exists(out / "provenance.json") && !fs::exists(Checkpoint::folder(out));
+}
+
 RunResult run_experiment(const RunOptions& options) {
   validate(options.trial);
   if (options.checkpoint_every < 0) {
@@ -87,8 +91,7 @@ RunResult run_experiment(const RunOptions& options) {
   if (existing && checkpoint.has_snapshot()) {
     checkpoint.resume(trial);
     result.resumed_from = trial.completed();
-  } else if (existing && fs::exists(out / "provenance.json") &&
-             !fs::exists(Checkpoint::folder(out))) {
+  } else if (existing && run_finished(out)) {
     result.already_complete = true;  // a finished run: its files are final
     return result;
   } else {

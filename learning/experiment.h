@@ -39,6 +39,10 @@ nlohmann::json run_config_json(const Trial& trial, const RunOptions& options);
 
 RunResult run_experiment(const RunOptions& options);
 
+// Whether `out` holds a finished run (its files final): what run_experiment
+// skips on --resume, told without running anything.
+bool run_finished(const std::filesystem::path& out);
+
 // samples.npy: one float64 row per iteration (columns in docs/run-outputs.md).
 void write_sample_log(const std::filesystem::path& run_dir, const std::filesystem::path& path,
                       int motor_dims, int sensory_dims);

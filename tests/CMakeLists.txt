@@ -12,6 +12,7 @@ endfunction()
 tooluse_test(core_tests
   core/atomic_file_test.cc
   core/toml_reader_test.cc
+  core/subprocess_test.cc
 )
 target_link_libraries(core_tests PRIVATE core)
 
@@ -30,6 +31,10 @@ tooluse_test(apps_tests
   apps/motor_csv_test.cc
   apps/execute_command_test.cc
   apps/sweep_command_test.cc
+  apps/shell_words_test.cc
+  apps/trial_sizing_test.cc
+  apps/slurm_scripts_test.cc
+  apps/slurm_sweep_test.cc
 )
 target_link_libraries(apps_tests PRIVATE cli)
 add_dependencies(apps_tests tooluse)
@@ -44,3 +49,10 @@ add_test(NAME report_pytest
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/report)
 set_tests_properties(report_pytest PROPERTIES
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/apps/report;MPLBACKEND=Agg")
+
+# A real single-node Slurm (root only: it installs slurm-wlm and munge and runs
+# their daemons; exit 77 = skipped, with the reason in the output).
+add_test(NAME slurm_sweep
+         COMMAND ${TOOLUSE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_sweep_test.py
+                 $<TARGET_FILE:tooluse> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
