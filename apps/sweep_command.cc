@@ -349,6 +349,7 @@ void add_sweep_command(CLI::App& app) {
                   "task does")
       ->check(CLI::NonNegativeNumber)
       ->excludes(slurm);
+  slurm->excludes("--jobs");  // the cluster decides how many run at once
   cmd->callback([o] { run_sweep(*o); });
 }
 

@@ -2,6 +2,7 @@
 # output, the validating TOML reader.
 add_library(core STATIC
   atomic_file.cc
+  folder_lock.cc
   host.cc
   subprocess.cc
   toml_reader.cc

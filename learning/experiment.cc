@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
 #include "core/host.h"
 #include "learning/checkpoint.h"
 #include "learning/run_writer.h"
@@ -63,12 +64,22 @@ RunResult run_experiment(const RunOptions& options) {
   if (fs::exists(out) && !fs::is_directory(out)) {
     throw core::InputError("--out '" + out.string() + "' exists and is not a folder");
   }
-  const bool existing = fs::exists(out) && !empty_folder(out);
-  if (existing && !options.resume) {
-    throw core::InputError("output folder '" + out.string() +
-                           "' is not empty; pass --resume to continue the run in it, or choose "
-                           "a new folder");
+  auto not_empty = [&] {
+    return core::InputError("output folder '" + out.string() +
+                            "' is not empty; pass --resume to continue the run in it, or choose "
+                            "a new folder");
+  };
+  if (fs::exists(out) && !empty_folder(out) && !options.resume) throw not_empty();
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    throw core::InputError("cannot create output folder '" + out.string() + "': " +
+                           ec.message());
   }
+  // Held to the end of the run: a second process on this folder stops here.
+  const core::FolderLock lock(out);
+  const bool existing = !empty_folder(out);
+  if (existing && !options.resume) throw not_empty();
   if (existing) {
     if (!fs::exists(config_path)) {
       throw core::InputError("cannot resume in '" + out.string() + "': it holds no config.json");
@@ -80,10 +91,6 @@ RunResult run_experiment(const RunOptions& options) {
                              old.dump() + ", now " + config.dump() + ")");
     }
   } else {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw core::InputError("cannot create output folder '" + out.string() + "': " +
-                                   ec.message());
     write_json(config_path, config);
   }
 

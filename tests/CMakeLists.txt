@@ -13,6 +13,7 @@ tooluse_test(core_tests
   core/atomic_file_test.cc
   core/toml_reader_test.cc
   core/subprocess_test.cc
+  core/folder_lock_test.cc
 )
 target_link_libraries(core_tests PRIVATE core)
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/folder_lock.h"
 #include "learning/checkpoint.h"
 
 namespace tooluse::learning {
@@ -118,6 +119,30 @@ TEST(Experiment, SigkillAtARandomMomentThenResume) {
   o.resume = true;
   run_experiment(o);
   EXPECT_EQ(contents(dir), contents(ref)) << "killed after " << delay_us << " us";
+}
+
+TEST(Experiment, AFolderInUseByAnotherRunIsRefusedAndLeftAlone) {
+  const fs::path dir = fresh("in_use");
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 500;
+  run_experiment(o);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) before[e.path().string()] = std::to_string(fs::file_size(e.path()));
+  }
+  {
+    const core::FolderLock other(dir);  // as a second process resuming it would hold it
+    o.stop_after = 0;
+    o.resume = true;
+    EXPECT_NE(error_of(o).find("is in use by another tooluse process"), std::string::npos);
+  }
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) after[e.path().string()] = std::to_string(fs::file_size(e.path()));
+  }
+  EXPECT_EQ(before, after) << "nothing touched";
+  EXPECT_FALSE(run_experiment(o).already_complete);  // free again: it resumes and finishes
+  EXPECT_TRUE(run_finished(dir));
 }
 
 TEST(Experiment, BadInput) {
