@@ -12,6 +12,7 @@ touches nothing of the machine's own configuration.
 
 Usage: slurm_sweep_test.py TOOLUSE_BINARY SOURCE_DIR
 """
+import json
 import os
 import shutil
 import signal
@@ -182,60 +183,68 @@ def main() -> int:
         wait_for("the node to be idle", node_idle, 60, daemons)
         log(f"cluster up: node {node}, {os.cpu_count()} CPUs, config {conf}")
 
+        def squeue_empty(jobs: list[str]):
+            def gone() -> bool:
+                q = subprocess.run(["squeue", "-h", "-j", ",".join(jobs)], env=env,
+                                   capture_output=True, text=True)
+                return q.returncode == 0 and q.stdout.strip() == ""
+            return gone
+
+        def submit(args: list[str]) -> dict[str, str]:
+            r = subprocess.run([tooluse, *args, "--slurm", "--submit"], env=env,
+                               capture_output=True, text=True, cwd=root)
+            print(r.stderr, end="")
+            if r.returncode != 0:
+                raise RuntimeError(f"tooluse sweep --slurm --submit failed ({r.returncode})")
+            ids = dict(line.split() for line in r.stdout.splitlines())
+            if set(ids) != {"trials", "report"} or not all(v.isdigit() for v in ids.values()):
+                raise RuntimeError(f"unexpected output of --submit: {r.stdout!r}")
+            submitted.extend(ids.values())
+            log(f"submitted: trials job {ids['trials']}, report job {ids['report']}")
+            return ids
+
+        def compare(slurm_dir: Path, local_dir: Path, runs: int) -> list[str]:
+            failures = []
+            a, b = result_files(slurm_dir), result_files(local_dir)
+            found = [p for p in a if p.endswith("config.json")]
+            if len(found) != runs:
+                failures.append(f"{slurm_dir.name} has {len(found)} runs, expected {runs}")
+            if sorted(a) != sorted(b):
+                failures.append(f"different files: only Slurm {sorted(set(a) - set(b))}, "
+                                f"only local {sorted(set(b) - set(a))}")
+            differing = [p for p in sorted(set(a) & set(b)) if a[p] != b[p]]
+            if differing:
+                failures.append(f"files differ byte for byte: {differing}")
+            if not (slurm_dir / "report" / "report.md").exists():
+                report_logs = sorted((slurm_dir / "slurm" / "logs").glob("report-*.log"))
+                text = report_logs[-1].read_text() if report_logs else "(no log)"
+                failures.append(f"the report job wrote no report.md; its log:\n{text}")
+            if not failures:
+                log(f"{slurm_dir.name}: {len(a)} result files equal byte for byte to the "
+                    f"local sweep's, report written")
+            return failures
+
+        # 1. A sweep submitted whole: the results of a local sweep, byte for byte.
         sweep = ["sweep", "--conditions", CONDITIONS, "--trials", str(TRIALS), "--iterations",
                  str(ITERATIONS), "--seed-base", str(SEED_BASE), "--measure-every", "250"]
         slurm_out = root / "slurm-sweep"
         t0 = time.monotonic()
-        r = subprocess.run([tooluse, *sweep, "--out", str(slurm_out), "--slurm", "--submit"],
-                           env=env, capture_output=True, text=True, cwd=root)
-        print(r.stderr, end="")
-        if r.returncode != 0:
-            raise RuntimeError(f"tooluse sweep --slurm --submit failed ({r.returncode})")
-        ids = dict(line.split() for line in r.stdout.splitlines())
-        if set(ids) != {"trials", "report"} or not all(v.isdigit() for v in ids.values()):
-            raise RuntimeError(f"unexpected output of --submit: {r.stdout!r}")
-        submitted = [ids["trials"], ids["report"]]
-        log(f"submitted: trials job {ids['trials']}, report job {ids['report']}")
-
-        def finished(job: str):
-            def gone() -> bool:
-                q = subprocess.run(["squeue", "-h", "-j", job], env=env, capture_output=True,
-                                   text=True)
-                return q.returncode == 0 and q.stdout.strip() == ""
-            return gone
-        wait_for("the trials job to end", finished(ids["trials"]), WAIT_SECONDS, daemons)
+        ids = submit([*sweep, "--out", str(slurm_out)])
+        wait_for("the trials job to end", squeue_empty([ids["trials"]]), WAIT_SECONDS, daemons)
         trials_wall = time.monotonic() - t0
-        wait_for("the report job to end", finished(ids["report"]), WAIT_SECONDS, daemons)
+        wait_for("the report job to end", squeue_empty([ids["report"]]), WAIT_SECONDS, daemons)
         total_wall = time.monotonic() - t0
         log(f"trials done {trials_wall:.2f} s after submission, report {total_wall:.2f} s")
-
         local_out = root / "local-sweep"
         subprocess.run([tooluse, *sweep, "--out", str(local_out), "--jobs", "2"], env=env,
                        check=True, capture_output=True, cwd=root)
-
-        failures = []
-        a, b = result_files(slurm_out), result_files(local_out)
         expected = TRIALS * len(CONDITIONS.split(","))
-        runs = [p for p in a if p.endswith("config.json")]
-        if len(runs) != expected:
-            failures.append(f"the Slurm sweep has {len(runs)} runs, expected {expected}")
-        if sorted(a) != sorted(b):
-            failures.append(f"different files: only Slurm {sorted(set(a) - set(b))}, "
-                            f"only local {sorted(set(b) - set(a))}")
-        differing = [p for p in sorted(set(a) & set(b)) if a[p] != b[p]]
-        if differing:
-            failures.append(f"files differ byte for byte: {differing}")
-        if not (slurm_out / "report" / "report.md").exists():
-            report_logs = sorted((slurm_out / "slurm" / "logs").glob("report-*.log"))
-            text = report_logs[-1].read_text() if report_logs else "(no log)"
-            failures.append(f"the report job wrote no report.md; its log:\n{text}")
+        failures = compare(slurm_out, local_out, expected)
         task_logs = sorted((slurm_out / "slurm" / "logs").glob("trial-*.log"))
         if len(task_logs) != expected:
             failures.append(f"{len(task_logs)} task logs, expected {expected}")
-
         # Overhead per task: the wall time the cluster took beyond the trials'
         # own compute, spread over the tasks (they run cpus at a time).
-        import json
         compute = sum(json.loads((p.parent / "provenance.json").read_text())["seconds"]
                       for p in slurm_out.rglob("config.json"))
         slots = min(os.cpu_count() or 1, expected)
@@ -244,11 +253,42 @@ def main() -> int:
             f"{trials_wall:.2f} s from sbatch to the last task's end: overhead "
             f"{overhead:.2f} s per task")
 
+        # 2. Cancelled mid-run, then the same command again: only the
+        # unfinished trials are resubmitted, they resume from their snapshots,
+        # and the results are still those of an uninterrupted local sweep.
+        long_sweep = ["sweep", "--conditions", "H1", "--trials", "2", "--iterations", "60000",
+                      "--seed-base", str(SEED_BASE), "--checkpoint-every", "2000"]
+        cancelled = root / "cancelled-sweep"
+        ids = submit([*long_sweep, "--out", str(cancelled)])
+        wait_for("a snapshot of a running task",
+                 lambda: any(cancelled.glob("H1/trial-*/.checkpoint/state.bin")), WAIT_SECONDS,
+                 daemons)
+        subprocess.run(["scancel", ids["trials"], ids["report"]], env=env, check=True)
+        wait_for("the cancelled jobs to leave the queue", squeue_empty(list(ids.values())),
+                 WAIT_SECONDS, daemons)
+        unfinished = [p.parent for p in cancelled.glob("H1/trial-*/config.json")
+                      if not (p.parent / "provenance.json").exists()]
+        log(f"cancelled: {len(unfinished)} of 2 trials unfinished")
+        if not unfinished:
+            failures.append("the cancelled sweep had no unfinished trial (cancelled too late?)")
+        ids = submit([*long_sweep, "--out", str(cancelled)])
+        wait_for("the resubmitted jobs to end", squeue_empty(list(ids.values())),
+                 WAIT_SECONDS, daemons)
+        resumed = [p for p in cancelled.glob("H1/trial-*/provenance.json")
+                   if json.loads(p.read_text()).get("resumed_from_iteration", 0) > 0]
+        log(f"resubmitted: {len(resumed)} trial(s) resumed from a snapshot")
+        if not resumed and unfinished:
+            failures.append("no resubmitted trial resumed from its snapshot")
+        local_long = root / "local-long-sweep"
+        subprocess.run([tooluse, *long_sweep, "--out", str(local_long), "--jobs", "2"], env=env,
+                       check=True, capture_output=True, cwd=root)
+        failures += compare(cancelled, local_long, 2)
+
         if failures:
             for f in failures:
                 print("FAILED:", f)
             return 1
-        log(f"PASSED: {len(a)} result files equal byte for byte to the local sweep's")
+        log("PASSED")
         return 0
     finally:
         if submitted and shutil.which("scancel"):
