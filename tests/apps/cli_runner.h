@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -22,6 +24,20 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Every result file of the runs under `root` (their CSV tables and
+// config.json; not provenance.json, which holds timings), by relative path.
+inline std::map<std::string, std::string> result_files(const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".csv" || e.path().filename() == "config.json")) {
+      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
+    }
+  }
+  return files;
 }
 
 // `args` is shell text appended to the binary path (quote what needs it).

@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_tooluse;
+using testing::result_files;
 using testing::slurp;
 
 fs::path fresh(const std::string& name) {
@@ -57,17 +58,6 @@ testing::CliResult run_in(const fs::path& cwd, const std::string& args) {
   return r;
 }
 
-// Every result file of the runs under `root` (CSV tables and config.json).
-std::map<std::string, std::string> result_files(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".csv" || e.path().filename() == "config.json")) {
-      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
-    }
-  }
-  return files;
-}
 
 const char* kDemo =
     "sweep --conditions H1,H0-MB --trials 2 --iterations 1000 --out sweeps/demo --slurm "

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_tooluse;
+using testing::result_files;
 using testing::slurp;
 
 fs::path fresh(const std::string& name) {
@@ -25,17 +26,6 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-// Every result file of a sweep (the CSV tables and config.json of every run), by relative path.
-std::map<std::string, std::string> result_files(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".csv" || e.path().filename() == "config.json")) {
-      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
-    }
-  }
-  return files;
-}
 
 TEST(SweepCommand, RunsEveryTrialIntoItsFolderWithAManifest) {
   fs::path out = fresh("basic");
