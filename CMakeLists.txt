@@ -39,6 +39,11 @@ endif()
 
 # Where the profiles and the scene's colours live; TOOLUSE_ASSETS overrides at run time.
 set(TOOLUSE_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+# Installed (`cmake --install`): the command in bin/, the assets and the
+# report's Python code under share/tooluse/, where the installed command and
+# Python package look for them relative to themselves.
+include(GNUInstallDirs)
+set(TOOLUSE_ASSETS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/tooluse/assets)
 
 add_subdirectory(core)
 add_subdirectory(sim)
@@ -55,3 +60,6 @@ if(TOOLUSE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The Python module (docs/python.md), when pybind11 and python3-dev are found.
+add_subdirectory(python)

@@ -22,3 +22,8 @@ target_compile_definitions(cli PRIVATE TOOLUSE_REPORT_DIR="${CMAKE_CURRENT_SOURC
 
 add_executable(tooluse main.cc)
 target_link_libraries(tooluse PRIVATE cli)
+
+install(TARGETS tooluse RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY report/tooluse_report DESTINATION ${CMAKE_INSTALL_DATADIR}/tooluse/report
+        PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY ${TOOLUSE_ASSETS_DIR}/ DESTINATION ${TOOLUSE_ASSETS_INSTALL_DIR})

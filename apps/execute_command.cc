@@ -2,6 +2,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
@@ -28,8 +29,7 @@ void write_header(std::ostream& out, const sim::Environment& env, bool final_sta
     first = false;
   }
   if (final_state) {
-    out << ",final_hand_x,final_hand_y,final_stick1_x,final_stick1_y,final_stick2_x,"
-           "final_stick2_y,final_sphere_x,final_sphere_y,held,box";
+    for (std::string_view name : sim::final_state_column_names()) out << "," << name;
   }
   out << "\n";
 }

@@ -1,12 +1,32 @@
 // tooluse: the command line of the laboratory. Thin: every subcommand parses
 // its options and calls the libraries; errors print one line and exit 1.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "sim/profile.h"
+
+namespace {
+
+// An installed tooluse (<prefix>/bin/tooluse) reads the assets installed
+// beside it (<prefix>/share/tooluse/assets); a build tree reads the source
+// tree's. $TOOLUSE_ASSETS overrides both.
+void use_installed_assets() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return;
+  const std::filesystem::path assets = self.parent_path().parent_path() / "share/tooluse/assets";
+  if (std::filesystem::exists(assets / "profiles", ec)) {
+    tooluse::sim::set_default_assets_dir(assets.string());
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  use_installed_assets();
   CLI::App app{
       "tooluse — curiosity-driven development of tool use (Forestier & Oudeyer 2016):\n"
       "a 2-D arm, two sticks, a sphere and ten boxes; learners that explore them."};

@@ -20,6 +20,17 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// The two messages parse_motor_line and check_motor_values share.
+InputError not_finite(const std::string& where, int index, const std::string& text) {
+  return InputError(where + "value " + std::to_string(index) + " '" + text +
+                    "' is not finite (NaN and infinity are not motor values)");
+}
+
+InputError wrong_count(const std::string& where, int dims, std::size_t found) {
+  return InputError(where + "expected " + std::to_string(dims) + " motor values, found " +
+                    std::to_string(found));
+}
+
 }  // namespace
 
 std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
@@ -46,19 +57,23 @@ std::vector<double> parse_motor_line(const std::string& text, const std::string&
       throw InputError(where + "value " + std::to_string(index) + " '" + field +
                        "' is not a number");
     }
-    if (!std::isfinite(v)) {
-      throw InputError(where + "value " + std::to_string(index) + " '" + field +
-                       "' is not finite (NaN and infinity are not motor values)");
-    }
+    if (!std::isfinite(v)) throw not_finite(where, index, field);
     values.push_back(v);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (static_cast<int>(values.size()) != dims) {
-    throw InputError(where + "expected " + std::to_string(dims) + " motor values, found " +
-                     std::to_string(values.size()));
-  }
+  if (static_cast<int>(values.size()) != dims) throw wrong_count(where, dims, values.size());
   return values;
+}
+
+void check_motor_values(std::span<const double> values, const std::string& where, int dims) {
+  const std::string prefix = where + ": ";
+  if (static_cast<int>(values.size()) != dims) throw wrong_count(prefix, dims, values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw not_finite(prefix, static_cast<int>(i) + 1, format_number(values[i]));
+    }
+  }
 }
 
 std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& source, int dims) {

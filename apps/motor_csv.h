@@ -3,6 +3,7 @@
 // '#' comments and blank lines allowed. Errors name the source, the line and
 // the value ("moves.csv:7: value 3 'abc' is not a number").
 #include <istream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& sourc
 // source:line on a non-number, NaN, infinity or a wrong count.
 std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
                                      int dims);
+
+// Checks motor values that arrive as numbers rather than text (the Python
+// module's arrays) with parse_motor_line's messages, `where` in place of
+// source:line: "<where>: expected 12 motor values, found 11",
+// "<where>: value 3 'nan' is not finite (NaN and infinity are not motor values)".
+void check_motor_values(std::span<const double> values, const std::string& where, int dims);
 
 // Formats a double with 17 significant digits (round-trips exactly).
 std::string format_number(double v);

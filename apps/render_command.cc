@@ -18,13 +18,14 @@
 #include "apps/motor_csv.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/caption.h"
 #include "render/gl_context.h"
 #include "render/painter.h"
+#include "render/picture.h"
 #include "render/png_writer.h"
 #include "render/scene_builder.h"
 #include "render/style.h"
 #include "render/view.h"
-#include "sim/sensory.h"
 
 namespace tooluse::apps {
 
@@ -96,11 +97,8 @@ int parse_step(const std::string& text, int steps) {
   if (text == "rest") return 0;
   int t = -1;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), t);
-  if (ec != std::errc() || end != text.data() + text.size() || t < 0 || t >= steps) {
-    throw core::InputError("--step '" + text + "': expected 'rest' or a step in 0.." +
-                           std::to_string(steps - 1));
-  }
-  return t + 1;
+  if (ec != std::errc() || end != text.data() + text.size()) t = -1;
+  return render::step_state_index(t, steps, "--step '" + text + "'");
 }
 
 std::optional<std::vector<double>> read_motor(const RenderOptions& o, int dims) {
@@ -115,35 +113,6 @@ std::optional<std::vector<double>> read_motor(const RenderOptions& o, int dims) 
                            std::to_string(rows.size()) + " motor vector(s)");
   }
   return rows[n - 1].values;
-}
-
-std::string engine_words(const sim::Environment& env) {
-  std::string s = std::string(sim::to_string(env.engine())) + " engine";
-  if (env.contact()) s += " (" + std::string(sim::to_string(*env.contact())) + " contact)";
-  return s;
-}
-
-// What the picture shows, in words: what is held and where the sphere is.
-std::string state_words(const sim::EnvironmentDef& env, const sim::SceneState& s) {
-  std::vector<std::string> parts;
-  const bool long_held = s.sticks[0].held;
-  const bool short_held = s.sticks[1].held;
-  if (long_held && short_held) parts.push_back("holding both sticks");
-  if (long_held != short_held) {
-    parts.push_back(std::string("holding the ") + (long_held ? "long" : "short") + " stick");
-  }
-  std::string sphere;
-  if (s.sphere_caught_by != 0) {
-    sphere =
-        std::string("sphere on the ") + (s.sphere_caught_by == 1 ? "long" : "short") + " stick";
-  }
-  if (const int box = sim::box_containing(env.boxes, s.sphere); box > 0) {
-    sphere += (sphere.empty() ? "sphere in box " : ", in box ") + std::to_string(box);
-  }
-  if (!sphere.empty()) parts.push_back(sphere);
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : " \u00b7 ") + p;
-  return out;
 }
 
 // Frames are written whole into a staging folder inside DIR (same file
@@ -229,9 +198,8 @@ void run_render(const RenderOptions& o) {
   const std::optional<std::vector<double>> motor = read_motor(o, env.motor_dims());
   std::optional<int> shown;  // index into the states of a frame
   if (!o.step.empty()) shown = parse_step(o.step, steps);
-  if (snapshot && (o.snapshots < 1 || o.snapshots > steps)) {
-    throw core::InputError("--snapshots " + std::to_string(o.snapshots) + ": expected 1.." +
-                           std::to_string(steps) + " ghosted poses");
+  if (snapshot) {
+    render::check_snapshots(o.snapshots, steps, "--snapshots " + std::to_string(o.snapshots));
   }
   if (!motor && ((shown && *shown != 0) || snapshot || !o.frames.empty())) {
     throw core::InputError(
@@ -245,40 +213,25 @@ void run_render(const RenderOptions& o) {
   } else {
     states = {sim::rest_state(def)};
   }
-  const std::string head = env.profile().name + " profile \u00b7 " + engine_words(env);
-  auto caption = [&](std::string what, const sim::SceneState& s) {
-    std::vector<std::string> lines;
-    if (o.no_caption) return lines;
-    lines.push_back(head + " \u00b7 " + what);
-    if (std::string facts = state_words(def, s); !facts.empty()) lines.push_back(facts);
-    return lines;
-  };
-  auto step_words = [](int index) {
-    return index == 0 ? std::string("rest") : "step " + std::to_string(index - 1);
-  };
-
+  const std::string head = render::caption_head(env.profile().name, env.engine(), env.contact());
+  render::PictureSpec spec;
+  spec.caption = !o.no_caption;
   const render::SceneBuilder builder(def, style);
   render::Painter painter(render::process_context(), style);
-  if (snapshot) {
-    const std::string what = "steps 0-" + std::to_string(steps - 1) + ", " +
-                             std::to_string(o.snapshots) + " earlier poses";
-    const render::DrawList list =
-        builder.snapshot(states, o.snapshots, view.box(), caption(what, states.back()));
-    render::save_png(painter.paint(list, view), o.output);
-  } else if (!o.frames.empty()) {
+  if (!o.frames.empty()) {
     FrameStaging staging(o.frames);
     for (int t = 0; t < steps; ++t) {
-      const sim::SceneState& s = states[t + 1];
-      const render::DrawList list = builder.frame(s, view.box(), caption(step_words(t + 1), s));
+      spec.state = t + 1;
+      const render::DrawList list = render::picture(builder, def, states, spec, view.box(), head);
       render::save_png(painter.paint(list, view), staging.stage(frame_name(t)));
     }
     staging.commit();
-  } else {
-    const int index = shown.value_or(static_cast<int>(states.size()) - 1);
-    const sim::SceneState& s = states[index];
-    const render::DrawList list = builder.frame(s, view.box(), caption(step_words(index), s));
-    render::save_png(painter.paint(list, view), o.output);
+    return;
   }
+  if (snapshot) spec.snapshots = o.snapshots;
+  spec.state = shown;
+  const render::DrawList list = render::picture(builder, def, states, spec, view.box(), head);
+  render::save_png(painter.paint(list, view), o.output);
 }
 
 }  // namespace

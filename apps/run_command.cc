@@ -8,6 +8,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
+#include "apps/seed_validator.h"
 #include "learning/condition.h"
 #include "learning/experiment.h"
 
@@ -88,7 +89,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--condition", o->run.trial.condition, condition_help())->required();
   cmd->add_option("--iterations", o->run.trial.iterations, "N, iterations after the bootstrap")
       ->required();
-  cmd->add_option("--seed", o->run.trial.seed, "seed of the trial's random generator")->required();
+  cmd->add_option("--seed", o->run.trial.seed, "seed of the trial's random generator")
+      ->required()
+      ->check(seed_validator());
   cmd->add_option("--out", o->out, "run folder: new or empty (or the run's own with --resume)")
       ->required();
   cmd->add_option("--interest", o->run.trial.interest,

@@ -15,6 +15,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
+#include "apps/seed_validator.h"
 #include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
 #include "core/atomic_file.h"
@@ -320,7 +321,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", o->settings.out, "sweep folder")->required();
   cmd->add_option("--jobs", o->jobs, "trials run at a time (default: all cores)");
   cmd->add_option("--seed-base", o->settings.seed_base, "seed of trial 0; trial k gets base + k")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seed_validator());
   cmd->add_option("--interest", o->settings.interest,
                   "module interest measure: progress or deviation (default: the profile's)");
   cmd->add_option("--learning-rule", o->settings.learning_rule,

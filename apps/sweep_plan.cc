@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "apps/shell_words.h"
 #include "core/error.h"
@@ -35,6 +36,10 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
     throw core::InputError("--iterations must be >= 1, got " + std::to_string(s.iterations));
   }
   if (s.out.empty()) throw core::InputError("--out: a folder is needed");
+  if (s.seed_base > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(s.trials - 1)) {
+    throw core::InputError("--seed-base " + std::to_string(s.seed_base) + ": the seeds of " +
+                           std::to_string(s.trials) + " trials would pass 2^64 - 1");
+  }
 
   const fs::path manifest = s.out / kManifestName;
   if (fs::exists(manifest)) {

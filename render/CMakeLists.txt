@@ -11,11 +11,14 @@ add_library(render STATIC
   view.cc
   style.cc
   scene_builder.cc
+  caption.cc
+  picture.cc
   osmesa_context.cc
   font.cc
   painter.cc
   png_writer.cc
   png_reader.cc
+  rgb_array.cc
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render PUBLIC sim core PRIVATE PNG::PNG PkgConfig::OSMESA Freetype::Freetype)

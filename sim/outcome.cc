@@ -25,4 +25,11 @@ std::array<double, kFinalStateColumns> final_state_columns(const FinalState& f) 
           static_cast<double>(f.box)};
 }
 
+const std::array<std::string_view, kFinalStateColumns>& final_state_column_names() {
+  static constexpr std::array<std::string_view, kFinalStateColumns> names = {
+      "final_hand_x",   "final_hand_y",   "final_stick1_x", "final_stick1_y", "final_stick2_x",
+      "final_stick2_y", "final_sphere_x", "final_sphere_y", "held",           "box"};
+  return names;
+}
+
 }  // namespace tooluse::sim

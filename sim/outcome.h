@@ -2,6 +2,7 @@
 // What an execution returns (SPEC §2.6): the sensory vector, the true final
 // state and, on request, the state of every step for rendering.
 #include <array>
+#include <string_view>
 #include <vector>
 
 #include "sim/kinematics.h"
@@ -45,5 +46,8 @@ SceneState rest_state(const EnvironmentDef& env);
 
 // The final-state columns in their documented order.
 std::array<double, kFinalStateColumns> final_state_columns(const FinalState& f);
+// Their names, in the same order ("final_hand_x", ..., "held", "box"): the
+// header of `tooluse execute --final-state` and the Python module's final_names.
+const std::array<std::string_view, kFinalStateColumns>& final_state_column_names();
 
 }  // namespace tooluse::sim

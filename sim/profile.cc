@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 
 #include "core/error.h"
@@ -114,9 +115,33 @@ Vec2 StickDef::far_end() const { return sim::far_end(handle, angle, length); }
 
 const toml::table& Profile::learning() const { return *document->get("learning")->as_table(); }
 
+namespace {
+
+// The default assets folder, behind a lock: set once by an embedding program,
+// read by every profile and style lookup, maybe from several threads.
+struct DefaultAssets {
+  std::mutex mutex;
+  std::string dir = TOOLUSE_ASSETS_DIR;
+};
+
+DefaultAssets& default_assets() {
+  static DefaultAssets d;
+  return d;
+}
+
+}  // namespace
+
 std::string assets_dir() {
   if (const char* env = std::getenv("TOOLUSE_ASSETS"); env && *env) return env;
-  return TOOLUSE_ASSETS_DIR;
+  DefaultAssets& d = default_assets();
+  std::lock_guard lock(d.mutex);
+  return d.dir;
+}
+
+void set_default_assets_dir(std::string dir) {
+  DefaultAssets& d = default_assets();
+  std::lock_guard lock(d.mutex);
+  d.dir = std::move(dir);
 }
 
 std::vector<std::string> known_profiles() {

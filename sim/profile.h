@@ -96,8 +96,13 @@ std::shared_ptr<const Profile> load_profile(const std::string& name_or_path);
 std::shared_ptr<const Profile> parse_profile(std::shared_ptr<const toml::table> document,
                                              std::string source, std::string name);
 
-// The assets folder: $TOOLUSE_ASSETS if set, else the source tree's assets/.
+// The assets folder: $TOOLUSE_ASSETS if set, else the default: the source
+// tree's assets/, or the folder given to set_default_assets_dir.
 std::string assets_dir();
+// Replaces the default (not $TOOLUSE_ASSETS, which still wins): a copy
+// installed away from the source tree (the Python module under a prefix)
+// points it at the assets installed with it. Call before loading profiles.
+void set_default_assets_dir(std::string dir);
 // The profile names found in assets/profiles, sorted.
 std::vector<std::string> known_profiles();
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -54,6 +56,34 @@ TEST(MotorCsv, SeventeenDigitsRoundTrip) {
     EXPECT_EQ(std::stod(format_number(v)), v);
   }
   EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+}
+
+}  // namespace
+}  // namespace tooluse::apps
+
+namespace tooluse::apps {
+namespace {
+
+TEST(CheckMotorValues, NumbersGetTheMessagesOfTheTextReader) {
+  const std::vector<double> good(12, 0.25);
+  EXPECT_NO_THROW(check_motor_values(good, "m", 12));
+  auto message = [](const std::vector<double>& v) {
+    try {
+      check_motor_values(v, "M[7]", 12);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(std::vector<double>(11, 0.0)), "M[7]: expected 12 motor values, found 11");
+  std::vector<double> nan = good;
+  nan[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message(nan),
+            "M[7]: value 3 'nan' is not finite (NaN and infinity are not motor values)");
+  std::vector<double> inf = good;
+  inf[11] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message(inf),
+            "M[7]: value 12 '-inf' is not finite (NaN and infinity are not motor values)");
 }
 
 }  // namespace

@@ -96,6 +96,20 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   EXPECT_NE(unknown.err.find("H0-MB"), std::string::npos) << "lists the known ones: " << unknown.err;
   EXPECT_FALSE(fs::exists(out));
 
+  auto negative = run_tooluse("sweep --conditions H1 --seed-base -1 --iterations 10 --out " +
+                              out.string());
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_NE(negative.err.find("--seed-base"), std::string::npos) << negative.err;
+  auto wraps = run_tooluse("sweep --conditions H1 --trials 3 --seed-base 18446744073709551614 "
+                           "--iterations 10 --out " + out.string());
+  EXPECT_EQ(wraps.exit_code, 1);
+  EXPECT_NE(wraps.err.find("the seeds of 3 trials would pass 2^64 - 1"), std::string::npos)
+      << wraps.err;
+  auto run = run_tooluse("run --condition H1 --seed -1 --iterations 10 --out " + out.string());
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--seed"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+
   auto zero = run_tooluse("sweep --conditions H1 --trials 0 --iterations 10 --out " + out.string());
   EXPECT_EQ(zero.exit_code, 1);
   EXPECT_EQ(zero.err, "tooluse: error: --trials must be >= 1, got 0\n");

@@ -5,6 +5,9 @@ tooluse_test(render_tests
   view_test.cc
   style_test.cc
   scene_builder_test.cc
+  caption_test.cc
+  picture_test.cc
+  rgb_array_test.cc
   font_test.cc
   png_writer_test.cc
   painter_test.cc

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -153,6 +154,21 @@ TEST(Profile, SyntaxErrorNamesTheLine) {
   std::string path = edited_profile("alpha_y = 25.0", "alpha_y = = 25.0");
   std::string e = load_error(path);
   EXPECT_EQ(e.rfind(path + ":" + std::to_string(line_of("alpha_y = 25.0")) + ":", 0), 0u) << e;
+}
+
+TEST(Profile, TheDefaultAssetsFolderCanBeMovedButTheVariableWins) {
+  // What the installed Python module does: its own copy of the assets.
+  const std::string original = assets_dir();
+  const char* variable = std::getenv("TOOLUSE_ASSETS");
+  if (variable && *variable) GTEST_SKIP() << "TOOLUSE_ASSETS is set";
+  set_default_assets_dir("/nonexistent/assets");
+  EXPECT_EQ(assets_dir(), "/nonexistent/assets");
+  EXPECT_TRUE(known_profiles().empty());
+  setenv("TOOLUSE_ASSETS", original.c_str(), 1);
+  EXPECT_EQ(assets_dir(), original);
+  unsetenv("TOOLUSE_ASSETS");
+  set_default_assets_dir(original);
+  EXPECT_EQ(known_profiles(), (std::vector<std::string>{"cogsci2016", "paper"}));
 }
 
 }  // namespace

@@ -1,0 +1,73 @@
+// tooluse.run's C++ half: `tooluse run` without the command line. The
+// options fill the same learning::RunOptions the CLI fills, and
+// learning::run_experiment runs with the GIL released, so the folder, its
+// bytes and the error messages are the CLI's. Ctrl-C (or an exception in
+// the progress callback) stops the run as a kill would: the folder keeps
+// its last snapshot and `resume=True` continues it.
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "learning/experiment.h"
+#include "python/bindings.h"
+
+namespace tooluse::python {
+
+namespace py = pybind11;
+
+namespace {
+
+py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed, std::string out,
+             std::string profile, std::string engine, std::optional<std::string> contact,
+             std::optional<std::string> interest, std::optional<std::string> learning_rule,
+             std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
+             bool log_samples, py::object progress) {
+  learning::RunOptions o;
+  learning::TrialConfig& t = o.trial;
+  t.condition = std::move(condition);
+  t.iterations = iterations;
+  t.seed = seed;
+  t.profile = std::move(profile);
+  t.engine = std::move(engine);
+  t.contact = contact.value_or("");
+  t.interest = interest.value_or("");
+  t.learning_rule = learning_rule.value_or("");
+  t.measure_every = measure_every;
+  o.out = out;
+  o.checkpoint_every = checkpoint_every;
+  o.resume = resume;
+  o.log_samples = log_samples;
+  // Called about every 0.2 s from the runner's thread, without the GIL.
+  o.progress = [&progress](std::int64_t done, std::int64_t total, double seconds) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (!progress.is_none()) progress(done, total, seconds);
+  };
+  learning::RunResult r;
+  {
+    py::gil_scoped_release release;
+    r = learning::run_experiment(o);
+  }
+  py::dict d;
+  d["already_complete"] = r.already_complete;
+  d["resumed_from"] = r.resumed_from;
+  d["seconds"] = r.seconds;
+  d["iterations_per_second"] = r.iterations_per_second;
+  return d;
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("run", &run, py::arg("condition"), py::arg("iterations"), py::arg("seed"), py::arg("out"),
+        py::arg("profile"), py::arg("engine"), py::arg("contact"), py::arg("interest"),
+        py::arg("learning_rule"), py::arg("measure_every"), py::arg("checkpoint_every"),
+        py::arg("resume"), py::arg("log_samples"), py::arg("progress"),
+        "One trial into a run folder (see tooluse.run).");
+}
+
+}  // namespace tooluse::python

@@ -1,0 +1,209 @@
+"""The simulated scene: motor vectors in, sensory vectors and final states out, pictures."""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import _tooluse
+
+ArrayLike = npt.ArrayLike
+Step = Union[int, str, None]
+
+
+class Execution(NamedTuple):
+    """What one movement (or a batch of them) produced.
+
+    ``sensory``: the clipped sensory vector, float64, shape ``(S,)`` (``(N, S)``
+    for a batch), columns named by :attr:`Environment.sensory_names`
+    (S = 25: hand x, y and gripper at the 3 sample steps, the far ends of
+    stick 1 and stick 2, the sphere's final x, y, the id of the box holding
+    it, the distance to the nearest box centre).
+
+    ``final``: the true final state, unclipped, float64, shape ``(10,)``
+    (``(N, 10)``), columns named by :attr:`Environment.final_names`: hand
+    x, y; stick 1 far end x, y; stick 2 far end x, y; sphere x, y; held
+    (0 none, 1 stick 1, 2 stick 2, 3 both); box id (0 none).
+
+    The columns are those of ``tooluse execute --final-state``.
+    """
+
+    sensory: np.ndarray
+    final: np.ndarray
+
+
+class Environment:
+    """The arm, the two sticks, the sphere and the boxes, with one engine.
+
+    Parameters are those of ``tooluse execute``:
+
+    profile
+        ``"paper"``, ``"cogsci2016"`` or the path of a profile ``.toml`` file.
+    engine
+        ``"analytic"`` (closed form, the reference) or ``"box2d"``.
+    contact
+        Box2D only: ``"kinematic"`` (the default for box2d) or ``"physical"``;
+        ``None`` for the analytic engine (anything else is an error).
+
+    Raises :class:`tooluse.InputError` with the CLI's message on an unknown
+    or invalid profile, engine or contact mode.
+
+    An Environment may be shared between threads: calls on it are
+    serialised (it keeps scratch state); use one per thread to run in
+    parallel. :meth:`execute_batch` releases the GIL while it runs.
+    """
+
+    def __init__(self, profile: str = "paper", engine: str = "analytic",
+                 contact: Optional[str] = None) -> None:
+        self._env = _tooluse.Environment(str(profile), engine, contact)
+
+    # -- the layout ---------------------------------------------------------
+
+    @property
+    def profile(self) -> str:
+        """The profile's name (its file stem)."""
+        return self._env.profile
+
+    @property
+    def profile_source(self) -> str:
+        """The profile file that was read."""
+        return self._env.profile_source
+
+    @property
+    def engine(self) -> str:
+        """``"analytic"`` or ``"box2d"``."""
+        return self._env.engine
+
+    @property
+    def contact(self) -> Optional[str]:
+        """``"kinematic"`` or ``"physical"`` for box2d, ``None`` for analytic."""
+        return self._env.contact
+
+    @property
+    def motor_dims(self) -> int:
+        """Length of a motor vector (12 for both shipped profiles)."""
+        return self._env.motor_dims
+
+    @property
+    def sensory_dims(self) -> int:
+        """Length of the sensory vector (25)."""
+        return len(self._env.sensory_names)
+
+    @property
+    def steps(self) -> int:
+        """Movement steps (50); a frame's ``step`` is in ``0..steps-1``."""
+        return self._env.steps
+
+    @property
+    def sensory_names(self) -> list[str]:
+        """The sensory columns' names (``"hand_x_12"``, ..., ``"box_distance"``),
+        as ``tooluse execute --header`` writes them."""
+        return self._env.sensory_names
+
+    @property
+    def final_names(self) -> list[str]:
+        """The final-state columns' names (``"final_hand_x"``, ..., ``"held"``, ``"box"``)."""
+        return self._env.final_names
+
+    @property
+    def spaces(self) -> dict[str, Tuple[int, int]]:
+        """The sensory spaces: name -> (offset, size) into the sensory vector
+        (hand, stick1, stick2, object, boxes)."""
+        return self._env.spaces
+
+    @property
+    def sensory_bounds(self) -> np.ndarray:
+        """Bounds the sensory values are clipped to: float64, shape ``(S, 2)`` (min, max)."""
+        return self._env.sensory_bounds
+
+    # -- execution ----------------------------------------------------------
+
+    def execute(self, m: ArrayLike) -> Execution:
+        """Execute one motor vector.
+
+        ``m``: ``motor_dims`` finite numbers (a list, tuple or array); values
+        outside [-1, 1] are clipped (that is the model). Returns
+        ``Execution(sensory, final)``: float64 arrays of shapes ``(S,)`` and
+        ``(10,)``, equal to ``tooluse execute --final-state`` for the same vector.
+
+        Raises :class:`tooluse.InputError` on a wrong length or a NaN or
+        infinite value (``"m: value 3 'nan' is not finite (NaN and infinity
+        are not motor values)"``).
+        """
+        sensory, final = self._env.execute(m)
+        return Execution(sensory, final)
+
+    def execute_batch(self, M: ArrayLike) -> Execution:
+        """Execute N motor vectors, one per row of ``M`` (N x ``motor_dims``).
+
+        Returns ``Execution(sensory, final)`` with shapes ``(N, S)`` and
+        ``(N, 10)``, row i for row i of ``M``: the same numbers as
+        :meth:`execute` row by row and as ``tooluse execute``. A C-contiguous
+        float64 array is read in place; anything else is converted first.
+        Every row is checked before any is executed (``"M[7]: value 3 'nan'
+        is not finite ..."``); the loop then runs with the GIL released.
+        """
+        sensory, final = self._env.execute_batch(M)
+        return Execution(sensory, final)
+
+    # -- pictures -----------------------------------------------------------
+
+    def render(self, m: Optional[ArrayLike] = None, *, step: Step = None,
+               snapshots: Optional[int] = None, size: Tuple[int, int] = (800, 800),
+               view: Optional[Sequence[float]] = None, caption: bool = True,
+               style: Optional[str] = None) -> np.ndarray:
+        """Draw the scene, or what the engine did with one movement, as ``tooluse render``.
+
+        m
+            The motor vector; ``None``: the scene at rest.
+        step
+            A frame after step ``0..steps-1``, or ``"rest"``; ``None`` (the
+            default): the last step (the rest state without a movement).
+        snapshots
+            Instead of a frame, the whole movement in one picture with this
+            many ghosted earlier poses (``1..steps``) and the paths of the
+            hand, of the sticks that moved and of the sphere.
+        size
+            ``(width, height)`` in pixels, each in 16..4096.
+        view
+            ``(xmin, xmax, ymin, ymax)`` of the scene shown (default: the
+            style's, every box visible); it grows to the image's aspect.
+        caption
+            ``False`` leaves out the caption (profile, engine, step, what is
+            held, where the sphere is).
+        style
+            A style ``.toml`` file (default: assets/render/style.toml).
+
+        Returns an ``(height, width, 3)`` ``uint8`` array, rows from the top
+        (gymnasium's ``rgb_array``): ``matplotlib.pyplot.imshow`` shows it as
+        is. Off screen (OSMesa): no display or GPU needed.
+        """
+        width, height = _size(size)
+        return self._env.render(m, step, snapshots, width, height,
+                                None if view is None else [float(v) for v in view],
+                                bool(caption), None if style is None else str(style))
+
+    def render_frames(self, m: ArrayLike, *, size: Tuple[int, int] = (800, 800),
+                      view: Optional[Sequence[float]] = None, caption: bool = True,
+                      style: Optional[str] = None) -> np.ndarray:
+        """Every step of one movement as frames, as ``tooluse render --frames``:
+        a ``(steps, height, width, 3)`` ``uint8`` array (e.g. for an animation)."""
+        width, height = _size(size)
+        return self._env.render_frames(m, width, height,
+                                       None if view is None else [float(v) for v in view],
+                                       bool(caption), None if style is None else str(style))
+
+    def __repr__(self) -> str:
+        contact = f", contact={self.contact!r}" if self.contact else ""
+        return f"Environment(profile={self.profile!r}, engine={self.engine!r}{contact})"
+
+
+def _size(size: Tuple[int, int]) -> Tuple[int, int]:
+    try:
+        width, height = size
+        return int(width), int(height)
+    except (TypeError, ValueError):
+        raise _tooluse.InputError(
+            f"size={size!r}: expected (width, height), each in 16..4096") from None

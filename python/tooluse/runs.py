@@ -1,0 +1,154 @@
+"""Trials: run one into a run folder (as ``tooluse run``) and read a run folder into pandas.
+
+The folder's files are described in docs/run-outputs.md; :class:`Run` holds
+each table as a DataFrame under the file's name.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+import pandas as pd
+
+from . import _tooluse
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+#: The tables of a run folder (``<name>.csv``), in docs/run-outputs.md's order.
+TABLES = ("exploration", "behaviours", "interests", "babbling", "tool_choices",
+          "sphere_positions")
+
+_EXPLORATION_COLUMNS = ["iteration", "space", "cells", "total", "fraction"]
+
+
+@dataclass
+class Run:
+    """A finished run folder, read.
+
+    ``config``: ``config.json`` (the resolved configuration); ``provenance``:
+    ``provenance.json`` (version, host, timings); one DataFrame per table
+    (columns as in the CSV header, docs/run-outputs.md):
+
+    - ``exploration``: iteration, space, cells, total, fraction
+    - ``behaviours``: phase, iteration, hand, stick, object
+    - ``interests``: iteration, module, interest (empty for flat conditions)
+    - ``babbling``: iteration, module (empty for flat conditions)
+    - ``tool_choices``: iteration, tool, goal_x, goal_y
+    - ``sphere_positions``: phase, iteration, x, y, box
+
+    ``samples``: ``samples.npy`` (float64, (100 + N) x 68) when the run was
+    made with ``log_samples=True``, else ``None``.
+    """
+
+    path: Path
+    config: dict[str, Any]
+    provenance: dict[str, Any]
+    exploration: pd.DataFrame
+    behaviours: pd.DataFrame
+    interests: pd.DataFrame
+    babbling: pd.DataFrame
+    tool_choices: pd.DataFrame
+    sphere_positions: pd.DataFrame
+    samples: Optional[np.ndarray] = field(default=None, repr=False)
+
+    @property
+    def condition(self) -> str:
+        return self.config["condition"]
+
+    @property
+    def seed(self) -> int:
+        return int(self.config["seed"])
+
+    def exploration_curves(self) -> pd.DataFrame:
+        """Fraction of cells reached against iterations: one row per measured
+        iteration, one column per space (hand, stick1, stick2, object, boxes)."""
+        curves = self.exploration.pivot(index="iteration", columns="space", values="fraction")
+        order = [s for s in ("hand", "stick1", "stick2", "object", "boxes") if s in curves]
+        return curves[order + [s for s in curves.columns if s not in order]]
+
+    def tables(self) -> dict[str, pd.DataFrame]:
+        """The tables by name (TABLES)."""
+        return {name: getattr(self, name) for name in TABLES}
+
+
+def load_run(dir: PathLike) -> Run:
+    """Read the run folder ``dir`` (written by :func:`run` or ``tooluse run``).
+
+    Raises :class:`tooluse.InputError` if it is not a folder, holds no
+    ``config.json``, is unfinished (a ``.checkpoint`` folder is left: resume
+    it) or a table is missing or unreadable.
+    """
+    path = Path(dir)
+    if not path.is_dir():
+        raise _tooluse.InputError(f"'{path}' is not a folder")
+    config_path = path / "config.json"
+    if not config_path.exists():
+        raise _tooluse.InputError(f"'{path}' holds no config.json: not a tooluse run folder")
+    if (path / ".checkpoint").exists():
+        raise _tooluse.InputError(
+            f"'{path}' holds an unfinished run (its .checkpoint folder is still there): "
+            "continue it with run(..., resume=True) or `tooluse run ... --resume`")
+    config = _read_json(config_path)
+    provenance_path = path / "provenance.json"
+    provenance = _read_json(provenance_path) if provenance_path.exists() else {}
+    tables = {}
+    for name in TABLES:
+        table = path / f"{name}.csv"
+        try:
+            tables[name] = pd.read_csv(table)
+        except FileNotFoundError:
+            raise _tooluse.InputError(f"'{table}' is missing: not a finished run") from None
+        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+            raise _tooluse.InputError(f"'{table}': cannot read the table: {e}") from None
+    columns = list(tables["exploration"].columns)
+    if columns != _EXPLORATION_COLUMNS:
+        raise _tooluse.InputError(f"'{path / 'exploration.csv'}': unexpected header {columns}")
+    samples_path = path / "samples.npy"
+    samples = np.load(samples_path) if samples_path.exists() else None
+    return Run(path=path, config=config, provenance=provenance, samples=samples, **tables)
+
+
+def run(condition: str, iterations: int, seed: int, out: PathLike, *,
+        profile: str = "paper", engine: str = "analytic", contact: Optional[str] = None,
+        interest: Optional[str] = None, learning_rule: Optional[str] = None,
+        measure_every: int = 5000, checkpoint_every: int = 10000, resume: bool = False,
+        log_samples: bool = False,
+        progress: Optional[Callable[[int, int, float], None]] = None) -> Run:
+    """One trial of ``condition`` into the folder ``out``, as ``tooluse run``, then
+    :func:`load_run` of it.
+
+    The arguments are ``tooluse run``'s options: the condition (H0-MB,
+    H0-GB, H0-TR, H1, H1-GR, H1-CL, H1-RMB), N iterations after the 100 of
+    bootstrap, the seed, the folder (new or empty, or the run's own with
+    ``resume=True``), the environment (``profile``, ``engine``, ``contact``),
+    ``interest`` (progress, deviation) and ``learning_rule`` (informative,
+    chain; ``None``: the profile's), ``measure_every`` (iterations between
+    exploration rows), ``checkpoint_every`` (iterations between resume
+    snapshots; 0: none) and ``log_samples`` (also write samples.npy). The
+    same arguments give the same files as the CLI, byte for byte.
+
+    ``progress(done, total, seconds)``, if given, is called about every
+    0.2 s. The run releases the GIL; Ctrl-C stops it as a kill would (the
+    folder keeps its last snapshot: ``resume=True`` continues it).
+
+    Raises :class:`tooluse.InputError` with the CLI's messages (which name
+    the CLI's options, e.g. ``--iterations must be positive (got 0)``).
+    """
+    if int(seed) < 0:
+        raise _tooluse.InputError(f"seed must be >= 0 (got {seed})")
+    _tooluse.run(condition, int(iterations), int(seed), os.fspath(out), str(profile), engine,
+                 contact, interest, learning_rule, int(measure_every), int(checkpoint_every),
+                 bool(resume), bool(log_samples), progress)
+    return load_run(out)
+
+
+def _read_json(path: Path) -> dict[str, Any]:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise _tooluse.InputError(f"'{path}' is not valid JSON: {e}") from None

@@ -1,0 +1,139 @@
+"""Bad input raises tooluse.InputError (a ValueError) with the CLI's message;
+never a crash (python/errors_binding.cc and the checks of every binding)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import tooluse
+
+GOOD = [0.1] * 12
+
+
+def message(f) -> str:
+    with pytest.raises(tooluse.InputError) as e:
+        f()
+    assert isinstance(e.value, ValueError)
+    return str(e.value)
+
+
+@pytest.mark.parametrize("kwargs,args", [
+    (dict(profile="nope"), ["--profile", "nope"]),
+    (dict(profile="/nonexistent/p.toml"), ["--profile", "/nonexistent/p.toml"]),
+    (dict(engine="bullet"), ["--engine", "bullet"]),
+    (dict(engine="box2d", contact="soft"), ["--engine", "box2d", "--contact", "soft"]),
+    (dict(engine="analytic", contact="physical"), ["--contact", "physical"]),
+])
+def test_environment_errors_are_the_clis(cli_error, kwargs, args):
+    assert message(lambda: tooluse.Environment(**kwargs)) == cli_error("execute", *args, input="")
+
+
+def test_bad_profile_file_is_the_clis(cli_error, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[environment]\nunknown = 1\n")
+    assert message(lambda: tooluse.Environment(str(bad))) == cli_error(
+        "execute", "--profile", bad, input="")
+
+
+@pytest.mark.parametrize("value,text", [(math.nan, "nan"), (math.inf, "inf"),
+                                        (-math.inf, "-inf")])
+def test_non_finite_motor_values_say_what_the_cli_says(cli_error, value, text):
+    env = tooluse.Environment()
+    m = list(GOOD)
+    m[2] = value
+    cli = cli_error("execute", input=",".join(map(str, m[:2])) + f",{text}," +
+                    ",".join(map(str, m[3:])) + "\n")
+    # The CLI names the line of its input, the module the argument.
+    assert cli == f"<stdin>:1: value 3 '{text}' is not finite (NaN and infinity are not motor values)"
+    assert message(lambda: env.execute(m)) == cli.replace("<stdin>:1", "m")
+    M = np.array([GOOD, GOOD, m])
+    assert message(lambda: env.execute_batch(M)) == cli.replace("<stdin>:1", "M[2]")
+    assert message(lambda: env.render(m)) == cli.replace("<stdin>:1", "m")
+
+
+def test_wrong_lengths_and_shapes():
+    env = tooluse.Environment()
+    assert message(lambda: env.execute(GOOD[:11])) == "m: expected 12 motor values, found 11"
+    assert message(lambda: env.execute([])) == "m: expected 12 motor values, found 0"
+    assert message(lambda: env.execute([GOOD])) == (
+        "m: expected a vector of 12 motor values, got an array of shape (1, 12)")
+    assert message(lambda: env.execute(0.5)) == (
+        "m: expected a vector of 12 motor values, got an array of shape ()")
+    assert message(lambda: env.execute_batch(np.zeros((3, 11)))) == (
+        "M: expected an N x 12 array of motor vectors, got shape (3, 11)")
+    assert message(lambda: env.execute_batch(GOOD)) == (
+        "M: expected an N x 12 array of motor vectors, got shape (12,)")
+    assert message(lambda: env.execute_batch(np.zeros((2, 3, 12)))) == (
+        "M: expected an N x 12 array of motor vectors, got shape (2, 3, 12)")
+    with pytest.raises((TypeError, ValueError)):
+        env.execute(["a"] * 12)
+
+
+def test_a_bad_row_stops_the_batch_before_anything_runs():
+    env = tooluse.Environment()
+    M = np.zeros((1000, 12))
+    M[999, 0] = np.nan
+    assert message(lambda: env.execute_batch(M)).startswith("M[999]: value 1 'nan'")
+
+
+def test_render_errors():
+    env = tooluse.Environment()
+    assert message(lambda: env.render(GOOD, step=50)) == (
+        "step=50: expected 'rest' or a step in 0..49")
+    assert message(lambda: env.render(GOOD, step=-1)) == (
+        "step=-1: expected 'rest' or a step in 0..49")
+    assert message(lambda: env.render(GOOD, step=10**30)).startswith("step=1000000000000000000000000000000:")
+    assert message(lambda: env.render(GOOD, step="last")) == (
+        "step='last': expected 'rest' or a step in 0..49")
+    assert message(lambda: env.render(GOOD, snapshots=51)) == (
+        "snapshots=51: expected 1..50 ghosted poses")
+    assert message(lambda: env.render(GOOD, step=3, snapshots=2)) == (
+        "choose one of step and snapshots")
+    assert message(lambda: env.render(step=3)).startswith("no movement given")
+    assert message(lambda: env.render(snapshots=3)).startswith("no movement given")
+    assert message(lambda: env.render(size=(8, 800))) == (
+        "size=(8, 800): expected (width, height), each in 16..4096")
+    assert message(lambda: env.render(size=800)) == (
+        "size=800: expected (width, height), each in 16..4096")
+    assert "inverted" in message(lambda: env.render(view=(1, -1, 0, 1)))
+    assert "4 numbers" in message(lambda: env.render(view=(1, 2, 3)))
+    assert "style" in message(lambda: env.render(style="/nonexistent.toml"))
+
+
+def test_render_style_error_is_the_clis(cli_error, tmp_path):
+    env = tooluse.Environment()
+    assert message(lambda: env.render(style="/nonexistent.toml")) == cli_error(
+        "render", "--style", "/nonexistent.toml", "--step", "rest", "--output", tmp_path / "x.png")
+
+
+def test_run_errors_are_the_clis(cli_error, tmp_path):
+    cases = [
+        (dict(condition="H9"), ["--condition", "H9"]),
+        (dict(iterations=0), ["--iterations", "0"]),
+        (dict(measure_every=0), ["--measure-every", "0"]),
+        (dict(interest="boredom"), ["--interest", "boredom"]),
+        (dict(learning_rule="greedy"), ["--learning-rule", "greedy"]),
+        (dict(engine="box2d", contact="soft"), ["--engine", "box2d", "--contact", "soft"]),
+        (dict(checkpoint_every=-1), ["--checkpoint-every", "-1"]),
+    ]
+    for k, (kwargs, args) in enumerate(cases):
+        py_out, cli_out = tmp_path / f"py{k}", tmp_path / f"cli{k}"
+        options = {"--condition": "H1", "--iterations": "100", "--seed": "1", "--out": cli_out}
+        options.update(zip(args[::2], args[1::2]))
+        cli_args = ["run"] + [word for pair in options.items() for word in pair]
+        expected = cli_error(*cli_args).replace(str(cli_out), str(py_out))
+        call = {**dict(condition="H1", iterations=100, seed=1, out=py_out), **kwargs}
+        assert message(lambda: tooluse.run(**call)) == expected, kwargs
+    assert message(lambda: tooluse.run("H1", 10, -1, tmp_path / "neg")) == "seed must be >= 0 (got -1)"
+
+
+def test_run_into_a_used_folder(cli_error, tmp_path):
+    out = tmp_path / "used"
+    out.mkdir()
+    (out / "note.txt").write_text("x")
+    expected = cli_error("run", "--condition", "H1", "--iterations", "10", "--seed", "1",
+                         "--out", out)
+    assert message(lambda: tooluse.run("H1", 10, 1, out)) == expected

@@ -1,0 +1,143 @@
+"""tooluse.run and tooluse.load_run (python/tooluse/runs.py, python/run_binding.cc):
+the CLI's run folder, byte for byte, read into pandas."""
+
+from __future__ import annotations
+
+import filecmp
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import tooluse
+from test_gil import longest_pause_of_a_python_thread_during
+
+DETERMINED = ["config.json"] + [f"{t}.csv" for t in tooluse.TABLES]
+
+
+def cli_run(cli, out, *args):
+    r = cli("run", "--out", out, *args)
+    assert r.returncode == 0, r.stderr
+
+
+def test_run_writes_the_clis_files(cli, tmp_path):
+    run = tooluse.run("H1", 600, seed=3, out=tmp_path / "py", measure_every=200)
+    cli_run(cli, tmp_path / "cli", "--condition", "H1", "--iterations", "600", "--seed", "3",
+            "--measure-every", "200")
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert run.condition == "H1" and run.seed == 3
+    assert run.config["iterations"] == 600 and run.config["engine"] == "analytic"
+    assert run.provenance["iterations_stepped"] == 700
+
+
+def test_other_options_reach_the_trial(cli, tmp_path):
+    kwargs = dict(profile="cogsci2016", interest="deviation", learning_rule="chain",
+                  measure_every=100, checkpoint_every=0, log_samples=True)
+    run = tooluse.run("H1-CL", 300, 5, tmp_path / "py", **kwargs)
+    cli_run(cli, tmp_path / "cli", "--condition", "H1-CL", "--iterations", "300", "--seed", "5",
+            "--profile", "cogsci2016", "--interest", "deviation", "--learning-rule", "chain",
+            "--measure-every", "100", "--checkpoint-every", "0", "--log-samples")
+    for name in DETERMINED + ["samples.npy"]:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert run.samples.shape == (400, 68) and run.samples.dtype == np.float64
+
+
+def test_box2d_run(cli, tmp_path):
+    run = tooluse.run("H0-MB", 100, 2, tmp_path / "py", engine="box2d", contact="physical")
+    cli_run(cli, tmp_path / "cli", "--condition", "H0-MB", "--iterations", "100", "--seed", "2",
+            "--engine", "box2d", "--contact", "physical")
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert run.config["contact"] == "physical"
+
+
+def test_tables_are_dataframes(tmp_path):
+    run = tooluse.run("H1", 1000, 1, tmp_path / "r", measure_every=250)
+    assert list(run.exploration.columns) == ["iteration", "space", "cells", "total", "fraction"]
+    assert list(run.behaviours.columns) == ["phase", "iteration", "hand", "stick", "object"]
+    assert list(run.interests.columns) == ["iteration", "module", "interest"]
+    assert list(run.babbling.columns) == ["iteration", "module"]
+    assert list(run.tool_choices.columns) == ["iteration", "tool", "goal_x", "goal_y"]
+    assert list(run.sphere_positions.columns) == ["phase", "iteration", "x", "y", "box"]
+    assert len(run.babbling) == 1000
+    assert set(run.tables()) == set(tooluse.TABLES)
+    assert all(isinstance(t, pd.DataFrame) for t in run.tables().values())
+    curves = run.exploration_curves()
+    assert list(curves.columns) == ["hand", "stick1", "stick2", "object", "boxes"]
+    assert list(curves.index) == [0, 250, 500, 750, 1000]
+    assert curves["hand"].is_monotonic_increasing
+    assert run.samples is None
+    again = tooluse.load_run(tmp_path / "r")
+    pd.testing.assert_frame_equal(again.exploration, run.exploration)
+
+
+def test_flat_conditions_have_empty_module_tables(tmp_path):
+    run = tooluse.run("H0-GB", 200, 1, tmp_path / "r")
+    assert run.interests.empty and run.babbling.empty
+    assert list(run.interests.columns) == ["iteration", "module", "interest"]
+
+
+def test_load_run_errors(tmp_path):
+    with pytest.raises(tooluse.InputError, match="is not a folder"):
+        tooluse.load_run(tmp_path / "missing")
+    with pytest.raises(tooluse.InputError, match="holds no config.json"):
+        tooluse.load_run(tmp_path)
+    tooluse.run("H0-MB", 100, 1, tmp_path / "r")
+    (tmp_path / "r" / "babbling.csv").unlink()
+    with pytest.raises(tooluse.InputError, match="babbling.csv' is missing"):
+        tooluse.load_run(tmp_path / "r")
+
+
+def test_a_stopped_run_resumes_to_the_same_files(tmp_path):
+    options = dict(checkpoint_every=100)
+    tooluse.run("H1", 3000, 4, tmp_path / "whole", **options)
+    calls = []
+
+    def stop(done, total, seconds):
+        # The first report comes after 256 iterations, past the first snapshot (200).
+        calls.append((done, total))
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        tooluse.run("H1", 3000, 4, tmp_path / "part", progress=stop, **options)
+    assert calls == [(256, 3100)]
+    with pytest.raises(tooluse.InputError, match="unfinished run"):
+        tooluse.load_run(tmp_path / "part")
+    with pytest.raises(tooluse.InputError, match="pass --resume"):
+        tooluse.run("H1", 3000, 4, tmp_path / "part", **options)
+    tooluse.run("H1", 3000, 4, tmp_path / "part", resume=True, **options)
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "whole" / name, tmp_path / "part" / name,
+                           shallow=False), name
+    # On a finished run, resume does nothing and reads it.
+    assert tooluse.run("H1", 3000, 4, tmp_path / "part", resume=True,
+                       **options).config["seed"] == 4
+
+
+def test_progress_reaches_the_end(tmp_path):
+    seen = []
+    tooluse.run("H0-MB", 2000, 1, tmp_path / "r",
+                progress=lambda done, total, seconds: seen.append(done))
+    assert seen[-1] == 2100
+
+
+def test_run_releases_the_gil(tmp_path):
+    duration, gap, ticks = longest_pause_of_a_python_thread_during(
+        lambda: tooluse.run("H1", 20000, 1, tmp_path / "r", checkpoint_every=0))
+    assert gap < 0.5 * duration, (duration, gap, ticks)
+
+
+def test_ctrl_c_stops_a_run(tmp_path):
+    import _thread
+    import threading
+    import time
+
+    timer = threading.Timer(0.3, _thread.interrupt_main)  # as SIGINT does
+    timer.start()
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        tooluse.run("H1", 1_000_000, 1, tmp_path / "r", checkpoint_every=0)
+    timer.join()
+    assert time.perf_counter() - t0 < 10
+    assert (tmp_path / "r" / ".checkpoint").exists()
