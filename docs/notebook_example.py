@@ -37,7 +37,7 @@ print(dict(zip(env.final_names, final.round(3))))
 # resume=True: running the cell again reads the finished run instead of failing.
 run = tooluse.run("H1", ITERATIONS, seed=1, out=OUT / "h1-seed1", measure_every=250,
                   log_samples=True, resume=True)
-print(run.provenance.get("iterations_per_second"), "iterations per second")
+print(f"{run.provenance['iterations_per_second']:.0f} iterations per second")
 curves = run.exploration_curves()  # iteration x space: fraction of cells reached
 print(curves.tail(3))
 
