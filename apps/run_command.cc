@@ -8,7 +8,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
-#include "apps/seed_validator.h"
+#include "apps/integer_validators.h"
 #include "learning/condition.h"
 #include "learning/experiment.h"
 

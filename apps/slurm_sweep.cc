@@ -45,10 +45,11 @@ namespace {
 // #SBATCH lines are not shell words: a path with blanks or quotes cannot be
 // written into them reliably, so it is refused rather than mangled.
 void check_script_path(const std::string& what, const std::string& path) {
-  if (path.find_first_of(" \t\n\"'\\$`") != std::string::npos) {
+  if (path.find_first_of(" \t\n\"'\\$`%") != std::string::npos) {
     throw core::InputError(what + " '" + path +
                            "': a path written into Slurm scripts cannot hold blanks, quotes, "
-                           "'\\', '$' or '`'; choose another folder");
+                           "'\\', '$', '`' or '%' (Slurm expands %A, %a, ... in log paths); "
+                           "choose another folder");
   }
 }
 
@@ -69,11 +70,18 @@ void write_script(const fs::path& path, const std::string& text) {
 std::string submit(const std::vector<std::string>& args) {
   const core::ProcessResult r = core::run_process(args);
   std::string id = r.out.substr(0, r.out.find_first_of(";\n"));
-  if (r.exit_code != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
-    std::string err = r.err.empty() ? r.out : r.err;
-    while (!err.empty() && err.back() == '\n') err.pop_back();
+  std::string err = r.err.empty() ? r.out : r.err;
+  while (!err.empty() && err.back() == '\n') err.pop_back();
+  if (r.exit_code != 0) {
     throw core::InputError(shell_join(args) + " failed (exit " + std::to_string(r.exit_code) +
                            "): " + err);
+  }
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
+    // sbatch said it succeeded: the job may well be queued. Resubmitting
+    // blindly would queue it twice.
+    throw core::InputError(shell_join(args) + " exited 0 but printed no job id ('" + err +
+                           "'); the job may have been submitted: check squeue before "
+                           "submitting again");
   }
   return id;
 }
@@ -109,10 +117,15 @@ void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& 
   if (!jobs.tasks.empty() && (o.time.empty() || o.mem.empty())) {
     std::vector<TrialSizing> sizings;
     for (const std::string& c : s.conditions) {
+      // Sized on its first trial still to run; a condition with none left is not sized.
       PlannedTrial first;
-      for (const auto& p : plan) {
-        if (p.condition == c) { first = p; break; }
+      for (const int t : jobs.tasks) {
+        if (plan[static_cast<std::size_t>(t)].condition == c) {
+          first = plan[static_cast<std::size_t>(t)];
+          break;
+        }
       }
+      if (first.condition.empty()) continue;
       TrialSizing z = size_trial(run_options(s, first).trial, 20000, o.sizing_seconds);
       char line[256];
       std::snprintf(line, sizeof line,
@@ -128,11 +141,9 @@ void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& 
     const TaskResources r = task_resources(sizings);
     if (jobs.time.empty()) jobs.time = slurm_time(r.minutes);
     if (jobs.mem.empty()) jobs.mem = std::to_string(r.megabytes) + "M";
+    std::string given = !o.time.empty() ? "--time" : (!o.mem.empty() ? "--mem" : "none");
     jobs.notes.push_back("--time and --mem: the largest estimate, time x 2 + 5 min, memory x 1.5 + "
-                         "128 MB (given on the command line: " +
-                         std::string(o.time.empty() ? "" : "--time ") +
-                         std::string(o.mem.empty() ? "" : "--mem ") +
-                         (o.time.empty() && o.mem.empty() ? "none" : "") + ")");
+                         "128 MB (given on the command line: " + given + ")");
   } else if (!jobs.tasks.empty()) {
     jobs.notes.push_back("--time and --mem as given on the command line");
   }

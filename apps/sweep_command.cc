@@ -15,7 +15,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
-#include "apps/seed_validator.h"
+#include "apps/integer_validators.h"
 #include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
 #include "core/atomic_file.h"
@@ -349,8 +349,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--task", o->task,
                   "run only trial TASK of the sweep (0-based, condition-major), as one array "
                   "task does")
-      ->check(CLI::NonNegativeNumber)
-      ->excludes(slurm);
+      ->check(index_validator("task"))
+      ->excludes(slurm)
+      ->excludes("--jobs");  // one trial: nothing to run at a time
   slurm->excludes("--jobs");  // the cluster decides how many run at once
   cmd->callback([o] { run_sweep(*o); });
 }

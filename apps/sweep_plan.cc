@@ -7,6 +7,7 @@
 #include "apps/shell_words.h"
 #include "core/error.h"
 #include "learning/condition.h"
+#include "learning/trial.h"
 
 namespace tooluse::apps {
 
@@ -39,6 +40,14 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   if (s.seed_base > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(s.trials - 1)) {
     throw core::InputError("--seed-base " + std::to_string(s.seed_base) + ": the seeds of " +
                            std::to_string(s.trials) + " trials would pass 2^64 - 1");
+  }
+
+  // A trial of each condition is built (profile, engine, contact, interest,
+  // rule resolved) before anything is written: a typo is refused here, not
+  // by every trial later, and never recorded in a manifest.
+  for (const std::string& c : s.conditions) {
+    learning::RunOptions r = run_options(s, {c, 0, s.seed_base, s.out});
+    const learning::Trial check(r.trial);
   }
 
   const fs::path manifest = s.out / kManifestName;

@@ -38,9 +38,11 @@ struct PlannedTrial {
   std::filesystem::path folder;    // out/<condition>/trial-<kk>
 };
 
-// Validates the settings (conditions, trials >= 1, iterations >= 1), resolves
-// the condition list and, if `out` already holds a manifest, checks that it
-// was made with the same settings (else core::InputError saying what differs).
+// Validates the settings (conditions, trials >= 1, iterations >= 1, and that
+// a trial of each condition can be built: profile, engine, contact, interest,
+// rule), resolves the condition list and, if `out` already holds a manifest,
+// checks that it was made with the same settings (else core::InputError
+// saying what differs). Writes nothing.
 std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
 
 // The settings that define the sweep's results (not jobs, not timings).

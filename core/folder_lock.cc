@@ -1,30 +1,49 @@
 #include "core/folder_lock.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "core/error.h"
 
 namespace tooluse::core {
 
-FolderLock::FolderLock(const std::filesystem::path& folder) {
-  fd_ = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / kFileName) {
+  fd_ = open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw InputError("cannot open the folder '" + folder.string() + "': " + std::strerror(errno));
+    throw InputError("cannot open the lock file '" + path_.string() + "': " +
+                     std::strerror(errno));
   }
-  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  struct flock lock = {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;  // the whole file
+  if (fcntl(fd_, F_OFD_SETLK, &lock) == 0) {
+    held_ = true;
+    return;
+  }
   const int error = errno;
-  close(fd_);
-  fd_ = -1;
-  if (error == EWOULDBLOCK) {
+  if (error == EAGAIN || error == EACCES) {
+    close(fd_);
+    fd_ = -1;
     throw InputError("'" + folder.string() +
                      "' is in use by another tooluse process (the same trial started twice?); "
                      "wait until it ends, then run this again to resume");
   }
+  std::fprintf(stderr,
+               "tooluse: warning: cannot lock '%s' (%s): this file system has no locks; make "
+               "sure no other process works in this folder\n",
+               path_.c_str(), std::strerror(error));
+}
+
+void FolderLock::remove() {
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // first, so that no one locks the file we are leaving
+  close(fd_);
+  fd_ = -1;
+  held_ = false;
 }
 
 FolderLock::~FolderLock() {

@@ -36,7 +36,13 @@ nlohmann::json read_json(const fs::path& p) {
   }
 }
 
-bool empty_folder(const fs::path& p) { return fs::is_empty(p); }
+// Empty but for the lock file a killed run leaves behind.
+bool empty_folder(const fs::path& p) {
+  for (const auto& e : fs::directory_iterator(p)) {
+    if (e.path().filename() != core::FolderLock::kFileName) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -77,7 +83,16 @@ RunResult run_experiment(const RunOptions& options) {
                            ec.message());
   }
   // Held to the end of the run: a second process on this folder stops here.
-  const core::FolderLock lock(out);
+  // A finished folder keeps no lock file, however this call ends (finished
+  // now, found finished, or refused).
+  core::FolderLock lock(out);
+  struct RemoveLockIfFinished {
+    core::FolderLock& lock;
+    const fs::path& out;
+    ~RemoveLockIfFinished() {
+      if (run_finished(out)) lock.remove();
+    }
+  } remove_lock_if_finished{lock, out};
   const bool existing = !empty_folder(out);
   if (existing && !options.resume) throw not_empty();
   if (existing) {

@@ -227,6 +227,17 @@ TEST(SlurmSweep, AFailingSbatchIsReportedWithItsMessage) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST(SlurmSweep, AnSbatchThatPrintsNoIdIsNotTakenForAFailure) {
+  const fs::path dir = fresh("submit_no_id");
+  FakeSbatch sbatch(dir, "echo 'Submitted batch job 55'; exit 0\n");
+  auto r = run_in(dir, std::string(kDemo) + " --submit");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("exited 0 but printed no job id ('Submitted batch job 55'); the job may "
+                       "have been submitted: check squeue"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(SlurmSweep, NoSbatchInPathIsAClearError) {
   const fs::path dir = fresh("no_sbatch");
   const std::string old = getenv("PATH");
@@ -251,8 +262,22 @@ TEST(SlurmSweep, BadOptionsAreRefusedClearly) {
       {"--submit", "--submit requires --slurm"},
       {"--time 10", "--time requires --slurm"},
       {"--task 0", "tooluse: error: --task: 's/sweep.json' is not found; prepare the sweep first"},
-      {"--task -1", "--task"},
+      {"--task -1", "--task: a task is an index in 0..2147483647, got '-1'"},
+      {"--task 0 --jobs 2", "--jobs excludes --task"},
   };
+  std::vector<Case> cases_extra;
+  for (const char* typo : {"--profile nope", "--engine nope", "--interest nope",
+                           "--learning-rule nope", "--contact physical"}) {
+    // Refused before anything is written, with or without sizing.
+    cases_extra.push_back({std::string("--slurm --time 10 --mem 1G ") + typo, "tooluse: error: "});
+    cases_extra.push_back({std::string("--slurm ") + typo, "tooluse: error: "});
+  }
+  for (const Case& c : cases_extra) {
+    auto r = run_in(dir, base + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "s")) << c.args << ": nothing written";
+  }
   for (const Case& c : cases) {
     auto r = run_in(dir, base + c.args);
     EXPECT_NE(r.exit_code, 0) << c.args;
@@ -269,10 +294,15 @@ TEST(SlurmSweep, BadOptionsAreRefusedClearly) {
   EXPECT_NE(other.err.find("holds a sweep made with other settings (trials was 1, now 2)"),
             std::string::npos)
       << other.err;
-  auto blank = run_in(dir, "sweep --conditions H1 --iterations 100 --out 'my sweep' --slurm");
-  EXPECT_EQ(blank.exit_code, 1);
-  EXPECT_NE(blank.err.find("cannot hold blanks"), std::string::npos) << blank.err;
-  EXPECT_FALSE(fs::exists(dir / "my sweep"));
+  for (const char* odd : {"my sweep", "sw%A", "it's"}) {
+    auto r = run_in(dir, std::string("sweep --conditions H1 --iterations 100 --out \"") + odd +
+                             "\" --slurm");
+    EXPECT_EQ(r.exit_code, 1) << odd;
+    EXPECT_NE(r.err.find("a path written into Slurm scripts cannot hold blanks"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / odd)) << odd;
+  }
 }
 
 }  // namespace

@@ -105,9 +105,15 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   EXPECT_EQ(wraps.exit_code, 1);
   EXPECT_NE(wraps.err.find("the seeds of 3 trials would pass 2^64 - 1"), std::string::npos)
       << wraps.err;
-  auto run = run_tooluse("run --condition H1 --seed -1 --iterations 10 --out " + out.string());
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.err.find("--seed"), std::string::npos) << run.err;
+  for (const char* seed : {"-1", "18446744073709551616", "1e3"}) {
+    auto run = run_tooluse(std::string("run --condition H1 --iterations 10 --seed ") + seed +
+                           " --out " + out.string());
+    EXPECT_NE(run.exit_code, 0) << seed;
+    EXPECT_NE(run.err.find(std::string("--seed: a seed is an integer in 0..18446744073709551615, "
+                                       "got '") + seed + "'"),
+              std::string::npos)
+        << run.err;
+  }
   EXPECT_FALSE(fs::exists(out));
 
   auto zero = run_tooluse("sweep --conditions H1 --trials 0 --iterations 10 --out " + out.string());

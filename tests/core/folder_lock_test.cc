@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 
@@ -36,7 +37,17 @@ TEST(FolderLock, ASecondHolderIsRefusedUntilTheFirstLetsGo) {
   }
   FolderLock again(d);  // released with the first
   EXPECT_TRUE(again.held());
-  EXPECT_TRUE(fs::is_empty(d)) << "no lock file left behind";
+  EXPECT_TRUE(fs::exists(d / FolderLock::kFileName));
+  again.remove();
+  EXPECT_TRUE(fs::is_empty(d)) << "remove() leaves no lock file";
+  EXPECT_FALSE(again.held());
+}
+
+TEST(FolderLock, ALeftOverLockFileOfAKilledProcessDoesNotLock) {
+  const fs::path d = fresh("leftover");
+  std::ofstream(d / FolderLock::kFileName) << "";
+  FolderLock lock(d);
+  EXPECT_TRUE(lock.held());
 }
 
 TEST(FolderLock, AnotherProcessIsRefusedToo) {
