@@ -58,7 +58,7 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
-set(python_files __init__.py environment.py runs.py _tooluse.pyi py.typed)
+set(python_files __init__.py environment.py runs.py _checks.py _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)
   add_custom_command(OUTPUT ${package_dir}/${file}

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -66,11 +67,16 @@ class Renderer {
   std::mutex mutex;  // held while drawing
 
   // The style file's contents and a painter for it (caller holds `mutex`).
+  // Read again when the file changed, as the CLI would read it each time: a
+  // user editing a style in a notebook session sees the edit.
   const render::Style& style(const std::string& path) {
-    if (!style_ || path != path_) {
+    std::error_code ec;
+    const auto modified = std::filesystem::last_write_time(path, ec);
+    if (!style_ || path != path_ || ec || modified != modified_) {
       painter_.reset();
       style_ = std::make_unique<render::Style>(render::load_style(path));
       path_ = path;
+      modified_ = modified;
     }
     return *style_;
   }
@@ -81,6 +87,7 @@ class Renderer {
 
  private:
   std::string path_;
+  std::filesystem::file_time_type modified_{};
   std::unique_ptr<render::Style> style_;
   std::unique_ptr<render::Painter> painter_;
 };

@@ -1,5 +1,6 @@
 #include "render/view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -16,6 +17,19 @@ void validate_view_box(const ViewBox& b, const std::string& what) {
     std::ostringstream msg;
     msg << what << ": inverted or empty view (" << b.xmin << "," << b.xmax << "," << b.ymin << ","
         << b.ymax << "): need xmin < xmax and ymin < ymax";
+    throw core::InputError(msg.str());
+  }
+  // GL draws in single precision: a view far smaller or larger than the
+  // scene (about 3 units across) or far from it would lose the picture.
+  constexpr double kMinSide = 1e-3, kMaxSide = 1e6;
+  const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
+  if (w < kMinSide || h < kMinSide || w > kMaxSide || h > kMaxSide ||
+      std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)}) >
+          kMaxSide) {
+    std::ostringstream msg;
+    msg << what << ": view (" << b.xmin << "," << b.xmax << "," << b.ymin << "," << b.ymax
+        << ") is " << w << " x " << h << ": each side must be in 0.001..1e+06 scene units, "
+        << "within 1e+06 of the origin";
     throw core::InputError(msg.str());
   }
 }

@@ -7,7 +7,7 @@ from typing import NamedTuple, Optional, Sequence, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
-from . import _tooluse
+from . import _checks, _tooluse
 
 ArrayLike = npt.ArrayLike
 Step = Union[int, str, None]
@@ -132,7 +132,7 @@ class Environment:
         infinite value (``"m: value 3 'nan' is not finite (NaN and infinity
         are not motor values)"``).
         """
-        sensory, final = self._env.execute(m)
+        sensory, final = self._env.execute(_checks.motors("m", m))
         return Execution(sensory, final)
 
     def execute_batch(self, M: ArrayLike) -> Execution:
@@ -145,7 +145,7 @@ class Environment:
         Every row is checked before any is executed (``"M[7]: value 3 'nan'
         is not finite ..."``); the loop then runs with the GIL released.
         """
-        sensory, final = self._env.execute_batch(M)
+        sensory, final = self._env.execute_batch(_checks.motors("M", M))
         return Execution(sensory, final)
 
     # -- pictures -----------------------------------------------------------
@@ -181,7 +181,12 @@ class Environment:
         is. Off screen (OSMesa): no display or GPU needed.
         """
         width, height = _size(size)
-        return self._env.render(m, step, snapshots, width, height,
+        if step is not None and not isinstance(step, str):
+            step = _checks.integer("step", step, -_checks.INT32_MAX, _checks.INT32_MAX)
+        if snapshots is not None:
+            snapshots = _checks.integer("snapshots", snapshots, -_checks.INT32_MAX,
+                                        _checks.INT32_MAX)
+        return self._env.render(_checks.motors("m", m), step, snapshots, width, height,
                                 None if view is None else [float(v) for v in view],
                                 bool(caption), None if style is None else str(style))
 
@@ -191,7 +196,9 @@ class Environment:
         """Every step of one movement as frames, as ``tooluse render --frames``:
         a ``(steps, height, width, 3)`` ``uint8`` array (e.g. for an animation)."""
         width, height = _size(size)
-        return self._env.render_frames(m, width, height,
+        if m is None:
+            raise _tooluse.InputError("m: render_frames needs a movement (a motor vector)")
+        return self._env.render_frames(_checks.motors("m", m), width, height,
                                        None if view is None else [float(v) for v in view],
                                        bool(caption), None if style is None else str(style))
 
@@ -203,7 +210,8 @@ class Environment:
 def _size(size: Tuple[int, int]) -> Tuple[int, int]:
     try:
         width, height = size
-        return int(width), int(height)
     except (TypeError, ValueError):
         raise _tooluse.InputError(
             f"size={size!r}: expected (width, height), each in 16..4096") from None
+    return (_checks.integer("size[0]", width, 0, _checks.INT32_MAX),
+            _checks.integer("size[1]", height, 0, _checks.INT32_MAX))

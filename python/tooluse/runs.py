@@ -15,7 +15,7 @@ from typing import Any, Callable, Optional, Union
 import numpy as np
 import pandas as pd
 
-from . import _tooluse
+from . import _checks, _tooluse
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -103,13 +103,19 @@ def load_run(dir: PathLike) -> Run:
             tables[name] = pd.read_csv(table)
         except FileNotFoundError:
             raise _tooluse.InputError(f"'{table}' is missing: not a finished run") from None
-        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+        except (OSError, UnicodeDecodeError, pd.errors.ParserError,
+                pd.errors.EmptyDataError) as e:
             raise _tooluse.InputError(f"'{table}': cannot read the table: {e}") from None
     columns = list(tables["exploration"].columns)
     if columns != _EXPLORATION_COLUMNS:
         raise _tooluse.InputError(f"'{path / 'exploration.csv'}': unexpected header {columns}")
     samples_path = path / "samples.npy"
-    samples = np.load(samples_path) if samples_path.exists() else None
+    samples = None
+    if samples_path.exists():
+        try:
+            samples = np.load(samples_path)
+        except (OSError, ValueError, EOFError) as e:
+            raise _tooluse.InputError(f"'{samples_path}': not a readable samples.npy: {e}") from None
     return Run(path=path, config=config, provenance=provenance, samples=samples, **tables)
 
 
@@ -139,16 +145,22 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     Raises :class:`tooluse.InputError` with the CLI's messages (which name
     the CLI's options, e.g. ``--iterations must be positive (got 0)``).
     """
-    if int(seed) < 0:
-        raise _tooluse.InputError(f"seed must be >= 0 (got {seed})")
-    _tooluse.run(condition, int(iterations), int(seed), os.fspath(out), str(profile), engine,
-                 contact, interest, learning_rule, int(measure_every), int(checkpoint_every),
+    # In range, the library's own checks say the CLI's words (e.g. iterations 0).
+    wide = (-_checks.INT64_MAX - 1, _checks.INT64_MAX)
+    _tooluse.run(condition, _checks.integer("iterations", iterations, *wide),
+                 _checks.integer("seed", seed, 0, _checks.UINT64_MAX), os.fspath(out),
+                 str(profile), engine, contact, interest, learning_rule,
+                 _checks.integer("measure_every", measure_every, *wide),
+                 _checks.integer("checkpoint_every", checkpoint_every, *wide),
                  bool(resume), bool(log_samples), progress)
     return load_run(out)
 
 
 def _read_json(path: Path) -> dict[str, Any]:
     try:
-        return json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as e:
+        value = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
         raise _tooluse.InputError(f"'{path}' is not valid JSON: {e}") from None
+    if not isinstance(value, dict):
+        raise _tooluse.InputError(f"'{path}': expected a JSON object, got {type(value).__name__}")
+    return value

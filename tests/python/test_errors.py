@@ -127,7 +127,26 @@ def test_run_errors_are_the_clis(cli_error, tmp_path):
         expected = cli_error(*cli_args).replace(str(cli_out), str(py_out))
         call = {**dict(condition="H1", iterations=100, seed=1, out=py_out), **kwargs}
         assert message(lambda: tooluse.run(**call)) == expected, kwargs
-    assert message(lambda: tooluse.run("H1", 10, -1, tmp_path / "neg")) == "seed must be >= 0 (got -1)"
+    assert message(lambda: tooluse.run("H1", 10, -1, tmp_path / "neg")) == (
+        "seed=-1: expected an integer in 0..18446744073709551615")
+
+
+@pytest.mark.parametrize("kwargs,expected", [
+    (dict(iterations=200.7), "iterations=200.7: expected an integer, got float"),
+    (dict(seed=1.5), "seed=1.5: expected an integer, got float"),
+    (dict(seed=True), "seed=True: expected an integer, got a bool"),
+    (dict(seed=2**64), "seed=18446744073709551616: expected an integer in 0..18446744073709551615"),
+    (dict(measure_every="5"), "measure_every='5': expected an integer, got str"),
+])
+def test_run_refuses_what_it_would_otherwise_round(tmp_path, kwargs, expected):
+    call = {**dict(condition="H1", iterations=100, seed=1, out=tmp_path / "r"), **kwargs}
+    assert message(lambda: tooluse.run(**call)) == expected
+    assert not (tmp_path / "r").exists()
+
+
+def test_run_takes_numpy_integers(tmp_path):
+    r = tooluse.run("H0-MB", np.int64(50), np.uint64(3), tmp_path / "np")
+    assert r.seed == 3 and int(r.config["iterations"]) == 50
 
 
 def test_run_into_a_used_folder(cli_error, tmp_path):
@@ -137,3 +156,48 @@ def test_run_into_a_used_folder(cli_error, tmp_path):
     expected = cli_error("run", "--condition", "H1", "--iterations", "10", "--seed", "1",
                          "--out", out)
     assert message(lambda: tooluse.run("H1", 10, 1, out)) == expected
+
+
+@pytest.mark.parametrize("m,expected", [
+    (np.full(12, 0.1 + 0j), "m: expected real numbers, got an array of dtype complex128"),
+    (np.zeros(12, dtype=bool), "m: expected real numbers, got an array of dtype bool"),
+    (["a"] * 12, "m: expected real numbers, got an array of dtype <U1"),
+])
+def test_motor_vectors_must_be_real_numbers(m, expected):
+    env = tooluse.Environment()
+    assert message(lambda: env.execute(m)) == expected
+    assert message(lambda: env.execute_batch([m])) == expected.replace("m:", "M:", 1)
+    assert message(lambda: env.render(m)) == expected
+
+
+def test_a_ragged_batch_is_an_input_error():
+    env = tooluse.Environment()
+    assert message(lambda: env.execute_batch([[0.1] * 12, [0.1] * 11])).startswith(
+        "M: expected real numbers in an array, got ")
+
+
+def test_render_integers_are_checked_not_rounded():
+    env = tooluse.Environment()
+    assert env.render(GOOD, step=np.int64(5), size=(32, 32)).shape == (32, 32, 3)
+    assert message(lambda: env.render(GOOD, size=(20.7, 20))) == (
+        "size[0]=20.7: expected an integer, got float")
+    assert message(lambda: env.render(GOOD, size=(2**40, 20))).startswith("size[0]=1099511627776")
+    assert message(lambda: env.render(GOOD, snapshots=2**40)).startswith("snapshots=1099511627776")
+    assert message(lambda: env.render(GOOD, step=2.0)) == "step=2.0: expected an integer, got float"
+    assert message(lambda: env.render_frames(None)) == (
+        "m: render_frames needs a movement (a motor vector)")
+
+
+def test_load_run_refuses_damaged_files(tmp_path):
+    good = tooluse.run("H0-MB", 50, 1, tmp_path / "good").path
+    import shutil
+    cases = {
+        "config.json": (b"[1, 2]", "expected a JSON object, got list"),
+        "exploration.csv": (b"\xff\xfe\x00garbage", "cannot read the table"),
+        "samples.npy": (b"not numpy", "not a readable samples.npy"),
+    }
+    for name, (content, expected) in cases.items():
+        bad = tmp_path / f"bad-{name}"
+        shutil.copytree(good, bad)
+        (bad / name).write_bytes(content)
+        assert expected in message(lambda: tooluse.load_run(bad)), name

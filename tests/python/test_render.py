@@ -4,6 +4,8 @@ render/picture.h): gymnasium's rgb_array convention, and the very pixels of
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib.image
 import numpy as np
 import pytest
@@ -64,3 +66,18 @@ def test_frames_are_the_steps(tool_movements):
     for t in (0, 24, 49):
         np.testing.assert_array_equal(frames[t], env.render(m, step=t, size=(96, 80)))
     np.testing.assert_array_equal(frames[-1], env.render(m, size=(96, 80)))
+
+
+def test_an_edited_style_file_is_read_again(tmp_path):
+    import os
+    import shutil
+    style = tmp_path / "style.toml"
+    shutil.copy(Path(tooluse.assets_dir()) / "render" / "style.toml", style)
+    env = tooluse.Environment()
+    white = env.render(size=(32, 32), caption=False, style=str(style))
+    assert tuple(white[0, 0]) == (255, 255, 255)
+    style.write_text(style.read_text().replace('background = "#ffffff"', 'background = "#000000"'))
+    stat = style.stat()
+    os.utime(style, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))  # a later mtime, surely
+    black = env.render(size=(32, 32), caption=False, style=str(style))
+    assert tuple(black[0, 0]) == (0, 0, 0)

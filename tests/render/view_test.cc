@@ -86,6 +86,22 @@ TEST(View, RejectsInvertedEmptyOrNonFiniteBoxes) {
   }
 }
 
+TEST(View, RejectsViewsTooSmallTooLargeOrTooFarForSinglePrecision) {
+  for (const ViewBox& b : {ViewBox{0, 1e-300, 0, 1e-300}, ViewBox{0, 1e-4, 0, 1},
+                           ViewBox{-1e7, 1e7, 0, 1}, ViewBox{1e7, 1e7 + 1, 0, 1}}) {
+    try {
+      validate_view_box(b, "view");
+      ADD_FAILURE() << b.xmin << " " << b.xmax;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("each side must be in 0.001..1e+06 scene units"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(validate_view_box({0, 1e-3, 0, 1e-3}, "view"));
+  EXPECT_NO_THROW(validate_view_box({-5e5, 5e5, -5e5, 5e5}, "view"));
+}
+
 TEST(View, RejectsZeroAndHugeSizes) {
   EXPECT_THROW(View({-1, 1, -1, 1}, 0, 800), core::InputError);
   EXPECT_THROW(View({-1, 1, -1, 1}, 800, kMinImageSide - 1), core::InputError);
