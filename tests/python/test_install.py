@@ -27,14 +27,26 @@ print(tooluse.known_profiles())
 """
 
 
-@pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake not on PATH")
-@pytest.mark.skipif(not (BUILD_DIR / "cmake_install.cmake").exists(),
-                    reason="tooluse is not imported from a build tree")
-def test_installed_package_imports_and_finds_its_assets(tmp_path):
+needs_build_tree = [
+    pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake not on PATH"),
+    pytest.mark.skipif(not (BUILD_DIR / "cmake_install.cmake").exists(),
+                       reason="tooluse is not imported from a build tree"),
+]
+
+
+def install(tmp_path: Path) -> Path:
+    """`cmake --install` of the build tree into a new prefix under tmp_path."""
     prefix = tmp_path / "prefix"
     r = subprocess.run(["cmake", "--install", str(BUILD_DIR), "--prefix", str(prefix)],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+    return prefix
+
+
+@needs_build_tree[0]
+@needs_build_tree[1]
+def test_installed_package_imports_and_finds_its_assets(tmp_path):
+    prefix = install(tmp_path)
     site = prefix / "lib" / "python3" / "dist-packages"
     assert (site / "tooluse" / "__init__.py").exists()
     assert (site / "tooluse" / "py.typed").exists()
@@ -55,14 +67,10 @@ def test_installed_package_imports_and_finds_its_assets(tmp_path):
     assert r.stdout.strip() == str(tmp_path / "elsewhere")
 
 
-@pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake not on PATH")
-@pytest.mark.skipif(not (BUILD_DIR / "cmake_install.cmake").exists(),
-                    reason="tooluse is not imported from a build tree")
+@needs_build_tree[0]
+@needs_build_tree[1]
 def test_installed_command_reads_the_installed_assets_and_report(tmp_path):
-    prefix = tmp_path / "prefix"
-    r = subprocess.run(["cmake", "--install", str(BUILD_DIR), "--prefix", str(prefix)],
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
+    prefix = install(tmp_path)
     tool = prefix / "bin" / "tooluse"
     assert tool.exists()
     assert (prefix / "share" / "tooluse" / "report" / "tooluse_report" / "report.py").exists()
