@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "core/host.h"
 #include "sim/profile.h"
 
 namespace {
@@ -14,10 +15,11 @@ namespace {
 // beside it (<prefix>/share/tooluse/assets); a build tree reads the source
 // tree's. $TOOLUSE_ASSETS overrides both.
 void use_installed_assets() {
+  const std::string self = tooluse::core::executable_path();
+  if (self.empty()) return;
+  const std::filesystem::path assets =
+      std::filesystem::path(self).parent_path().parent_path() / "share/tooluse/assets";
   std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return;
-  const std::filesystem::path assets = self.parent_path().parent_path() / "share/tooluse/assets";
   if (std::filesystem::exists(assets / "profiles", ec)) {
     tooluse::sim::set_default_assets_dir(assets.string());
   }

@@ -12,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "core/host.h"
 
 namespace tooluse::apps {
 
@@ -28,10 +29,8 @@ struct ReportOptions {
 // <prefix>/share/tooluse/report beside an installed binary, else the source tree.
 std::string report_package_dir() {
   if (const char* env = std::getenv("TOOLUSE_REPORT_PATH"); env && *env) return env;
-  std::error_code ec;
-  fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    fs::path installed = self.parent_path().parent_path() / "share/tooluse/report";
+  if (const std::string self = core::executable_path(); !self.empty()) {
+    fs::path installed = fs::path(self).parent_path().parent_path() / "share/tooluse/report";
     if (fs::exists(installed / "tooluse_report")) return installed.string();
   }
   return TOOLUSE_REPORT_DIR;
@@ -43,11 +42,10 @@ void run_report(const ReportOptions& o) {
     throw core::InputError("the report code is not found in '" + package +
                            "' (set TOOLUSE_REPORT_PATH to the folder holding tooluse_report)");
   }
-  std::error_code ec;
-  const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
+  const std::string self = core::executable_path();
   std::vector<std::string> args = {TOOLUSE_PYTHON, "-m", "tooluse_report", o.dir};
   if (!o.out.empty()) args.insert(args.end(), {"--out", o.out});
-  if (!ec) args.insert(args.end(), {"--tooluse", self});
+  if (!self.empty()) args.insert(args.end(), {"--tooluse", self});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -54,10 +54,9 @@ void check_script_path(const std::string& what, const std::string& path) {
 }
 
 std::string self_path() {
-  std::error_code ec;
-  fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw core::InputError("cannot find the tooluse binary (/proc/self/exe): " + ec.message());
-  return self.string();
+  const std::string self = core::executable_path();
+  if (self.empty()) throw core::InputError("cannot find the tooluse binary (/proc/self/exe)");
+  return self;
 }
 
 void write_script(const fs::path& path, const std::string& text) {
@@ -161,10 +160,7 @@ void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& 
   }
   write_script(report, report_script(jobs));
 
-  nlohmann::json m = sweep_settings_json(s);
-  m["command"] = sweep_command_line(s) + " --slurm";
-  m["version"] = TOOLUSE_VERSION;
-  m["host"] = core::host_name();
+  nlohmann::json m = manifest_head(s, sweep_command_line(s) + " --slurm");
   m["scheduler"] = "slurm";
   m["prepared"] = core::utc_now_iso();
   nlohmann::json slurm = {{"folder", jobs.folder.string()},

@@ -120,10 +120,7 @@ class SweepProgress {
 void write_manifest(const SweepCommandOptions& o, const std::vector<PlannedTrial>& plan,
                     const std::vector<std::unique_ptr<TrialState>>& states,
                     const std::string& started, const std::string& finished, double wall) {
-  nlohmann::json m = sweep_settings_json(o.settings);
-  m["command"] = sweep_command_line(o.settings);
-  m["version"] = TOOLUSE_VERSION;
-  m["host"] = core::host_name();
+  nlohmann::json m = manifest_head(o.settings, sweep_command_line(o.settings));
   m["jobs"] = o.jobs;
   m["started"] = started;
   if (!finished.empty()) {

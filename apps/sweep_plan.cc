@@ -6,6 +6,7 @@
 
 #include "apps/shell_words.h"
 #include "core/error.h"
+#include "core/host.h"
 #include "learning/condition.h"
 #include "learning/trial.h"
 
@@ -99,6 +100,14 @@ nlohmann::json sweep_settings_json(const SweepSettings& s) {
           {"learning_rule", s.learning_rule},
           {"measure_every", s.measure_every},
           {"checkpoint_every", s.checkpoint_every}};
+}
+
+nlohmann::json manifest_head(const SweepSettings& s, const std::string& command) {
+  nlohmann::json m = sweep_settings_json(s);
+  m["command"] = command;
+  m["version"] = TOOLUSE_VERSION;
+  m["host"] = core::host_name();
+  return m;
 }
 
 std::vector<std::string> sweep_arguments(const SweepSettings& s) {

@@ -47,6 +47,9 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
 
 // The settings that define the sweep's results (not jobs, not timings).
 nlohmann::json sweep_settings_json(const SweepSettings& settings);
+// What every manifest begins with: the settings, the command that made it,
+// the version and the host.
+nlohmann::json manifest_head(const SweepSettings& settings, const std::string& command);
 // The canonical arguments of `tooluse sweep` that re-create (or resume) this
 // sweep, and the command line made of them.
 std::vector<std::string> sweep_arguments(const SweepSettings& settings);

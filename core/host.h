@@ -10,5 +10,7 @@ std::string utc_now_iso();
 std::string host_name();
 // "HH:MM:SS" local time, for progress lines in logs.
 std::string local_clock();
+// The running program's absolute path (/proc/self/exe), "" if it cannot be read.
+std::string executable_path();
 
 }  // namespace tooluse::core
