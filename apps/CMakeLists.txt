@@ -2,6 +2,7 @@
 add_library(cli STATIC
   motor_csv.cc
   environment_options.cc
+  rule_options.cc
   execute_command.cc
   run_command.cc
   render_command.cc

@@ -9,6 +9,7 @@
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
+#include "apps/rule_options.h"
 #include "learning/condition.h"
 #include "learning/experiment.h"
 
@@ -94,10 +95,7 @@ void add_run_command(CLI::App& app) {
       ->check(seed_validator());
   cmd->add_option("--out", o->out, "run folder: new or empty (or the run's own with --resume)")
       ->required();
-  cmd->add_option("--interest", o->run.trial.interest,
-                  "module interest measure: progress or deviation (default: the profile's)");
-  cmd->add_option("--learning-rule", o->run.trial.learning_rule,
-                  "which modules learn: informative or chain (default: the profile's)");
+  add_rule_options(*cmd, o->run.trial.rules);
   cmd->add_option("--measure-every", o->run.trial.measure_every,
                   "iterations between exploration rows")
       ->capture_default_str();

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/rule_options.h"
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
@@ -320,10 +321,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--seed-base", o->settings.seed_base, "seed of trial 0; trial k gets base + k")
       ->capture_default_str()
       ->check(seed_validator());
-  cmd->add_option("--interest", o->settings.interest,
-                  "module interest measure: progress or deviation (default: the profile's)");
-  cmd->add_option("--learning-rule", o->settings.learning_rule,
-                  "which modules learn: informative or chain (default: the profile's)");
+  add_rule_options(*cmd, o->settings.rules);
   cmd->add_option("--measure-every", o->settings.measure_every,
                   "iterations between exploration rows")
       ->capture_default_str();

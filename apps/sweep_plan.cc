@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 
+#include "apps/rule_options.h"
 #include "apps/shell_words.h"
 #include "core/error.h"
 #include "core/host.h"
@@ -96,8 +97,12 @@ nlohmann::json sweep_settings_json(const SweepSettings& s) {
           {"profile", s.profile},
           {"engine", s.engine},
           {"contact", s.contact},
-          {"interest", s.interest},
-          {"learning_rule", s.learning_rule},
+          {"interest", s.rules.interest},
+          {"learning_rule", s.rules.learning_rule},
+          {"neighbour_ties", s.rules.neighbour_ties},
+          {"choice_ties", s.rules.choice_ties},
+          {"competence_floor", s.rules.competence_floor ? nlohmann::json(*s.rules.competence_floor)
+                                                        : nlohmann::json()},
           {"measure_every", s.measure_every},
           {"checkpoint_every", s.checkpoint_every}};
 }
@@ -121,8 +126,7 @@ std::vector<std::string> sweep_arguments(const SweepSettings& s) {
                                    "--profile",    s.profile,
                                    "--engine",     s.engine};
   if (!s.contact.empty()) args.insert(args.end(), {"--contact", s.contact});
-  if (!s.interest.empty()) args.insert(args.end(), {"--interest", s.interest});
-  if (!s.learning_rule.empty()) args.insert(args.end(), {"--learning-rule", s.learning_rule});
+  for (const std::string& a : rule_arguments(s.rules)) args.push_back(a);
   args.insert(args.end(), {"--measure-every", std::to_string(s.measure_every),
                            "--checkpoint-every", std::to_string(s.checkpoint_every)});
   return args;
@@ -138,8 +142,7 @@ learning::RunOptions run_options(const SweepSettings& s, const PlannedTrial& t) 
   r.trial.condition = t.condition;
   r.trial.engine = s.engine;
   r.trial.contact = s.contact;
-  r.trial.learning_rule = s.learning_rule;
-  r.trial.interest = s.interest;
+  r.trial.rules = s.rules;
   r.trial.iterations = s.iterations;
   r.trial.seed = t.seed;
   r.trial.measure_every = s.measure_every;

@@ -16,7 +16,7 @@ namespace tooluse::apps {
 inline constexpr const char* kManifestName = "sweep.json";
 
 struct SweepSettings {
-  std::string conditions_text;          // as given: "H1,H1-CL", "paper" or "all"
+  std::string conditions_text;          // as given: "H1,H1-CL", "paper", "all" or "authors"
   std::vector<std::string> conditions;  // resolved by plan_sweep
   int trials = 10;
   std::int64_t iterations = 0;
@@ -25,8 +25,7 @@ struct SweepSettings {
   std::string profile = "paper";
   std::string engine = "analytic";
   std::string contact;
-  std::string interest;
-  std::string learning_rule;
+  learning::RuleOptions rules;  // unset: the profile's
   std::int64_t measure_every = 5000;
   std::int64_t checkpoint_every = 10000;
 };

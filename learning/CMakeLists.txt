@@ -9,11 +9,13 @@ add_library(learning STATIC
   tight_kd_tree.cc
   bucketed_search.cc
   nearest_index.cc
+  neighbour_ties.cc
   nearest_neighbour_model.cc
   competence.cc
   random_interest.cc
   progress_interest.cc
   sagg_riac.cc
+  choice_ties.cc
   learning_params.cc
   module.cc
   module_choice.cc

@@ -8,8 +8,8 @@
 namespace tooluse::learning {
 
 double floored_competence(std::span<const double> goal, std::span<const double> reached,
-                          double diagonal) {
-  return -std::max(0.1, distance(goal, reached)) / diagonal;
+                          double diagonal, double floor) {
+  return -std::max(floor, distance(goal, reached)) / diagonal;
 }
 
 double plain_competence(std::span<const double> goal, std::span<const double> reached,

@@ -5,9 +5,11 @@
 
 namespace tooluse::learning {
 
-// -max(0.1, |g - r|) / D: the floored competence of the `deviation` measure.
+// -max(floor, |g - r|) / D: the competence of the `deviation` measure (the
+// profile's competence_floor: 0.1 as first specified, 0 in the explauto
+// the authors ran, divavrep cbf20ad).
 double floored_competence(std::span<const double> goal, std::span<const double> reached,
-                          double diagonal);
+                          double diagonal, double floor);
 // -|g - r| / D: the competence of the `progress` measure (no floor).
 double plain_competence(std::span<const double> goal, std::span<const double> reached,
                         double diagonal);

@@ -14,11 +14,12 @@ std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s)
 
 }  // namespace
 
-FlatAgent::FlatAgent(FlatGoals goals, int motor_dims, const sim::SensoryLayout& layout)
+FlatAgent::FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
+                     const sim::SensoryLayout& layout, TieBreaker ties)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
-      module_("flat", motor_, sensory_space(layout, "sensory"),
-              flat_interest(goals, sensory_space(layout, "sensory"))) {}
+      module_("flat", motor_, sensory_space(layout, space),
+              flat_interest(goals, sensory_space(layout, space)), ties) {}
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   out.babbling = -1;
@@ -39,19 +40,23 @@ void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
   // the index upkeep of 300 000 points.
   learners_ = 0;
   if (goals_ == FlatGoals::none) return;
-  module_.model.update(p.motor, sensory);
+  module_.model.update(p.motor, module_.output().slice(p.motor, sensory));
   learners_ = 1;
 }
 
 void FlatAgent::perceive(const Production& p, std::span<const double> sensory, bool bootstrap,
                          Random& random) {
   learn(p, sensory);
-  if (!bootstrap && p.babbling == 0) module_.interest->update(p.goal, sensory, random);
+  if (!bootstrap && p.babbling == 0) {
+    module_.interest->update(p.goal, module_.output().slice(p.motor, sensory), random);
+  }
 }
 
 void FlatAgent::replay(const Production& p, std::span<const double> sensory, bool bootstrap) {
   learn(p, sensory);
-  if (!bootstrap && p.babbling == 0) module_.interest->replay(p.goal, sensory);
+  if (!bootstrap && p.babbling == 0) {
+    module_.interest->replay(p.goal, module_.output().slice(p.motor, sensory));
+  }
 }
 
 void FlatAgent::save(std::ostream& out) const { module_.interest->save(out); }

@@ -1,6 +1,7 @@
 #pragma once
-// The flat architecture (SPEC §4.1): one module M (12) -> S (25), with
-// uniform motor commands (H0-MB), random goals (H0-GB) or SAGG-RIAC (H0-TR).
+// The flat architecture (SPEC §4.1): one module M (12) -> S (25, or the
+// condition's goal space), with uniform motor commands (H0-MB), random goals
+// (H0-GB) or SAGG-RIAC (H0-TR).
 #include <memory>
 
 #include "learning/agent.h"
@@ -12,7 +13,10 @@ namespace tooluse::learning {
 
 class FlatAgent final : public Agent {
  public:
-  FlatAgent(FlatGoals goals, int motor_dims, const sim::SensoryLayout& layout);
+  // `space`: the module's output space (Condition::flat_space); `ties`: its
+  // model's tie rule.
+  FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
+            const sim::SensoryLayout& layout, TieBreaker ties);
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

@@ -34,17 +34,20 @@ int HierarchicalAgent::producer(int k) {
 
 HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningParams& params,
                                      int motor_dims, const sim::SensoryLayout& layout,
-                                     std::vector<double> rest_sensory)
+                                     std::vector<double> rest_sensory, std::uint64_t seed)
     : condition_(condition),
       params_(params),
       motor_(motor_space(motor_dims)),
       rest_(std::move(rest_sensory)) {
   modules_.reserve(kModules);
-  for (const ModuleDef& d : kDefs) {
+  for (std::size_t k = 0; k < kDefs.size(); ++k) {
+    const ModuleDef& d = kDefs[k];
     SpaceDef in = std::string(d.input) == "motor" ? motor_ : sensory_space(layout, d.input);
     SpaceDef out = sensory_space(layout, d.output);
-    auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window());
-    modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest));
+    auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
+                                                       params_.competence_floor);
+    modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
+                          TieBreaker(params_.neighbour_ties, mix_seed(seed, k)));
   }
 }
 
@@ -71,7 +74,8 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   // SPEC §4.7: read the interests, choose the babbling module, sample its
   // goal, invert down the chain choosing the tool where needed.
   interests(interests_scratch_);
-  const int k = choose_module(condition_.module_choice, interests_scratch_, random);
+  const int k =
+      choose_module(condition_.module_choice, interests_scratch_, params_.choice_ties, random);
   out.babbling = k;
   modules_[k].interest->sample_goal(random, out.goal);
   point_ = out.goal;
@@ -81,8 +85,8 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
     if (m == 0) break;  // mod1's inverse is the motor command, noise added and clipped
     int below = producer(m);
     if (below == -2) {
-      out.tool = choose_tool(condition_.tool_choice, modules_[kStick1Tool], modules_[kStick2Tool],
-                             next_, random);
+      out.tool = choose_tool(condition_.tool_choice, params_.choice_ties, modules_[kStick1Tool],
+                             modules_[kStick2Tool], next_, random);
       out.tool_point = next_;
       below = out.tool == 0 ? kStick1Tool : kStick2Tool;
     }
@@ -105,7 +109,9 @@ std::uint32_t HierarchicalAgent::learner_mask(const Production& p,
     }
     return mask;
   }
-  if (bootstrap || p.babbling < 0) return (1u << kModules) - 1;
+  if (params_.rule == LearningRule::all || bootstrap || p.babbling < 0) {
+    return (1u << kModules) - 1;
+  }
   // The production chain...
   for (int m = p.babbling; m >= 0;) {
     mask |= 1u << m;

@@ -23,9 +23,11 @@ class HierarchicalAgent final : public Agent {
   static constexpr int kObjectModule = 3;  // mod4, whose input needs a tool
 
   // `rest_sensory`: the sensory vector of the zero motor command (the rest
-  // values of SPEC §4.6).
+  // values of SPEC §4.6). `seed`: the trial's, from which each module's
+  // tie rule derives its own (no draw from the trial's random stream).
   HierarchicalAgent(const Condition& condition, const LearningParams& params, int motor_dims,
-                    const sim::SensoryLayout& layout, std::vector<double> rest_sensory);
+                    const sim::SensoryLayout& layout, std::vector<double> rest_sensory,
+                    std::uint64_t seed);
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

@@ -1,9 +1,14 @@
 #pragma once
 // The profile's [learning] table (SPEC §1), validated here: the simulator
 // never reads it. Unknown, missing or mistyped keys are errors with file:line.
+// Every rule here is also a run and sweep option, recorded in config.json.
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "learning/choice_ties.h"
+#include "learning/neighbour_ties.h"
 #include "learning/progress_interest.h"
 #include "sim/profile.h"
 
@@ -12,7 +17,8 @@ namespace tooluse::learning {
 // Which modules learn from a trial (SPEC §4.6).
 enum class LearningRule {
   informative,  // `paper`: a sensory-input module only when its input left rest
-  chain,        // `cogsci2016`: the production chain and every module using its output
+  chain,        // the published code: the production chain and every module using its output
+  all,          // every module learns from every trial (the authors' IROS 2016 code)
 };
 LearningRule parse_learning_rule(std::string_view name);  // InputError lists the known
 std::string_view to_string(LearningRule r);
@@ -22,6 +28,14 @@ struct LearningParams {
   InterestMeasure interest = InterestMeasure::progress;
   int progress_window = 1000;   // the interest window of each measure
   int deviation_window = 200;
+  // The `deviation` measure's competence -max(floor, |g - r|)/D (SPEC §4.3).
+  double competence_floor = 0.1;
+  NeighbourTies neighbour_ties = NeighbourTies::oldest;  // SPEC §4.2
+  ChoiceTies choice_ties = ChoiceTies::random;           // SPEC §4.4, §4.5
+  // The steps whose hand and stick positions the exploration grids count
+  // (SPEC §6): sample steps of the profile, or its last step (the final
+  // position).
+  std::vector<int> exploration_steps;
   int window() const {
     return interest == InterestMeasure::progress ? progress_window : deviation_window;
   }
@@ -29,5 +43,22 @@ struct LearningParams {
 
 // Reads and validates profile.learning().
 LearningParams read_learning_params(const sim::Profile& profile);
+
+// The rules a run sets over its profile's defaults: the options of
+// `tooluse run` and `tooluse sweep`, the keyword arguments of tooluse.run.
+// Empty (unset) = the profile's.
+struct RuleOptions {
+  std::string learning_rule;  // --learning-rule
+  std::string interest;       // --interest
+  std::string neighbour_ties; // --neighbour-ties
+  std::string choice_ties;    // --choice-ties
+  std::optional<double> competence_floor;  // --competence-floor
+};
+// Throws core::InputError on an unknown name or a floor that is negative
+// or not finite.
+void validate(const RuleOptions& options);
+// The profile's parameters with the options applied; `options` is completed
+// with the values in force (what config.json records).
+LearningParams resolve_learning_params(const sim::Profile& profile, RuleOptions& options);
 
 }  // namespace tooluse::learning

@@ -11,7 +11,8 @@
 namespace tooluse::learning {
 
 struct Module {
-  Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest);
+  Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest,
+         TieBreaker ties);
 
   std::string name;  // "mod1".."mod6", or "flat"
   NearestNeighbourModel model;

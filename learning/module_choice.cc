@@ -13,7 +13,21 @@ std::string_view to_string(ModuleChoice c) {
   return "?";
 }
 
-int choose_module(ModuleChoice choice, std::span<const double> interests, Random& random) {
+int argmax(std::span<const double> values, ChoiceTies ties, Random& random) {
+  std::vector<int> best;
+  for (int k = 0; k < static_cast<int>(values.size()); ++k) {
+    if (best.empty() || values[k] > values[best[0]]) {
+      best.assign(1, k);
+    } else if (values[k] == values[best[0]]) {
+      best.push_back(k);
+    }
+  }
+  if (best.size() == 1 || ties == ChoiceTies::first) return best[0];
+  return best[random.index(static_cast<int>(best.size()))];
+}
+
+int choose_module(ModuleChoice choice, std::span<const double> interests, ChoiceTies ties,
+                  Random& random) {
   const int n = static_cast<int>(interests.size());
   if (choice == ModuleChoice::random) return random.index(n);
   const double u = random.uniform01();
@@ -33,15 +47,7 @@ int choose_module(ModuleChoice choice, std::span<const double> interests, Random
     return n - 1;
   }
   if (u < kModuleEpsilon) return random.index(n);
-  std::vector<int> best;
-  for (int k = 0; k < n; ++k) {
-    if (best.empty() || interests[k] > interests[best[0]]) {
-      best.assign(1, k);
-    } else if (interests[k] == interests[best[0]]) {
-      best.push_back(k);
-    }
-  }
-  return best.size() == 1 ? best[0] : best[random.index(static_cast<int>(best.size()))];
+  return argmax(interests, ties, random);
 }
 
 }  // namespace tooluse::learning

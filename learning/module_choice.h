@@ -3,13 +3,14 @@
 #include <span>
 #include <string_view>
 
+#include "learning/choice_ties.h"
 #include "learning/random.h"
 
 namespace tooluse::learning {
 
 enum class ModuleChoice {
   epsilon_prop,    // eps = 0.1 (or sum I = 0) uniform, else proportional to I
-  epsilon_greedy,  // eps = 0.1 uniform, else argmax I (ties at random)
+  epsilon_greedy,  // eps = 0.1 uniform, else argmax I (ties by the tie rule)
   random,          // uniform
 };
 std::string_view to_string(ModuleChoice c);
@@ -17,7 +18,13 @@ std::string_view to_string(ModuleChoice c);
 inline constexpr double kModuleEpsilon = 0.1;
 
 // Draw order: epsilon-prop and epsilon-greedy draw u in [0,1) first; then
-// one uniform index (random choice, a tie) or one more u (proportional).
-int choose_module(ModuleChoice choice, std::span<const double> interests, Random& random);
+// one uniform index (random choice, a tie broken at random) or one more u
+// (proportional).
+int choose_module(ModuleChoice choice, std::span<const double> interests, ChoiceTies ties,
+                  Random& random);
+
+// The index of the largest value; ties by `ties` (an index drawn among the
+// tied, or the first of them).
+int argmax(std::span<const double> values, ChoiceTies ties, Random& random);
 
 }  // namespace tooluse::learning

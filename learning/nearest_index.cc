@@ -21,9 +21,10 @@ std::uint64_t hash_point(std::span<const double> p) {
 
 }  // namespace
 
-NearestIndex::NearestIndex(int dims, bool deduplicate)
+NearestIndex::NearestIndex(int dims, bool deduplicate, bool keep_copies)
     : dims_(dims),
       deduplicate_(deduplicate),
+      keep_copies_(deduplicate && keep_copies),
       points_(std::make_unique<std::vector<double>>()),
       search_(std::make_unique<BucketedSearch>(*points_, dims)) {
   assert(dims > 0);
@@ -40,7 +41,14 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
     auto [lo, hi] = by_hash_.equal_range(h);
     for (auto it = lo; it != hi; ++it) {
       const double* p = points_->data() + std::size_t(it->second) * dims_;
-      if (std::equal(point.begin(), point.end(), p)) return id;  // a copy: never reachable
+      if (std::equal(point.begin(), point.end(), p)) {  // a copy: reachable by a tie rule only
+        if (keep_copies_) {
+          std::vector<std::uint32_t>& ids = copies_[it->second];
+          if (ids.empty()) ids.push_back(first_id_[it->second]);
+          ids.push_back(id);
+        }
+        return id;
+      }
     }
     by_hash_.emplace(h, static_cast<std::uint32_t>(first_id_.size()));
   }
@@ -51,12 +59,22 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
 }
 
 Neighbour NearestIndex::nearest(std::span<const double> query) const {
+  Neighbour n = nearest_distinct(query);
+  n.id = first_id_[n.id];
+  return n;
+}
+
+Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
   assert(count_ > 0);
   std::vector<Neighbour> best;
   search_->knn(query.data(), 1, best);
-  Neighbour n = best.front();
-  n.id = first_id_[n.id];
-  return n;
+  return best.front();
+}
+
+std::span<const std::uint32_t> NearestIndex::copies(std::uint32_t d) const {
+  assert(d < first_id_.size());
+  if (auto it = copies_.find(d); it != copies_.end()) return it->second;
+  return {&first_id_[d], 1};
 }
 
 void NearestIndex::knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const {

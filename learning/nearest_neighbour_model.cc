@@ -5,11 +5,13 @@
 
 namespace tooluse::learning {
 
-NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore)
+NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
+                                             TieBreaker ties)
     : input_(std::move(input)),
       output_(std::move(output)),
       explore_(explore),
-      ys_index_(output_.size, true),
+      ties_(ties),
+      ys_index_(output_.size, true, ties.rule() != NeighbourTies::oldest),
       xs_index_(input_.size, true) {}
 
 void NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y) {
@@ -31,7 +33,8 @@ void NearestNeighbourModel::inverse(std::span<const double> goal, Random& random
     random.uniform_in(input_.bounds, out);
     return;
   }
-  std::span<const double> best = x(ys_index_.nearest(goal).id);
+  const Neighbour n = ys_index_.nearest_distinct(goal);
+  std::span<const double> best = x(ties_.choose(ys_index_.copies(n.id), size(), n.id));
   out.assign(best.begin(), best.end());
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {

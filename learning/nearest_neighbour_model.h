@@ -1,14 +1,16 @@
 #pragma once
 // The nearest-neighbour sensorimotor model (SPEC §4.2): a growing list of
 // (x, y) pairs in insertion order. forward(x) is the y of the nearest stored
-// x; inverse(y) the x of the nearest stored y (ties -> the oldest pair),
-// with Gaussian exploration noise when the input is the motor space.
+// x; inverse(y) the x of the nearest stored y (exact copies of that y: the
+// tie rule, learning/neighbour_ties.h), with Gaussian exploration noise when
+// the input is the motor space.
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "learning/nearest_index.h"
+#include "learning/neighbour_ties.h"
 #include "learning/random.h"
 #include "learning/space.h"
 
@@ -17,7 +19,9 @@ namespace tooluse::learning {
 class NearestNeighbourModel {
  public:
   // `explore`: add noise on inverse (only the module whose input is M).
-  NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore);
+  // `ties`: which copy of the nearest output an inverse takes.
+  NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
+                        TieBreaker ties = {NeighbourTies::oldest, 0});
 
   void update(std::span<const double> x, std::span<const double> y);
   std::size_t size() const { return ys_index_.size(); }
@@ -26,7 +30,7 @@ class NearestNeighbourModel {
   // built on first use: the learning loop never asks for it.
   std::span<const double> forward(std::span<const double> x) const;
   // Empty model: uniform in the input bounds (one draw per dim). Else the x
-  // of the nearest stored y, plus noise sigma_j = 0.01 (max_j - min_j) per
+  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j) per
   // dim in explore mode, clipped to the input bounds.
   void inverse(std::span<const double> goal, Random& random, std::vector<double>& x) const;
   // Distance from `point` to the nearest stored y; nullopt when empty.
@@ -48,6 +52,7 @@ class NearestNeighbourModel {
   SpaceDef input_;
   SpaceDef output_;
   bool explore_;
+  TieBreaker ties_;
   std::vector<double> xs_;  // flat, insertion order
   std::vector<double> ys_;
   NearestIndex ys_index_;

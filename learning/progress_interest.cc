@@ -1,29 +1,37 @@
 #include "learning/progress_interest.h"
 
 #include <algorithm>
+#include <array>
 #include <istream>
 #include <ostream>
 
 #include "core/error.h"
+#include "core/named_values.h"
 #include "learning/competence.h"
 
 namespace tooluse::learning {
 
+namespace {
+constexpr std::array<core::NamedValue<InterestMeasure>, 2> kMeasures = {{
+    {"progress", InterestMeasure::progress},
+    {"deviation", InterestMeasure::deviation},
+}};
+}  // namespace
+
 InterestMeasure parse_interest_measure(std::string_view name) {
-  if (name == "progress") return InterestMeasure::progress;
-  if (name == "deviation") return InterestMeasure::deviation;
-  throw core::InputError("unknown interest measure '" + std::string(name) +
-                         "' (known: progress, deviation)");
+  return core::parse_named<InterestMeasure>(kMeasures, name, "interest measure");
 }
 
 std::string_view to_string(InterestMeasure m) {
-  return m == InterestMeasure::progress ? "progress" : "deviation";
+  return core::name_of<InterestMeasure>(kMeasures, m);
 }
 
-ProgressInterest::ProgressInterest(SpaceDef space, InterestMeasure measure, int window)
+ProgressInterest::ProgressInterest(SpaceDef space, InterestMeasure measure, int window,
+                                   double floor)
     : space_(std::move(space)),
       measure_(measure),
       window_(window),
+      floor_(floor),
       diagonal_(space_.diagonal()),
       goals_(space_.size, false) {}
 
@@ -34,7 +42,7 @@ void ProgressInterest::sample_goal(Random& random, std::vector<double>& goal) {
 double ProgressInterest::competence(std::span<const double> goal,
                                     std::span<const double> reached) const {
   return measure_ == InterestMeasure::progress ? plain_competence(goal, reached, diagonal_)
-                                               : floored_competence(goal, reached, diagonal_);
+                                               : floored_competence(goal, reached, diagonal_, floor_);
 }
 
 double ProgressInterest::mean_of_last(std::size_t n) const {

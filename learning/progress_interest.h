@@ -22,7 +22,8 @@ std::string_view to_string(InterestMeasure m);
 
 class ProgressInterest final : public InterestModel {
  public:
-  ProgressInterest(SpaceDef space, InterestMeasure measure, int window);
+  // `floor`: the deviation measure's competence floor (SPEC §4.3).
+  ProgressInterest(SpaceDef space, InterestMeasure measure, int window, double floor);
 
   void sample_goal(Random& random, std::vector<double>& goal) override;
   void update(std::span<const double> goal, std::span<const double> reached,
@@ -53,6 +54,7 @@ class ProgressInterest final : public InterestModel {
   SpaceDef space_;
   InterestMeasure measure_;
   int window_;
+  double floor_;
   double diagonal_;
   double interest_ = 0;
   NearestIndex goals_;                 // every goal, copies included

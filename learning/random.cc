@@ -6,6 +6,13 @@
 
 namespace tooluse::learning {
 
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 void Random::uniform_in(std::span<const sim::Interval> box, std::vector<double>& out) {
   out.resize(box.size());
   for (std::size_t j = 0; j < box.size(); ++j) out[j] = uniform(box[j].min, box[j].max);

@@ -13,6 +13,10 @@
 
 namespace tooluse::learning {
 
+// A seed for a derived stream: SplitMix64's finaliser of seed and stream.
+// Deterministic hashing, not a draw, so deriving changes no random stream.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream);
+
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/error.h"
+
 namespace tooluse::learning {
 
 double SpaceDef::diagonal() const {
@@ -31,9 +33,20 @@ SpaceDef sensory_space(const sim::SensoryLayout& layout, const std::string& name
   if (name == "sensory") {
     s.size = layout.dims();
   } else {
-    const sim::Space& sp = layout.space(name);
-    s.offset = sp.offset;
-    s.size = sp.size;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t plus = name.find('+', start);
+      const sim::Space& sp = layout.space(name.substr(start, plus - start));
+      if (start == 0) {
+        s.offset = sp.offset;
+      } else if (sp.offset != s.offset + s.size) {
+        throw core::InputError("space '" + name + "': '" + sp.name +
+                               "' does not follow the spaces before it in the sensory vector");
+      }
+      s.size += sp.size;
+      if (plus == std::string::npos) break;
+      start = plus + 1;
+    }
   }
   s.bounds.assign(layout.bounds().begin() + s.offset, layout.bounds().begin() + s.offset + s.size);
   return s;

@@ -28,7 +28,9 @@ struct SpaceDef {
 
 // The motor space [-1,1]^dims.
 SpaceDef motor_space(int dims);
-// A named sensory space of the layout, or "sensory" for all of S.
+// A named sensory space of the layout, "sensory" for all of S, or adjacent
+// spaces joined by '+' in layout order ("hand+stick1": columns 1-15).
+// Throws core::InputError on an unknown name or spaces that do not adjoin.
 SpaceDef sensory_space(const sim::SensoryLayout& layout, const std::string& name);
 
 // Euclidean distance and its square, summed in dimension order (the same

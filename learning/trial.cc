@@ -17,15 +17,6 @@ std::optional<sim::ContactMode> contact_of(const TrialConfig& c) {
   return sim::parse_contact_mode(c.contact);
 }
 
-LearningParams resolve_params(TrialConfig& c, const sim::Profile& profile) {
-  LearningParams p = read_learning_params(profile);
-  if (c.learning_rule.empty()) c.learning_rule = std::string(to_string(p.rule));
-  if (c.interest.empty()) c.interest = std::string(to_string(p.interest));
-  p.rule = parse_learning_rule(c.learning_rule);
-  p.interest = parse_interest_measure(c.interest);
-  return p;
-}
-
 void write_pod(std::ostream& out, const void* p, std::size_t n) {
   out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
 }
@@ -46,8 +37,7 @@ void validate(const TrialConfig& c) {
                            std::to_string(c.measure_every) + ")");
   }
   learning::condition(c.condition);
-  if (!c.learning_rule.empty()) parse_learning_rule(c.learning_rule);
-  if (!c.interest.empty()) parse_interest_measure(c.interest);
+  validate(c.rules);
 }
 
 Trial::Trial(const TrialConfig& config)
@@ -55,18 +45,20 @@ Trial::Trial(const TrialConfig& config)
       condition_((validate(config), learning::condition(config.condition))),
       env_(sim::load_profile(config.profile), sim::parse_engine_kind(config.engine),
            contact_of(config)),
+      params_(resolve_learning_params(env_.profile(), config_.rules)),
       random_(config.seed),
-      exploration_(env_.profile().environment) {
-  params_ = resolve_params(config_, env_.profile());
+      exploration_(env_.profile().environment, env_.layout(), params_.exploration_steps) {
   if (env_.contact()) config_.contact = std::string(sim::to_string(*env_.contact()));
   // The rest values of SPEC §4.6: what the zero motor command yields.
   std::vector<double> zero(env_.motor_dims(), 0.0);
   rest_sensory_ = env_.execute(zero).sensory;
   if (condition_.architecture == Architecture::flat) {
-    agent_ = std::make_unique<FlatAgent>(condition_.flat_goals, env_.motor_dims(), env_.layout());
+    agent_ = std::make_unique<FlatAgent>(condition_.flat_goals, condition_.flat_space,
+                                         env_.motor_dims(), env_.layout(),
+                                         TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)));
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
-                                                 env_.layout(), rest_sensory_);
+                                                 env_.layout(), rest_sensory_, config_.seed);
   }
   for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) tables_.totals[s] = exploration_.total(s);
 }
@@ -79,9 +71,14 @@ nlohmann::json Trial::resolved_json() const {
   j["condition_description"] = condition_.description;
   j["engine"] = std::string(sim::to_string(env_.engine()));
   j["contact"] = config_.contact.empty() ? nlohmann::json() : nlohmann::json(config_.contact);
-  j["learning_rule"] = config_.learning_rule;
-  j["interest"] = config_.interest;
+  j["learning_rule"] = config_.rules.learning_rule;
+  j["interest"] = config_.rules.interest;
   j["interest_window"] = params_.window();
+  j["competence_floor"] = params_.competence_floor;
+  j["neighbour_ties"] = config_.rules.neighbour_ties;
+  j["choice_ties"] = config_.rules.choice_ties;
+  j["exploration_steps"] = params_.exploration_steps;
+  j["goal_space"] = hierarchical ? nlohmann::json() : nlohmann::json(condition_.flat_space);
   j["module_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.module_choice)))
                                     : nlohmann::json();
   j["tool_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.tool_choice)))
@@ -119,7 +116,7 @@ void Trial::replay(const IterationRecord& r) {
 
 void Trial::measure(const IterationRecord& r, bool replaying) {
   ++completed_;
-  exploration_.observe(r.final);
+  exploration_.observe(r.final, r.sensory);
   behaviour_.observe(r.final);
   const std::int64_t main_iteration = r.bootstrap ? 0 : r.iteration;
   const bool window_end = r.bootstrap ? r.iteration == kBootstrap

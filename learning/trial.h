@@ -25,14 +25,14 @@ struct TrialConfig {
   std::string condition = "H1";
   std::string engine = "analytic";
   std::string contact;             // "" = none for analytic, kinematic for box2d
-  std::string learning_rule;       // "" = the profile's [learning] rule
-  std::string interest;            // "" = the profile's [learning] interest
+  RuleOptions rules;               // unset: the profile's [learning] defaults
   std::int64_t iterations = 0;     // N, after the bootstrap
   std::uint64_t seed = 0;
   std::int64_t measure_every = 5000;  // exploration rows
 };
 
-// Throws core::InputError on bad values (N <= 0, measure_every <= 0, names).
+// Throws core::InputError on bad values (N <= 0, measure_every <= 0, names,
+// rules).
 void validate(const TrialConfig& c);
 
 // One iteration as it happened: the dataset log's record.
@@ -118,8 +118,8 @@ class Trial {
 
   TrialConfig config_;
   Condition condition_;
-  LearningParams params_;
   sim::Environment env_;
+  LearningParams params_;
   std::vector<double> rest_sensory_;
   std::unique_ptr<Agent> agent_;
   Random random_;

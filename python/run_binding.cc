@@ -24,7 +24,8 @@ namespace {
 py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed, std::string out,
              std::string profile, std::string engine, std::optional<std::string> contact,
              std::optional<std::string> interest, std::optional<std::string> learning_rule,
-             std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
+             std::optional<std::string> neighbour_ties, std::optional<std::string> choice_ties,
+             std::optional<double> competence_floor, std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
              bool log_samples, py::object progress) {
   learning::RunOptions o;
   learning::TrialConfig& t = o.trial;
@@ -34,8 +35,11 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
   t.profile = std::move(profile);
   t.engine = std::move(engine);
   t.contact = contact.value_or("");
-  t.interest = interest.value_or("");
-  t.learning_rule = learning_rule.value_or("");
+  t.rules.interest = interest.value_or("");
+  t.rules.learning_rule = learning_rule.value_or("");
+  t.rules.neighbour_ties = neighbour_ties.value_or("");
+  t.rules.choice_ties = choice_ties.value_or("");
+  t.rules.competence_floor = competence_floor;
   t.measure_every = measure_every;
   o.out = out;
   o.checkpoint_every = checkpoint_every;
@@ -65,7 +69,8 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
 void bind_run(py::module_& m) {
   m.def("run", &run, py::arg("condition"), py::arg("iterations"), py::arg("seed"), py::arg("out"),
         py::arg("profile"), py::arg("engine"), py::arg("contact"), py::arg("interest"),
-        py::arg("learning_rule"), py::arg("measure_every"), py::arg("checkpoint_every"),
+        py::arg("learning_rule"), py::arg("neighbour_ties"), py::arg("choice_ties"),
+        py::arg("competence_floor"), py::arg("measure_every"), py::arg("checkpoint_every"),
         py::arg("resume"), py::arg("log_samples"), py::arg("progress"),
         "One trial into a run folder (see tooluse.run).");
 }

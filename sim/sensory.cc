@@ -9,6 +9,7 @@ namespace tooluse::sim {
 SensoryLayout::SensoryLayout(const EnvironmentDef& env) {
   const SensoryDef& s = env.sensory;
   const int k = static_cast<int>(s.sample_steps.size());
+  samples_ = k;
   struct Channel {
     const char* name;
     Interval bounds;

@@ -17,9 +17,16 @@ struct Space {
   int size = 0;
 };
 
+// The channels sampled at each sample step, in the order of the vector.
+enum class Channel { hand_x, hand_y, gripper, stick1_x, stick1_y, stick2_x, stick2_y };
+
 class SensoryLayout {
  public:
   explicit SensoryLayout(const EnvironmentDef& env);
+  // The column of `channel` at the `sample`-th sample step (0-based).
+  int column(Channel channel, int sample) const {
+    return static_cast<int>(channel) * samples_ + sample;
+  }
   int dims() const { return static_cast<int>(bounds_.size()); }
   const std::vector<Interval>& bounds() const { return bounds_; }
   const std::vector<Space>& spaces() const { return spaces_; }
@@ -29,6 +36,7 @@ class SensoryLayout {
   const std::vector<std::string>& column_names() const { return names_; }
 
  private:
+  int samples_ = 0;
   std::vector<Interval> bounds_;
   std::vector<Space> spaces_;
   std::vector<std::string> names_;

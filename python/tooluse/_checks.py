@@ -33,6 +33,18 @@ def integer(name: str, value: Any, low: int, high: int) -> int:
     return v
 
 
+def optional_real(name: str, value: Any) -> Optional[float]:
+    """``value`` as a float, or None: an int, a float or a NumPy real (not a
+    bool or a string); whether it is in range is the C++ side's to say."""
+    if value is None:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                     np.floating)):
+        raise _tooluse.InputError(f"{name}={value!r}: expected a number, got "
+                                  f"{type(value).__name__}")
+    return float(value)
+
+
 def motors(name: str, m: Any) -> Optional[np.ndarray]:
     """``m`` as an array of real numbers (integer or floating dtype), as it is if
     it already is one (so that a C-contiguous float64 array is read in place)."""

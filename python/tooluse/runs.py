@@ -122,18 +122,21 @@ def load_run(dir: PathLike) -> Run:
 def run(condition: str, iterations: int, seed: int, out: PathLike, *,
         profile: str = "paper", engine: str = "analytic", contact: Optional[str] = None,
         interest: Optional[str] = None, learning_rule: Optional[str] = None,
-        measure_every: int = 5000, checkpoint_every: int = 10000, resume: bool = False,
+        neighbour_ties: Optional[str] = None, choice_ties: Optional[str] = None,
+        competence_floor: Optional[float] = None, measure_every: int = 5000, checkpoint_every: int = 10000, resume: bool = False,
         log_samples: bool = False,
         progress: Optional[Callable[[int, int, float], None]] = None) -> Run:
     """One trial of ``condition`` into the folder ``out``, as ``tooluse run``, then
     :func:`load_run` of it.
 
-    The arguments are ``tooluse run``'s options: the condition (H0-MB,
-    H0-GB, H0-TR, H1, H1-GR, H1-CL, H1-RMB), N iterations after the 100 of
+    The arguments are ``tooluse run``'s options: the condition (a built-in
+    name: ``tooluse run --help`` lists them), N iterations after the 100 of
     bootstrap, the seed, the folder (new or empty, or the run's own with
     ``resume=True``), the environment (``profile``, ``engine``, ``contact``),
-    ``interest`` (progress, deviation) and ``learning_rule`` (informative,
-    chain; ``None``: the profile's), ``measure_every`` (iterations between
+    the learning rules (``None``: the profile's): ``interest`` (progress,
+    deviation), ``learning_rule`` (informative, chain, all),
+    ``neighbour_ties`` (oldest, rebuild), ``choice_ties`` (random, first) and
+    ``competence_floor`` (a number >= 0), ``measure_every`` (iterations between
     exploration rows), ``checkpoint_every`` (iterations between resume
     snapshots; 0: none) and ``log_samples`` (also write samples.npy). The
     same arguments give the same files as the CLI, byte for byte.
@@ -149,7 +152,8 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     wide = (-_checks.INT64_MAX - 1, _checks.INT64_MAX)
     _tooluse.run(condition, _checks.integer("iterations", iterations, *wide),
                  _checks.integer("seed", seed, 0, _checks.UINT64_MAX), os.fspath(out),
-                 str(profile), engine, contact, interest, learning_rule,
+                 str(profile), engine, contact, interest, learning_rule, neighbour_ties,
+                 choice_ties, _checks.optional_real("competence_floor", competence_floor),
                  _checks.integer("measure_every", measure_every, *wide),
                  _checks.integer("checkpoint_every", checkpoint_every, *wide),
                  bool(resume), bool(log_samples), progress)

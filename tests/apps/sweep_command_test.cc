@@ -88,6 +88,46 @@ TEST(SweepCommand, KilledThenRerunCompletesWithoutRedoingFinishedTrials) {
   EXPECT_EQ(result_files(out), result_files(reference)) << "same files as an uninterrupted sweep";
 }
 
+// The learning-rule options reach every trial, the manifest and the
+// command that resumes the sweep; another value on the same folder is refused.
+TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
+  fs::path out = fresh("rules");
+  const std::string cmd = "sweep --conditions authors --trials 1 --iterations 300 --profile "
+                          "cogsci2016 --neighbour-ties rebuild --learning-rule all "
+                          "--choice-ties first --competence-floor 0 --out " + out.string();
+  auto r = run_tooluse(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["conditions"].size(), 8u);
+  EXPECT_EQ(manifest["neighbour_ties"], "rebuild");
+  EXPECT_EQ(manifest["learning_rule"], "all");
+  EXPECT_EQ(manifest["choice_ties"], "first");
+  EXPECT_EQ(manifest["competence_floor"], 0.0);
+  EXPECT_NE(manifest["command"].get<std::string>().find(
+                "--learning-rule all --neighbour-ties rebuild --choice-ties first "
+                "--competence-floor 0"),
+            std::string::npos)
+      << manifest["command"];
+  for (const char* c : {"F-RGB", "H-RGB-P-AMB-PGITC"}) {
+    auto config = nlohmann::json::parse(slurp((out / c / "trial-00" / "config.json").string()));
+    EXPECT_EQ(config["neighbour_ties"], "rebuild") << c;
+    EXPECT_EQ(config["learning_rule"], "all") << c;
+    EXPECT_EQ(config["choice_ties"], "first") << c;
+    EXPECT_EQ(config["competence_floor"], 0.0) << c;
+  }
+  auto other = run_tooluse("sweep --conditions authors --trials 1 --iterations 300 --profile "
+                           "cogsci2016 --out " + out.string());
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("other settings (choice_ties was \"first\", now \"\")"),
+            std::string::npos)
+      << other.err;
+  auto bad = run_tooluse("sweep --conditions H1 --iterations 10 --choice-ties last --out " +
+                         fresh("rules_bad").string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err, "tooluse: error: unknown choice tie rule 'last' (known: random, first)\n");
+  EXPECT_FALSE(fs::exists(fresh("rules_bad")));
+}
+
 TEST(SweepCommand, BadInputIsRefusedClearly) {
   fs::path out = fresh("bad");
   auto unknown = run_tooluse("sweep --conditions H1,H2 --iterations 10 --out " + out.string());

@@ -1,5 +1,7 @@
 tooluse_test(learning_tests
+  space_test.cc
   nearest_index_test.cc
+  neighbour_ties_test.cc
   bucketed_search_test.cc
   nearest_neighbour_model_test.cc
   competence_test.cc

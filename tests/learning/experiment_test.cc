@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "learning/checkpoint.h"
+#include "learning/condition.h"
 
 namespace tooluse::learning {
 namespace {
@@ -76,6 +77,35 @@ TEST(Experiment, SameArgumentsSameFiles) {
     EXPECT_TRUE(fs::exists(a / "provenance.json"));
     EXPECT_FALSE(fs::exists(Checkpoint::folder(a)));
     EXPECT_EQ(fa.at("exploration.csv").substr(0, 37), "iteration,space,cells,total,fraction\n");
+  }
+}
+
+// The authors' conditions that equal ours give identical files but for the
+// configuration, which names the condition; under the published rules and
+// under the other rules of the profile.
+TEST(Experiment, TheAuthorsConditionsThatEqualOursGiveIdenticalCsvFiles) {
+  for (const char* ties : {"oldest", "rebuild"}) {
+    for (const Condition& c : conditions()) {
+      if (c.equals.empty()) continue;
+      SCOPED_TRACE(c.name + " = " + c.equals + ", ties " + ties);
+      const fs::path a = fresh("equal_a_" + c.name), b = fresh("equal_b_" + c.name);
+      RunOptions oa = options(a, c.name, 4000), ob = options(b, c.equals, 4000);
+      for (RunOptions* o : {&oa, &ob}) {
+        o->trial.profile = "cogsci2016";
+        o->trial.rules.neighbour_ties = ties;
+        o->trial.rules.choice_ties = "first";
+        o->log_samples = true;
+      }
+      run_experiment(oa);
+      run_experiment(ob);
+      auto fa = contents(a), fb = contents(b);
+      ASSERT_EQ(fa.size(), fb.size());
+      EXPECT_NE(fa.at("config.json"), fb.at("config.json"));
+      fa.erase("config.json");
+      fb.erase("config.json");
+      EXPECT_EQ(fa, fb);
+      EXPECT_GT(fa.at("sphere_positions.csv").size(), 0u);
+    }
   }
 }
 

@@ -13,7 +13,7 @@ struct Fixture {
     params.rule = rule;
     rest = env.execute(std::vector<double>(env.motor_dims(), 0.0)).sensory;
     agent = std::make_unique<HierarchicalAgent>(condition("H1"), params, env.motor_dims(),
-                                                env.layout(), rest);
+                                                env.layout(), rest, 1);
   }
   sim::Environment env;
   LearningParams params;
@@ -40,6 +40,17 @@ TEST(HierarchicalAgent, ChainRuleLearnsTheProductionChainAndItsUsers) {
   EXPECT_EQ(f.agent->learner_mask(p, s, false), bit(4) | bit(6) | bit(5) | bit(1));
   p.tool = 0;
   EXPECT_EQ(f.agent->learner_mask(p, s, false), bit(4) | bit(3) | bit(2) | bit(1));
+}
+
+TEST(HierarchicalAgent, AllRuleLearnsEveryModuleFromEveryTrial) {
+  Fixture f(LearningRule::all);
+  Production p;
+  p.motor.assign(f.env.motor_dims(), 0.0);
+  for (int babbling = 0; babbling < 6; ++babbling) {
+    p.babbling = babbling;
+    p.tool = babbling == 3 ? 1 : -1;
+    EXPECT_EQ(f.agent->learner_mask(p, f.rest, false), 0x3fu) << "mod" << babbling + 1;
+  }
 }
 
 TEST(HierarchicalAgent, InformativeRuleLearnsWhereTheInputLeftRest) {

@@ -117,5 +117,27 @@ TEST(NearestIndex, SurvivesMove) {
   EXPECT_EQ(b.nearest(std::vector<double>{0.5, 0.5}).id, 0u);  // a tie: the oldest
 }
 
+TEST(NearestIndex, KeepsTheIdOfEveryCopyOnRequest) {
+  NearestIndex kept(2, true, true), plain(2, true);
+  const std::vector<std::vector<double>> pts = {{0, 1.2}, {1, 1}, {0, 1.2}, {0, 1.2}, {1, 1}, {-0.0, 1.2}};
+  for (const auto& p : pts) {
+    kept.add(p);
+    plain.add(p);
+  }
+  EXPECT_EQ(kept.distinct(), 2u);
+  const Neighbour n = kept.nearest_distinct(std::vector<double>{0.1, 1.2});
+  EXPECT_EQ(n.id, 0u);  // the distinct index of (0, 1.2)
+  const auto copies = kept.copies(n.id);
+  EXPECT_EQ(std::vector<std::uint32_t>(copies.begin(), copies.end()),
+            (std::vector<std::uint32_t>{0, 2, 3, 5}));  // -0.0 is the same point
+  const auto other = kept.copies(1);
+  EXPECT_EQ(std::vector<std::uint32_t>(other.begin(), other.end()),
+            (std::vector<std::uint32_t>{1, 4}));
+  // Without keep_copies: only the first id, and the same answers otherwise.
+  const auto first = plain.copies(0);
+  EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(plain.nearest(std::vector<double>{0.9, 1}).id, kept.nearest(std::vector<double>{0.9, 1}).id);
+}
+
 }  // namespace
 }  // namespace tooluse::learning

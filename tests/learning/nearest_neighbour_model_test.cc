@@ -101,5 +101,29 @@ TEST(NearestNeighbourModel, MatchesBruteForceWithManyDuplicates) {
   }
 }
 
+TEST(NearestNeighbourModel, RebuildTiesReturnTheCopyTheTieBreakerChooses) {
+  const TieBreaker ties(NeighbourTies::rebuild, 3);
+  NearestNeighbourModel m(box("a", 1, 0, 1000), box("b", 1, 0, 10), false, ties);
+  NearestNeighbourModel oldest(box("a", 1, 0, 1000), box("b", 1, 0, 10), false);
+  // 600 pairs: x = i, y = 5 (a rest value) except every 7th, y = 9.
+  std::vector<std::uint32_t> copies;
+  for (int i = 0; i < 600; ++i) {
+    const double y = i % 7 == 0 ? 9 : 5;
+    if (y == 5) copies.push_back(static_cast<std::uint32_t>(i));
+    m.update(std::vector<double>{double(i)}, std::vector<double>{y});
+    oldest.update(std::vector<double>{double(i)}, std::vector<double>{y});
+  }
+  Random r(1);
+  std::vector<double> x, x_oldest;
+  m.inverse(std::vector<double>{4.0}, r, x);
+  oldest.inverse(std::vector<double>{4.0}, r, x_oldest);
+  EXPECT_EQ(x_oldest[0], 1);  // the first pair with y = 5
+  // y = 5 is the model's second distinct output (after y = 9 of pair 0).
+  EXPECT_EQ(x[0], ties.choose(copies, 600, 1));
+  EXPECT_LT(x[0], 400);  // stored before the last rebuild (at 400)
+  m.inverse(std::vector<double>{8.0}, r, x);  // y = 9: distinct value 0, many copies too
+  EXPECT_EQ(int(x[0]) % 7, 0);
+}
+
 }  // namespace
 }  // namespace tooluse::learning

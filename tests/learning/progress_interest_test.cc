@@ -20,7 +20,7 @@ SpaceDef square() {  // [0,3] x [0,4]: D = 5
 }
 
 TEST(ProgressInterest, ProgressMeasureByHand) {
-  ProgressInterest m(square(), InterestMeasure::progress, 10);
+  ProgressInterest m(square(), InterestMeasure::progress, 10, 0.1);
   Random r(1);
   // First goal: i = 0, I stays 0.
   m.update(V{0, 0}, V{3, 4}, r);
@@ -39,7 +39,7 @@ TEST(ProgressInterest, ProgressMeasureByHand) {
 }
 
 TEST(ProgressInterest, DeviationMeasureUsesTheLastWindowUntilMoreThan20) {
-  ProgressInterest m(square(), InterestMeasure::deviation, 4);
+  ProgressInterest m(square(), InterestMeasure::deviation, 4, 0.1);
   Random r(1);
   // Competences stored with the floor: reached at distance 0 -> -0.1/5.
   m.update(V{1, 1}, V{1, 1}, r);  // mu = 0 (none stored): i = 0.02
@@ -53,7 +53,7 @@ TEST(ProgressInterest, DeviationMeasureUsesTheLastWindowUntilMoreThan20) {
 }
 
 TEST(ProgressInterest, DeviationMeasureUsesThe20NearestOnceMoreThan20) {
-  ProgressInterest m(square(), InterestMeasure::deviation, 1);
+  ProgressInterest m(square(), InterestMeasure::deviation, 1, 0.1);
   Random r(1);
   // 21 goals: 20 near (0,0) reached exactly (c = -0.02), one far reached badly.
   for (int k = 0; k < 20; ++k) m.update(V{0.01 * k, 0}, V{0.01 * k, 0}, r);
@@ -66,7 +66,7 @@ TEST(ProgressInterest, DeviationMeasureUsesThe20NearestOnceMoreThan20) {
 }
 
 TEST(ProgressInterest, LocalInterestNearestTenInTimeOrder) {
-  ProgressInterest m(square(), InterestMeasure::progress, 1000);
+  ProgressInterest m(square(), InterestMeasure::progress, 1000, 0.1);
   Random r(1);
   EXPECT_EQ(m.local_interest(V{0, 0}), 0);  // fewer than 2
   // Goals at increasing distance from (0,0); the outcome's error falls with time.
@@ -87,7 +87,7 @@ TEST(ProgressInterest, LocalInterestNearestTenInTimeOrder) {
 }
 
 TEST(ProgressInterest, LocalInterestFallsBackToTheLastWindow) {
-  ProgressInterest m(square(), InterestMeasure::progress, 3);
+  ProgressInterest m(square(), InterestMeasure::progress, 3, 0.1);
   Random r(1);
   for (double err : {5.0, 4.0, 2.0, 1.0}) m.update(V{0, 0}, V{0, err}, r);
   // 4 stored (<= 10): the last 3 competences -0.8, -0.4, -0.2; earlier = first 1.
@@ -95,7 +95,7 @@ TEST(ProgressInterest, LocalInterestFallsBackToTheLastWindow) {
 }
 
 TEST(ProgressInterest, GoalsAreUniformInTheBounds) {
-  ProgressInterest m(square(), InterestMeasure::progress, 10);
+  ProgressInterest m(square(), InterestMeasure::progress, 10, 0.1);
   Random r(2), same(2);
   V g;
   m.sample_goal(r, g);
@@ -111,6 +111,18 @@ TEST(ProgressInterest, MeasureNames) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("progress, deviation"), std::string::npos);
   }
+}
+
+TEST(ProgressInterest, DeviationMeasureStoresTheFlooredCompetence) {
+  SpaceDef s = square();
+  ProgressInterest floored(s, InterestMeasure::deviation, 10, 0.1);
+  ProgressInterest plain(s, InterestMeasure::deviation, 10, 0.0);
+  const double d = s.diagonal();
+  EXPECT_DOUBLE_EQ(floored.competence(V{0, 0}, V{0.03, 0.04}), -0.1 / d);
+  EXPECT_DOUBLE_EQ(plain.competence(V{0, 0}, V{0.03, 0.04}), -0.05 / d);
+  // The progress measure has no floor whatever the parameter.
+  ProgressInterest progress(s, InterestMeasure::progress, 10, 0.1);
+  EXPECT_DOUBLE_EQ(progress.competence(V{0, 0}, V{0.03, 0.04}), -0.05 / d);
 }
 
 }  // namespace

@@ -19,7 +19,9 @@ SpaceDef plane(const std::string& name) {
 
 Module tool(const std::string& name) {
   return Module(name, plane("stick"), plane("object"),
-                std::make_unique<ProgressInterest>(plane("object"), InterestMeasure::progress, 1000));
+                std::make_unique<ProgressInterest>(plane("object"), InterestMeasure::progress, 1000,
+                                                   0.1),
+                TieBreaker(NeighbourTies::oldest, 0));
 }
 
 TEST(ToolChoice, ByCompetenceTakesTheNearestOutcomeNeverAtRandom) {
@@ -28,12 +30,12 @@ TEST(ToolChoice, ByCompetenceTakesTheNearestOutcomeNeverAtRandom) {
   b.model.update(V{0, 0}, V{-1, 1});
   Random r(1);
   for (int i = 0; i < 200; ++i) {
-    EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{0.9, 1}, r), 0);
-    EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{-0.5, 1}, r), 1);
+    EXPECT_EQ(choose_tool(ToolChoice::competence, ChoiceTies::random, a, b, V{0.9, 1}, r), 0);
+    EXPECT_EQ(choose_tool(ToolChoice::competence, ChoiceTies::random, a, b, V{-0.5, 1}, r), 1);
   }
   // Equidistant: a tie, at random.
   int first = 0;
-  for (int i = 0; i < 2000; ++i) first += choose_tool(ToolChoice::competence, a, b, V{0, 1}, r) == 0;
+  for (int i = 0; i < 2000; ++i) first += choose_tool(ToolChoice::competence, ChoiceTies::random, a, b, V{0, 1}, r) == 0;
   EXPECT_NEAR(first / 2000.0, 0.5, 0.05);
 }
 
@@ -41,7 +43,7 @@ TEST(ToolChoice, AModuleWithoutDataLosesByCompetence) {
   Module a = tool("mod3"), b = tool("mod6");
   b.model.update(V{0, 0}, V{-1, 1});
   Random r(1);
-  EXPECT_EQ(choose_tool(ToolChoice::competence, a, b, V{2, 2}, r), 1);
+  EXPECT_EQ(choose_tool(ToolChoice::competence, ChoiceTies::random, a, b, V{2, 2}, r), 1);
 }
 
 TEST(ToolChoice, ByInterestTakesTheLargerLocalInterestExceptTenPercent) {
@@ -55,8 +57,54 @@ TEST(ToolChoice, ByInterestTakesTheLargerLocalInterestExceptTenPercent) {
   ASSERT_GT(a.interest->local_interest(V{1, 1}), b.interest->local_interest(V{1, 1}));
   int first = 0;
   const int n = 20000;
-  for (int i = 0; i < n; ++i) first += choose_tool(ToolChoice::interest, a, b, V{1, 1}, r) == 0;
+  for (int i = 0; i < n; ++i) first += choose_tool(ToolChoice::interest, ChoiceTies::random, a, b, V{1, 1}, r) == 0;
   EXPECT_NEAR(first / double(n), 0.9 + 0.05, 0.01);
+}
+
+TEST(ToolChoice, ByCompetenceTiesGoToStickOneWithTheFirstRule) {
+  Module a = tool("mod3"), b = tool("mod6");
+  a.model.update(V{0, 0}, V{0, 1.2});  // both only ever saw the sphere at rest
+  b.model.update(V{0, 0}, V{0, 1.2});
+  Random r(3), same(3);
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_EQ(choose_tool(ToolChoice::competence, ChoiceTies::first, a, b, V{1.5, -1}, r), 0);
+  }
+  EXPECT_EQ(r.save(), same.save());  // no draw at all
+}
+
+TEST(ToolChoice, RandomIsUniform) {
+  Module a = tool("mod3"), b = tool("mod6");
+  a.model.update(V{0, 0}, V{1, 1});
+  Random r(5);
+  int first = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) first += choose_tool(ToolChoice::random, ChoiceTies::first, a, b, V{1, 1}, r) == 0;
+  EXPECT_NEAR(first / double(n), 0.5, 0.01);
+}
+
+// The authors' PGITC: 0.1 random, else prop_choice(interests, eps=0.1).
+TEST(ToolChoice, ByGlobalInterestIsEpsilonThenEpsilonProp) {
+  Module a = tool("mod3"), b = tool("mod6");
+  Random r(6);
+  const int n = 60000;
+  auto share_of_first = [&] {
+    int first = 0;
+    for (int i = 0; i < n; ++i) {
+      first += choose_tool(ToolChoice::global_interest, ChoiceTies::random, a, b, V{0, 0}, r) == 0;
+    }
+    return first / double(n);
+  };
+  EXPECT_NEAR(share_of_first(), 0.5, 0.01);  // no interest yet: uniform
+  // One goal each, then a second with a competence change: I_a = 0.25/1000,
+  // I_b = 0.475/1000 (progress measure, window 1000, D = 4 sqrt 2).
+  a.interest->update(V{0, 0}, V{0, 0}, r);
+  b.interest->update(V{0, 0}, V{0, 0}, r);
+  a.interest->update(V{1, 1}, V{-1, -1}, r);
+  b.interest->update(V{1.9, 1.9}, V{-1.9, -1.9}, r);
+  const double ia = a.interest->interest(), ib = b.interest->interest();
+  ASSERT_GT(ib, ia);
+  const double expected = 0.1 * 0.5 + 0.9 * (0.1 * 0.5 + 0.9 * ia / (ia + ib));
+  EXPECT_NEAR(share_of_first(), expected, 0.01);
 }
 
 }  // namespace

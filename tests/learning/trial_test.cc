@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "learning/flat_agent.h"
 #include "learning/hierarchical_agent.h"
 
 namespace tooluse::learning {
@@ -57,8 +58,8 @@ TEST(Trial, BothInterestMeasuresAndBothLearningRulesRun) {
   for (const char* interest : {"progress", "deviation"}) {
     for (const char* rule : {"informative", "chain"}) {
       TrialConfig c = config("H1", 1500);
-      c.interest = interest;
-      c.learning_rule = rule;
+      c.rules.interest = interest;
+      c.rules.learning_rule = rule;
       Trial t(c);
       run(t);
       EXPECT_EQ(t.resolved_json()["interest"], interest);
@@ -70,6 +71,78 @@ TEST(Trial, BothInterestMeasuresAndBothLearningRulesRun) {
       EXPECT_GT(sum, 0);
     }
   }
+}
+
+TEST(Trial, EveryRuleRunsAndIsRecorded) {
+  TrialConfig c = config("H1-CL", 1500);
+  c.profile = "cogsci2016";
+  c.rules.learning_rule = "all";
+  c.rules.neighbour_ties = "rebuild";
+  c.rules.choice_ties = "first";
+  c.rules.competence_floor = 0.0;
+  Trial t(c);
+  run(t);
+  const nlohmann::json j = t.resolved_json();
+  EXPECT_EQ(j["learning_rule"], "all");
+  EXPECT_EQ(j["neighbour_ties"], "rebuild");
+  EXPECT_EQ(j["choice_ties"], "first");
+  EXPECT_EQ(j["competence_floor"], 0.0);
+  EXPECT_EQ(j["exploration_steps"], nlohmann::json::array({49}));
+  EXPECT_EQ(j["goal_space"], nullptr);
+  EXPECT_EQ(t.agent().learners(), 0x3fu);  // `all`: every module learnt from the last trial
+}
+
+// F-RGB and F-AGB: one module M -> columns 1-15 (hand and stick 1), as the
+// authors' flat configurations: goals and the model's outputs are 15-D.
+TEST(Trial, TheAuthorsFlatGoalBabblingUsesColumnsOneToFifteen) {
+  for (const char* name : {"F-RGB", "F-AGB"}) {
+    TrialConfig c = config(name, 300);
+    c.profile = "cogsci2016";
+    Trial t(c);
+    run(t);
+    const auto& flat = dynamic_cast<const FlatAgent&>(t.agent()).module();
+    EXPECT_EQ(flat.output().offset, 0) << name;
+    EXPECT_EQ(flat.output().size, 15) << name;
+    EXPECT_EQ(flat.model.y(0).size(), 15u) << name;
+    EXPECT_EQ(t.last().production.goal.size(), 15u) << name;
+    EXPECT_EQ(t.resolved_json()["goal_space"], "hand+stick1") << name;
+  }
+  Trial h0gb(config("H0-GB", 10));
+  run(h0gb);
+  EXPECT_EQ(h0gb.last().production.goal.size(), 25u);
+}
+
+// Before anything has moved, most stored outcomes of mod2..mod6 are copies
+// of a rest value. With `oldest` every inverse that lands on them replays
+// the first bootstrap movement (plus noise); `rebuild` spreads them over
+// the stored movements (learning/neighbour_ties.h).
+TEST(Trial, RebuildTiesSpreadTheEarlyMovementsAwayFromTheFirstOne) {
+  auto share_near_first = [](const std::string& ties) {
+    int near = 0, all = 0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      TrialConfig c = config("H1-CL", 1000, seed);
+      c.profile = "cogsci2016";
+      c.rules.neighbour_ties = ties;
+      Trial t(c);
+      std::vector<double> first;
+      while (!t.finished()) {
+        t.step();
+        const auto& r = t.last();
+        if (r.bootstrap && r.iteration == 1) first = r.production.motor;
+        if (r.bootstrap) continue;
+        double d2 = 0;
+        for (std::size_t j = 0; j < first.size(); ++j) {
+          d2 += (r.production.motor[j] - first[j]) * (r.production.motor[j] - first[j]);
+        }
+        near += d2 < 0.2 * 0.2;
+        ++all;
+      }
+    }
+    return near / double(all);
+  };
+  const double oldest = share_near_first("oldest"), rebuild = share_near_first("rebuild");
+  EXPECT_GT(oldest, 0.6);
+  EXPECT_LT(rebuild, 0.2);
 }
 
 TEST(Trial, InformativeKeepsEachToolModulesObjectDataAboutItsOwnTool) {
@@ -86,7 +159,7 @@ TEST(Trial, InformativeKeepsEachToolModulesObjectDataAboutItsOwnTool) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     TrialConfig c = config("H1", 20000, seed);
     c.profile = "cogsci2016";
-    c.learning_rule = "informative";
+    c.rules.learning_rule = "informative";
     Trial t(c);
     run(t);
     const auto& agent = dynamic_cast<const HierarchicalAgent&>(t.agent());
@@ -126,7 +199,7 @@ TEST(Trial, BadConfigurations) {
   EXPECT_THROW(Trial(config("H1", 0)), core::InputError);
   EXPECT_THROW(Trial(config("H1", -5)), core::InputError);
   TrialConfig c = config("H1", 10);
-  c.interest = "novelty";
+  c.rules.interest = "novelty";
   EXPECT_THROW(Trial{c}, core::InputError);
   c = config("H1", 10);
   c.contact = "physical";  // analytic has no contact mode
@@ -163,7 +236,9 @@ double median_over_seeds(int seeds, F value) {
 // comes last on them (findings.md, "hand").
 TEST(Trial, BehaviourMotorBabblingCoversTheMostHandCells) {
   std::map<std::string, FinalCells> cells;
-  for (const Condition& c : conditions()) cells[c.name] = final_cells("cogsci2016", c.name, 3);
+  for (const std::string& name : condition_names("all")) {
+    cells[name] = final_cells("cogsci2016", name, 3);
+  }
   for (const auto& [name, c] : cells) {
     if (name == "H0-MB") continue;
     EXPECT_GT(cells["H0-MB"].cells[0], c.cells[0]) << "hand cells, H0-MB vs " << name;

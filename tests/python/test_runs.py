@@ -43,6 +43,25 @@ def test_other_options_reach_the_trial(cli, tmp_path):
     assert run.samples.shape == (400, 68) and run.samples.dtype == np.float64
 
 
+def test_the_rule_options_reach_the_trial(cli, tmp_path):
+    kwargs = dict(profile="cogsci2016", neighbour_ties="rebuild", choice_ties="first",
+                  competence_floor=0, learning_rule="all")
+    run = tooluse.run("H-RGB-P-AMB-PGITC", 400, 2, tmp_path / "py", **kwargs)
+    cli_run(cli, tmp_path / "cli", "--condition", "H-RGB-P-AMB-PGITC", "--iterations", "400",
+            "--seed", "2", "--profile", "cogsci2016", "--neighbour-ties", "rebuild",
+            "--choice-ties", "first", "--competence-floor", "0", "--learning-rule", "all")
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert run.config["neighbour_ties"] == "rebuild" and run.config["competence_floor"] == 0
+    with pytest.raises(tooluse.InputError, match="competence_floor='x': expected a number"):
+        tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor="x")
+    with pytest.raises(tooluse.InputError, match="--competence-floor must be a finite number"):
+        tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor=-1.0)
+    with pytest.raises(tooluse.InputError, match="unknown neighbour tie rule 'newest'"):
+        tooluse.run("H1", 10, 1, tmp_path / "bad", neighbour_ties="newest")
+    assert not (tmp_path / "bad").exists()
+
+
 def test_box2d_run(cli, tmp_path):
     run = tooluse.run("H0-MB", 100, 2, tmp_path / "py", engine="box2d", contact="physical")
     cli_run(cli, tmp_path / "cli", "--condition", "H0-MB", "--iterations", "100", "--seed", "2",
