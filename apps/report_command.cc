@@ -13,6 +13,7 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/host.h"
+#include "sim/profile.h"
 
 namespace tooluse::apps {
 
@@ -46,6 +47,7 @@ void run_report(const ReportOptions& o) {
   std::vector<std::string> args = {TOOLUSE_PYTHON, "-m", "tooluse_report", o.dir};
   if (!o.out.empty()) args.insert(args.end(), {"--out", o.out});
   if (!self.empty()) args.insert(args.end(), {"--tooluse", self});
+  args.insert(args.end(), {"--assets", sim::assets_dir()});  // the authors' reference data
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

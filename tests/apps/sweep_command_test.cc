@@ -196,11 +196,38 @@ TEST(ReportCommand, ReportsARealSweep) {
   auto r = run_tooluse("report " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = slurp((out / "report/report.md").string());
-  EXPECT_NE(md.find("## paper, analytic, informative/progress, N=1000"), std::string::npos);
+  EXPECT_NE(md.find("## paper, analytic, informative/progress, ties oldest/random, floor 0.1, "
+                    "N=1000"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("![Fig. 1](figures/fig1-scene.png)"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "report/figures/fig1-scene.png"));
   EXPECT_NE(md.find("- sweep `.`: `tooluse sweep --conditions H0-MB,H1,H1-CL"), std::string::npos)
       << md;
+}
+
+// A cogsci2016 sweep of the authors' conditions is compared with their runs:
+// the object cells the report rebuilds from sphere_positions.csv at their
+// checkpoints must equal exploration.csv's rows (else it refuses the run).
+TEST(ReportCommand, ComparesTheAuthorsConditionsWithTheirRuns) {
+  fs::path out = fresh("authors_report");
+  ASSERT_EQ(run_tooluse("sweep --conditions F-RGB,H-RGB-P-AMB,H-RGB-RMB --trials 2 --iterations "
+                        "6000 --measure-every 1000 --profile cogsci2016 --out " + out.string())
+                .exit_code,
+            0);
+  auto r = run_tooluse("report " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp((out / "report/report.md").string());
+  EXPECT_NE(md.find("### Comparison with the authors' runs (January 2016)"), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("### The draft's claims, tested"), std::string::npos)
+      << "no draft condition in this sweep";
+  const std::string table = slurp((out / "report/authors_object_cells.csv").string());
+  for (const char* row : {"F-RGB,1000,", "F-RGB,5000,", "H-RGB-P-AMB,5000,", "H-RGB-RMB,1000,"}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  EXPECT_EQ(table.find(",10000,"), std::string::npos) << "no checkpoint beyond N";
+  EXPECT_TRUE(fs::exists(out / "report/authors_moved_by.csv"));
 }
 
 }  // namespace

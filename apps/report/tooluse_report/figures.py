@@ -3,6 +3,7 @@ draft, the behaviour waves and the comparison of settings."""
 
 from __future__ import annotations
 
+import zlib
 from pathlib import Path
 
 import matplotlib
@@ -14,13 +15,29 @@ import pandas as pd  # noqa: E402
 
 from .runs import SPACES, Run  # noqa: E402
 
-CONDITION_ORDER = ["H0-MB", "H0-GB", "H0-TR", "H1", "H1-GR", "H1-CL", "H1-RMB"]
+CONDITION_ORDER = ["H0-MB", "H0-GB", "H0-TR", "H1", "H1-GR", "H1-CL", "H1-RMB",
+                   "F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-RMB",
+                   "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"]
+# The authors' conditions that equal ours share their colour.
 COLOURS = {"H0-MB": "#7f7f7f", "H0-GB": "#1f77b4", "H0-TR": "#17becf", "H1": "#d62728",
-           "H1-GR": "#ff7f0e", "H1-CL": "#2ca02c", "H1-RMB": "#9467bd"}
+           "H1-GR": "#ff7f0e", "H1-CL": "#2ca02c", "H1-RMB": "#9467bd",
+           "F-RmB": "#7f7f7f", "F-RGB": "#6baed6", "F-AGB": "#9edae5", "H-RGB-P-AMB": "#2ca02c",
+           "H-RGB-GR-AMB": "#e6a000", "H-RGB-RMB": "#9467bd", "H-RGB-P-AMB-PGITC": "#e377c2",
+           "H-RGB-P-AMB-RTC": "#8c564b"}
+# Other names (user conditions) get one of these, by a hash of the name: the
+# same colour in every report.
+PALETTE = ["#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#31a354",
+           "#756bb1", "#636363", "#e6550d"]
 SPACE_TITLES = {"hand": "$S_{Hand}$", "stick1": "$S_{Stick_1}$", "stick2": "$S_{Stick_2}$",
                 "object": "$S_{Object}$", "boxes": "$S_{Boxes}$"}
 TOOL_COLOURS = {"stick1": "#1f4fd8", "stick2": "#d62728"}  # blue = long, red = short
 DPI = 110
+
+
+def colour_of(condition: str) -> str:
+    if condition in COLOURS:
+        return COLOURS[condition]
+    return PALETTE[zlib.crc32(condition.encode()) % len(PALETTE)]
 
 
 def ordered_conditions(names) -> list[str]:
@@ -47,7 +64,7 @@ def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str)
         for cond in ordered_conditions(by_condition):
             c = exploration_curves(by_condition[cond])
             c = c[c["space"] == space]
-            colour = COLOURS.get(cond)
+            colour = colour_of(cond)
             ax.plot(c["iteration"], c["mean"], label=cond, color=colour, lw=1.6)
             ax.fill_between(c["iteration"], c["mean"] - c["std"], c["mean"] + c["std"],
                             color=colour, alpha=0.18, lw=0)

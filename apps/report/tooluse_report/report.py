@@ -16,8 +16,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import claims, figures, tables
-from .runs import SPACES, ReportError, Run, find_runs, group_by_setting, median_trial, setting_label
+from . import authors, claims, figures, tables
+from .runs import (SETTING_KEYS, SPACES, ReportError, Run, find_runs, group_by_setting,
+                   median_trial, setting_label)
 
 HIERARCHICAL = ["H1", "H1-GR", "H1-CL", "H1-RMB"]
 
@@ -60,8 +61,81 @@ def _provenance(runs: list[Run], root: Path) -> list[str]:
     return lines
 
 
+def _default_assets() -> Path:
+    """The assets beside an installed report (<prefix>/share/tooluse/assets), else
+    the source tree's; $TOOLUSE_ASSETS wins, as for the tooluse command."""
+    if os.environ.get("TOOLUSE_ASSETS"):
+        return Path(os.environ["TOOLUSE_ASSETS"])
+    here = Path(__file__).resolve()
+    for candidate in (here.parents[2] / "assets", here.parents[3] / "assets"):
+        if (candidate / "profiles").is_dir():
+            return candidate
+    return here.parents[3] / "assets"
+
+
+def _tests_and_claims(tests: pd.DataFrame, out_tables: dict[str, pd.DataFrame]) -> list[str]:
+    """The U tests of the draft's pairs and its claims (when any pair is present)."""
+    md: list[str] = []
+    md += ["### Mann-Whitney U tests (final exploration)", "",
+           "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
+           "column says which one scipy used (exact for small samples without ties, otherwise "
+           "the normal approximation with tie and continuity corrections). `p_holm`: "
+           "Holm-adjusted over the pairs of one space. `rank_biserial` = 2U/(n_a n_b) - 1 "
+           "(+1: every trial of a explored more than every trial of b). Stars: **** < 1e-4, "
+           "*** < 1e-3, ** < 0.01, * < 0.05. Medians in % of cells.", ""]
+    md.append(tables.markdown(tests))
+    md.append("")
+
+    verdicts = claims.check(tests)
+    if not verdicts["verdict"].str.startswith("not tested").all():
+        out_tables["claims"] = verdicts
+        md += ["### The draft's claims, tested", "",
+               "Each claim of the draft's Results section as comparisons of final exploration; "
+               f"a comparison is as expected when its Holm-adjusted p < {claims.ALPHA} in the "
+               "expected direction (or, for 'similar', when it is not significant). With few "
+               "trials the tests have little power: 'similar' then holds by default.", "",
+               tables.markdown(verdicts), ""]
+
+    return md
+
+
+def _authors_section(label: str, slug: str, by_condition: dict[str, list[Run]],
+                     reference: pd.DataFrame, conditions: list[str], out: Path,
+                     fig_dir: Path) -> tuple[list[str], dict[str, pd.DataFrame], dict]:
+    t0 = time.time()
+    table, moved, samples = authors.compare(by_condition, reference, conditions)
+    path = fig_dir / f"authors-{slug}.png"
+    authors.figure(samples, reference, path, f"Object cells, ours beside the authors' ({label})")
+    md = ["### Comparison with the authors' runs (January 2016)", "",
+          "Their 100 trials per condition (`assets/reference/authors-2016`, rebuilt from their "
+          "published data) against ours, at each of their checkpoints up to our N. Object "
+          "cells: median [IQR]; `percentile`: where our median falls among their trials "
+          "(`scipy.stats.percentileofscore`, kind 'mean'); two-sided Mann-Whitney U test of "
+          "our trials against theirs, Holm-adjusted over the checkpoints of a condition.", ""]
+    shown = table.assign(ours=[f"{m:.0f} [{q}]" for m, q in zip(table["median"], table["iqr"])],
+                         authors=[f"{m:.0f} [{q}]" for m, q in
+                                  zip(table["median_authors"], table["iqr_authors"])])
+    md += [tables.markdown(shown[["condition", "iteration", "n", "ours", "n_authors", "authors",
+                                  "percentile", "inside_iqr", "U", "p", "p_holm",
+                                  "stars_holm"]], ".3g"), ""]
+    if path.exists():
+        md += [f"![authors]({path.relative_to(out)})", ""]
+    if not moved.empty:
+        md += ["Share of trials that had moved the object (any movement after the bootstrap "
+               "that left it away from rest) by each iteration, ours and theirs; two-sided "
+               "Fisher exact test (`scipy.stats.fisher_exact`).", "",
+               tables.markdown(moved, ".3g"), ""]
+    d = authors.distance(table)
+    md += [f"Distance over the {d['rows']} rows: mean |percentile - 50| = "
+           f"{d['mean_abs_percentile_gap']:.1f}; our median inside their IQR in "
+           f"{d['inside_iqr']}; different at Holm p < 0.05 in {d['differ_holm_005']}. "
+           f"(Computed in {time.time() - t0:.1f} s.)", ""]
+    return md, {"authors_object_cells": table, "authors_moved_by": moved}, d
+
+
 def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
-             scene_note: list[str]) -> tuple[list[str], dict[str, pd.DataFrame]]:
+             scene_note: list[str], profile: str = "",
+             reference: pd.DataFrame | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
     slug = _slug(label)
     md = [f"## {label}", ""]
     conds = figures.ordered_conditions(by_condition)
@@ -98,24 +172,16 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
 
     tests = tables.condition_tests(by_condition)
     out_tables["mann_whitney"] = tests
-    md += ["### Mann-Whitney U tests (final exploration)", "",
-           "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
-           "column says which one scipy used (exact for small samples without ties, otherwise "
-           "the normal approximation with tie and continuity corrections). `p_holm`: "
-           "Holm-adjusted over the pairs of one space. `rank_biserial` = 2U/(n_a n_b) - 1 "
-           "(+1: every trial of a explored more than every trial of b). Stars: **** < 1e-4, "
-           "*** < 1e-3, ** < 0.01, * < 0.05. Medians in % of cells.", ""]
-    md.append(tables.markdown(tests))
-    md.append("")
+    if not tests.empty:
+        md += _tests_and_claims(tests, out_tables)
 
-    verdicts = claims.check(tests)
-    out_tables["claims"] = verdicts
-    md += ["### The draft's claims, tested", "",
-           "Each claim of the draft's Results section as comparisons of final exploration; "
-           f"a comparison is as expected when its Holm-adjusted p < {claims.ALPHA} in the "
-           "expected direction (or, for 'similar', when it is not significant). With few trials "
-           "the tests have little power: 'similar' then holds by default.", "",
-           tables.markdown(verdicts), ""]
+    covered = authors.applies(profile, by_condition, reference) if reference is not None else []
+    if covered:
+        section, tabs, d = _authors_section(label, slug, by_condition, reference,
+                                            figures.ordered_conditions(covered), out, fig_dir)
+        md += section
+        out_tables.update(tabs)
+        out_tables["authors_distance"] = pd.DataFrame([d])
 
     babbling = tables.babbling_counts(by_condition)
     tools = tables.tool_counts(by_condition)
@@ -190,10 +256,26 @@ def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path, fig_dir: P
     return md
 
 
-def write_report(root: Path, out: Path, tooluse: str | None) -> Path:
+def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
+    rows = pd.DataFrame([{"setting": label, **d} for label, d in distances])
+    rows = rows.sort_values(["mean_abs_percentile_gap", "setting"]).reset_index(drop=True)
+    return ["## Distance from the authors' runs, per setting", "",
+            "Over each setting's rows of the comparison (conditions x checkpoints), closest "
+            "first: the mean distance of the percentile of our median among the authors' "
+            "trials from 50, how many of our medians lie inside their IQR, and how many "
+            "checkpoints differ at Holm p < 0.05.", "", tables.markdown(rows, ".3g"), ""]
+
+
+def write_report(root: Path, out: Path, tooluse: str | None,
+                 assets: Path | None = None) -> Path:
     start = time.time()
     runs, warnings = find_runs(root)
     groups = group_by_setting(runs)
+    profile_of = {s: dict(zip(SETTING_KEYS, s))["profile"] for s in groups}
+    reference = None
+    if any(profile_of[s] == authors.PROFILE and set(by) & set(authors.CONDITIONS)
+           for s, by in groups.items()):
+        reference = authors.load_reference(assets or _default_assets())
     tmp = out.with_name(out.name + f".tmp-{os.getpid()}")
     shutil.rmtree(tmp, ignore_errors=True)
     fig_dir = tmp / "figures"
@@ -213,13 +295,19 @@ def write_report(root: Path, out: Path, tooluse: str | None) -> Path:
                 "stick (right), the sphere and the ten boxes."] if error is None
                else [f"(not rendered: {error})"]) + [""]
         all_tables = []
+        distances = []
         for setting, by_condition in sorted(groups.items(), key=lambda kv: setting_label(kv[0])):
             label = setting_label(setting)
-            section, tabs = _section(label, by_condition, tmp, fig_dir, [])
+            section, tabs = _section(label, by_condition, tmp, fig_dir, [], profile_of[setting],
+                                     reference)
             md += section
+            if "authors_distance" in tabs:
+                distances.append((label, tabs.pop("authors_distance").iloc[0].to_dict()))
             for name, df in tabs.items():
                 if not df.empty:
                     all_tables.append((name, label, df))
+        if len(distances) > 1:
+            md += _authors_summary(distances)
         if len(groups) > 1:
             md += _comparison(groups, tmp, fig_dir)
         for name in sorted({n for n, _, _ in all_tables}):
@@ -245,10 +333,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=None,
                         help="report folder (default: DIR/report); replaced as a whole")
     parser.add_argument("--tooluse", default=None, help="the tooluse binary, for Fig. 1")
+    parser.add_argument("--assets", type=Path, default=None,
+                        help="the assets folder, for the authors' reference data (default: "
+                             "$TOOLUSE_ASSETS, else the installed or source tree's)")
     args = parser.parse_args(argv)
     out = args.out if args.out is not None else args.dir / "report"
     try:
-        path = write_report(args.dir, out, args.tooluse)
+        path = write_report(args.dir, out, args.tooluse, args.assets)
     except ReportError as e:
         print(f"tooluse: error: {e}", file=sys.stderr)
         return 1

@@ -14,10 +14,34 @@ TABLES = ["exploration", "behaviours", "interests", "babbling", "tool_choices",
           "sphere_positions"]
 # What makes runs comparable: runs that differ in any of these are different settings.
 SETTING_KEYS = ["profile", "engine", "contact", "learning_rule", "interest", "iterations"]
+# Rules added later (issue #7): absent from older runs' config.json (None),
+# where they had the first specified values.
+RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor"]
+REQUIRED_KEYS = ["condition", "seed"] + SETTING_KEYS
 
 
 class ReportError(Exception):
     """Bad input for the report: an empty or foreign folder, a broken run."""
+
+
+class Tables(dict):
+    """A run's tables, each read from its CSV file on first use: a report on
+    hundreds of runs reads only the tables it draws from."""
+
+    def __init__(self, path: Path):
+        super().__init__()
+        self.path = path
+
+    def __missing__(self, name: str) -> pd.DataFrame:
+        if name not in TABLES:
+            raise KeyError(name)
+        table = self.path / f"{name}.csv"
+        try:
+            df = pd.read_csv(table)
+        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+            raise ReportError(f"{table}: cannot read the table: {e}")
+        self[name] = df
+        return df
 
 
 @dataclass
@@ -37,7 +61,7 @@ class Run:
 
     @property
     def setting(self) -> tuple:
-        return tuple(self.config.get(k) for k in SETTING_KEYS)
+        return tuple(self.config.get(k) for k in SETTING_KEYS + RULE_KEYS)
 
     def final_exploration(self) -> dict[str, float]:
         """Fraction of cells reached at the last measurement row, per space."""
@@ -47,11 +71,16 @@ class Run:
 
 
 def setting_label(setting: tuple) -> str:
-    """A short human label: 'paper, analytic, informative/progress, N=300000'."""
-    values = dict(zip(SETTING_KEYS, setting))
+    """A short human label: 'paper, analytic, informative/progress, N=300000',
+    with the later rules where a run records them: 'ties oldest/random, floor 0.1'."""
+    values = dict(zip(SETTING_KEYS + RULE_KEYS, setting))
     engine = values["engine"] if not values["contact"] else f"{values['engine']}-{values['contact']}"
-    return (f"{values['profile']}, {engine}, {values['learning_rule']}/{values['interest']}, "
-            f"N={values['iterations']}")
+    rules = ""
+    if values["neighbour_ties"] is not None:
+        rules = (f", ties {values['neighbour_ties']}/{values['choice_ties']}, "
+                 f"floor {values['competence_floor']:g}")
+    return (f"{values['profile']}, {engine}, {values['learning_rule']}/{values['interest']}"
+            f"{rules}, N={values['iterations']}")
 
 
 def _read_run(path: Path) -> Run:
@@ -59,18 +88,15 @@ def _read_run(path: Path) -> Run:
         config = json.loads((path / "config.json").read_text())
     except (OSError, json.JSONDecodeError) as e:
         raise ReportError(f"{path / 'config.json'}: cannot read the run's configuration: {e}")
-    for key in ["condition", "seed"] + SETTING_KEYS:
+    for key in REQUIRED_KEYS:
         if key not in config:
             raise ReportError(f"{path / 'config.json'}: missing key '{key}' (not a tooluse run?)")
     prov_path = path / "provenance.json"
     provenance = json.loads(prov_path.read_text()) if prov_path.exists() else {}
-    run = Run(path=path, config=config, provenance=provenance)
+    run = Run(path=path, config=config, provenance=provenance, tables=Tables(path))
     for name in TABLES:
-        table = path / f"{name}.csv"
-        try:
-            run.tables[name] = pd.read_csv(table)
-        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
-            raise ReportError(f"{table}: cannot read the table: {e}")
+        if not (path / f"{name}.csv").is_file():
+            raise ReportError(f"{path / (name + '.csv')}: cannot read the table: no such file")
     columns = list(run.tables["exploration"].columns)
     if columns != ["iteration", "space", "cells", "total", "fraction"]:
         raise ReportError(f"{path / 'exploration.csv'}: unexpected header {columns}")
