@@ -25,7 +25,10 @@ struct RunCommandOptions {
 
 std::string condition_help() {
   std::string s = "condition:";
-  for (const auto& c : learning::conditions()) s += "\n  " + c.name + ": " + c.description;
+  for (const auto& c : learning::conditions()) {
+    s += "\n  " + c.name + ": " + c.description;
+    if (!c.equals.empty()) s += " (= " + c.equals + ")";
+  }
   return s;
 }
 
