@@ -109,19 +109,34 @@ TEST(Experiment, TheAuthorsConditionsThatEqualOursGiveIdenticalCsvFiles) {
   }
 }
 
+// Under every rule: the `rebuild` ties and `all` learning rebuild the
+// models' copies from the dataset log, and the choice ties draw nothing.
 TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
-  const fs::path ref = fresh("ref");
-  run_experiment(options(ref));
   std::mt19937 rng(7);
-  for (int k = 0; k < 3; ++k) {
-    const fs::path dir = fresh("stop" + std::to_string(k));
-    RunOptions o = options(dir);
-    o.stop_after = std::uniform_int_distribution<int>(1, 3099)(rng);
-    run_experiment(o);  // returns as if killed: a log past the last snapshot
-    o.stop_after = 0;
-    o.resume = true;
-    run_experiment(o);
-    EXPECT_EQ(contents(dir), contents(ref)) << "stopped at " << o.stop_after;
+  for (const bool authors_rules : {false, true}) {
+    auto with_rules = [&](RunOptions o) {
+      if (authors_rules) {
+        o.trial.condition = "H-RGB-GR-AMB";
+        o.trial.profile = "cogsci2016";
+        o.trial.rules.neighbour_ties = "rebuild";
+        o.trial.rules.learning_rule = "all";
+        o.trial.rules.choice_ties = "first";
+        o.trial.rules.competence_floor = 0.0;
+      }
+      return o;
+    };
+    const fs::path ref = fresh("ref");
+    run_experiment(with_rules(options(ref)));
+    for (int k = 0; k < 3; ++k) {
+      const fs::path dir = fresh("stop" + std::to_string(k));
+      RunOptions o = with_rules(options(dir));
+      o.stop_after = std::uniform_int_distribution<int>(1, 3099)(rng);
+      run_experiment(o);  // returns as if killed: a log past the last snapshot
+      o.stop_after = 0;
+      o.resume = true;
+      run_experiment(o);
+      EXPECT_EQ(contents(dir), contents(ref)) << "stopped at " << o.stop_after;
+    }
   }
 }
 
