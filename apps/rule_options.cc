@@ -37,6 +37,9 @@ void add_rule_options(CLI::App& command, learning::RuleOptions& r) {
   command.add_option("--choice-ties", r.choice_ties,
                      "argmax ties of the module and tool choices: random or first (default: the "
                      "profile's)");
+  command.add_option("--motor-clip", r.motor_clip,
+                     "where a noisy motor command is clipped to [-1,1]: inverse (the model stores "
+                     "it clipped) or execution (stored as produced) (default: the profile's)");
   command.add_option("--competence-floor", r.competence_floor,
                      "the deviation measure's distance floor in -max(floor, d)/D (default: the "
                      "profile's)")
@@ -52,6 +55,7 @@ std::vector<std::string> rule_arguments(const learning::RuleOptions& r) {
   add("--interest", r.interest);
   add("--neighbour-ties", r.neighbour_ties);
   add("--choice-ties", r.choice_ties);
+  add("--motor-clip", r.motor_clip);
   if (r.competence_floor) {
     char text[32];
     // The shortest text that reads back as the same double.

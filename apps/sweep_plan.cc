@@ -101,6 +101,7 @@ nlohmann::json sweep_settings_json(const SweepSettings& s) {
           {"learning_rule", s.rules.learning_rule},
           {"neighbour_ties", s.rules.neighbour_ties},
           {"choice_ties", s.rules.choice_ties},
+          {"motor_clip", s.rules.motor_clip},
           {"competence_floor", s.rules.competence_floor ? nlohmann::json(*s.rules.competence_floor)
                                                         : nlohmann::json()},
           {"measure_every", s.measure_every},

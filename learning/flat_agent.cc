@@ -15,11 +15,11 @@ std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s)
 }  // namespace
 
 FlatAgent::FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
-                     const sim::SensoryLayout& layout, TieBreaker ties)
+                     const sim::SensoryLayout& layout, TieBreaker ties, bool clip_noise)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
       module_("flat", motor_, sensory_space(layout, space),
-              flat_interest(goals, sensory_space(layout, space)), ties) {}
+              flat_interest(goals, sensory_space(layout, space)), ties, clip_noise) {}
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   out.babbling = -1;

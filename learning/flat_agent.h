@@ -13,10 +13,10 @@ namespace tooluse::learning {
 
 class FlatAgent final : public Agent {
  public:
-  // `space`: the module's output space (Condition::flat_space); `ties`: its
-  // model's tie rule.
+  // `space`: the module's output space (Condition::flat_space); `ties`,
+  // `clip_noise`: its model's rules (NearestNeighbourModel).
   FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
-            const sim::SensoryLayout& layout, TieBreaker ties);
+            const sim::SensoryLayout& layout, TieBreaker ties, bool clip_noise);
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

@@ -47,7 +47,8 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
     auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
                                                        params_.competence_floor);
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
-                          TieBreaker(params_.neighbour_ties, mix_seed(seed, k)));
+                          TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
+                          params_.motor_clip == MotorClip::inverse);
   }
 }
 

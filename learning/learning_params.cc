@@ -19,6 +19,11 @@ constexpr std::array<core::NamedValue<LearningRule>, 3> kRules = {{
     {"all", LearningRule::all},
 }};
 
+constexpr std::array<core::NamedValue<MotorClip>, 2> kClips = {{
+    {"inverse", MotorClip::inverse},
+    {"execution", MotorClip::execution},
+}};
+
 // A named value of the table, parsed by `parse`; its error gets file:line.
 template <class Parse>
 auto read_named(core::TableReader& t, std::string_view key, Parse parse) {
@@ -60,6 +65,12 @@ LearningRule parse_learning_rule(std::string_view name) {
 
 std::string_view to_string(LearningRule r) { return core::name_of<LearningRule>(kRules, r); }
 
+MotorClip parse_motor_clip(std::string_view name) {
+  return core::parse_named<MotorClip>(kClips, name, "motor clip rule");
+}
+
+std::string_view to_string(MotorClip c) { return core::name_of<MotorClip>(kClips, c); }
+
 LearningParams read_learning_params(const sim::Profile& profile) {
   core::TableReader t(profile.learning(), profile.source, "learning");
   LearningParams p;
@@ -70,6 +81,7 @@ LearningParams read_learning_params(const sim::Profile& profile) {
   p.competence_floor = t.non_negative("competence_floor");
   p.neighbour_ties = read_named(t, "neighbour_ties", parse_neighbour_ties);
   p.choice_ties = read_named(t, "choice_ties", parse_choice_ties);
+  p.motor_clip = read_named(t, "motor_clip", parse_motor_clip);
   p.exploration_steps = read_exploration_steps(t, profile.environment);
   t.finish();
   return p;
@@ -80,6 +92,7 @@ void validate(const RuleOptions& o) {
   if (!o.interest.empty()) parse_interest_measure(o.interest);
   if (!o.neighbour_ties.empty()) parse_neighbour_ties(o.neighbour_ties);
   if (!o.choice_ties.empty()) parse_choice_ties(o.choice_ties);
+  if (!o.motor_clip.empty()) parse_motor_clip(o.motor_clip);
   if (o.competence_floor && !(std::isfinite(*o.competence_floor) && *o.competence_floor >= 0)) {
     std::ostringstream m;
     m << "--competence-floor must be a finite number >= 0 (got " << *o.competence_floor << ")";
@@ -101,6 +114,7 @@ LearningParams resolve_learning_params(const sim::Profile& profile, RuleOptions&
   resolve(o.interest, p.interest, parse_interest_measure);
   resolve(o.neighbour_ties, p.neighbour_ties, parse_neighbour_ties);
   resolve(o.choice_ties, p.choice_ties, parse_choice_ties);
+  resolve(o.motor_clip, p.motor_clip, parse_motor_clip);
   if (o.competence_floor) {
     p.competence_floor = *o.competence_floor;
   } else {

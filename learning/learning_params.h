@@ -23,6 +23,15 @@ enum class LearningRule {
 LearningRule parse_learning_rule(std::string_view name);  // InputError lists the known
 std::string_view to_string(LearningRule r);
 
+// Where a noisy motor command (SPEC §4.2) is clipped to the motor bounds.
+enum class MotorClip {
+  inverse,    // in the inverse, as first specified: the model stores the clipped command
+  execution,  // only when executed (the DMP clips): the model stores the command as
+              // produced, which may lie outside [-1,1] (the authors' explauto did so)
+};
+MotorClip parse_motor_clip(std::string_view name);  // InputError lists the known
+std::string_view to_string(MotorClip c);
+
 struct LearningParams {
   LearningRule rule = LearningRule::informative;
   InterestMeasure interest = InterestMeasure::progress;
@@ -32,6 +41,7 @@ struct LearningParams {
   double competence_floor = 0.1;
   NeighbourTies neighbour_ties = NeighbourTies::oldest;  // SPEC §4.2
   ChoiceTies choice_ties = ChoiceTies::random;           // SPEC §4.4, §4.5
+  MotorClip motor_clip = MotorClip::inverse;             // SPEC §4.2
   // The steps whose hand and stick positions the exploration grids count
   // (SPEC §6): sample steps of the profile, or its last step (the final
   // position).
@@ -52,6 +62,7 @@ struct RuleOptions {
   std::string interest;       // --interest
   std::string neighbour_ties; // --neighbour-ties
   std::string choice_ties;    // --choice-ties
+  std::string motor_clip;     // --motor-clip
   std::optional<double> competence_floor;  // --competence-floor
 };
 // Throws core::InputError on an unknown name or a floor that is negative

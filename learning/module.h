@@ -11,8 +11,9 @@
 namespace tooluse::learning {
 
 struct Module {
+  // `ties`, `clip_noise`: the model's tie and noise rules (NearestNeighbourModel).
   Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest,
-         TieBreaker ties);
+         TieBreaker ties, bool clip_noise = true);
 
   std::string name;  // "mod1".."mod6", or "flat"
   NearestNeighbourModel model;

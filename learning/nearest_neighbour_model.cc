@@ -6,11 +6,12 @@
 namespace tooluse::learning {
 
 NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
-                                             TieBreaker ties)
+                                             TieBreaker ties, bool clip_noise)
     : input_(std::move(input)),
       output_(std::move(output)),
       explore_(explore),
       ties_(ties),
+      clip_noise_(clip_noise),
       ys_index_(output_.size, true, ties.rule() != NeighbourTies::oldest),
       xs_index_(input_.size, true) {}
 
@@ -39,7 +40,8 @@ void NearestNeighbourModel::inverse(std::span<const double> goal, Random& random
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {
     const sim::Interval& b = input_.bounds[j];
-    out[j] = b.clip(out[j] + kNoiseFraction * b.width() * random.normal());
+    out[j] += kNoiseFraction * b.width() * random.normal();
+    if (clip_noise_) out[j] = b.clip(out[j]);
   }
 }
 

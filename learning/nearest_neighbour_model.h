@@ -19,9 +19,10 @@ namespace tooluse::learning {
 class NearestNeighbourModel {
  public:
   // `explore`: add noise on inverse (only the module whose input is M).
-  // `ties`: which copy of the nearest output an inverse takes.
+  // `ties`: which copy of the nearest output an inverse takes; `clip_noise`:
+  // whether the noisy input is clipped to the input bounds (MotorClip).
   NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
-                        TieBreaker ties = {NeighbourTies::oldest, 0});
+                        TieBreaker ties = {NeighbourTies::oldest, 0}, bool clip_noise = true);
 
   void update(std::span<const double> x, std::span<const double> y);
   std::size_t size() const { return ys_index_.size(); }
@@ -31,7 +32,7 @@ class NearestNeighbourModel {
   std::span<const double> forward(std::span<const double> x) const;
   // Empty model: uniform in the input bounds (one draw per dim). Else the x
   // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j) per
-  // dim in explore mode, clipped to the input bounds.
+  // dim in explore mode, clipped to the input bounds unless !clip_noise.
   void inverse(std::span<const double> goal, Random& random, std::vector<double>& x) const;
   // Distance from `point` to the nearest stored y; nullopt when empty.
   std::optional<double> nearest_output_distance(std::span<const double> point) const;
@@ -53,6 +54,7 @@ class NearestNeighbourModel {
   SpaceDef output_;
   bool explore_;
   TieBreaker ties_;
+  bool clip_noise_;
   std::vector<double> xs_;  // flat, insertion order
   std::vector<double> ys_;
   NearestIndex ys_index_;

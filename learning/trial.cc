@@ -55,7 +55,8 @@ Trial::Trial(const TrialConfig& config)
   if (condition_.architecture == Architecture::flat) {
     agent_ = std::make_unique<FlatAgent>(condition_.flat_goals, condition_.flat_space,
                                          env_.motor_dims(), env_.layout(),
-                                         TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)));
+                                         TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
+                                         params_.motor_clip == MotorClip::inverse);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
                                                  env_.layout(), rest_sensory_, config_.seed);
@@ -77,6 +78,7 @@ nlohmann::json Trial::resolved_json() const {
   j["competence_floor"] = params_.competence_floor;
   j["neighbour_ties"] = config_.rules.neighbour_ties;
   j["choice_ties"] = config_.rules.choice_ties;
+  j["motor_clip"] = config_.rules.motor_clip;
   j["exploration_steps"] = params_.exploration_steps;
   j["goal_space"] = hierarchical ? nlohmann::json() : nlohmann::json(condition_.flat_space);
   j["module_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.module_choice)))

@@ -123,6 +123,7 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
         profile: str = "paper", engine: str = "analytic", contact: Optional[str] = None,
         interest: Optional[str] = None, learning_rule: Optional[str] = None,
         neighbour_ties: Optional[str] = None, choice_ties: Optional[str] = None,
+        motor_clip: Optional[str] = None,
         competence_floor: Optional[float] = None, measure_every: int = 5000, checkpoint_every: int = 10000, resume: bool = False,
         log_samples: bool = False,
         progress: Optional[Callable[[int, int, float], None]] = None) -> Run:
@@ -135,7 +136,8 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     ``resume=True``), the environment (``profile``, ``engine``, ``contact``),
     the learning rules (``None``: the profile's): ``interest`` (progress,
     deviation), ``learning_rule`` (informative, chain, all),
-    ``neighbour_ties`` (oldest, rebuild), ``choice_ties`` (random, first) and
+    ``neighbour_ties`` (oldest, rebuild), ``choice_ties`` (random, first),
+    ``motor_clip`` (inverse, execution) and
     ``competence_floor`` (a number >= 0), ``measure_every`` (iterations between
     exploration rows), ``checkpoint_every`` (iterations between resume
     snapshots; 0: none) and ``log_samples`` (also write samples.npy). The
@@ -153,7 +155,8 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     _tooluse.run(condition, _checks.integer("iterations", iterations, *wide),
                  _checks.integer("seed", seed, 0, _checks.UINT64_MAX), os.fspath(out),
                  str(profile), engine, contact, interest, learning_rule, neighbour_ties,
-                 choice_ties, _checks.optional_real("competence_floor", competence_floor),
+                 choice_ties, motor_clip,
+                 _checks.optional_real("competence_floor", competence_floor),
                  _checks.integer("measure_every", measure_every, *wide),
                  _checks.integer("checkpoint_every", checkpoint_every, *wide),
                  bool(resume), bool(log_samples), progress)

@@ -94,7 +94,8 @@ TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
   fs::path out = fresh("rules");
   const std::string cmd = "sweep --conditions authors --trials 1 --iterations 300 --profile "
                           "cogsci2016 --neighbour-ties rebuild --learning-rule all "
-                          "--choice-ties first --competence-floor 0 --out " + out.string();
+                          "--choice-ties first --competence-floor 0 --motor-clip execution "
+                          "--out " + out.string();
   auto r = run_tooluse(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
@@ -105,7 +106,7 @@ TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
   EXPECT_EQ(manifest["competence_floor"], 0.0);
   EXPECT_NE(manifest["command"].get<std::string>().find(
                 "--learning-rule all --neighbour-ties rebuild --choice-ties first "
-                "--competence-floor 0"),
+                "--motor-clip execution --competence-floor 0"),
             std::string::npos)
       << manifest["command"];
   for (const char* c : {"F-RGB", "H-RGB-P-AMB-PGITC"}) {
@@ -114,6 +115,7 @@ TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
     EXPECT_EQ(config["learning_rule"], "all") << c;
     EXPECT_EQ(config["choice_ties"], "first") << c;
     EXPECT_EQ(config["competence_floor"], 0.0) << c;
+    EXPECT_EQ(config["motor_clip"], "execution") << c;
   }
   auto other = run_tooluse("sweep --conditions authors --trials 1 --iterations 300 --profile "
                            "cogsci2016 --out " + out.string());

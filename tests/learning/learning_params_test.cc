@@ -25,6 +25,7 @@ TEST(LearningParams, TheTwoProfiles) {
   EXPECT_EQ(paper.competence_floor, 0.1);
   EXPECT_EQ(paper.neighbour_ties, NeighbourTies::oldest);
   EXPECT_EQ(paper.choice_ties, ChoiceTies::random);
+  EXPECT_EQ(paper.motor_clip, MotorClip::inverse);
 }
 
 std::string error_for(const std::string& replace, const std::string& by) {
@@ -76,6 +77,10 @@ TEST(LearningParams, TheRuleKeysAreCheckedWithFileLineAndKey) {
       << e;
   e = error_for("choice_ties = \"random\"", "choice_ties = \"last\"");
   EXPECT_TRUE(has(e, "learning.choice_ties: unknown choice tie rule 'last' (known: random, first)"))
+      << e;
+  e = error_for("motor_clip = \"inverse\"", "motor_clip = \"never\"");
+  EXPECT_TRUE(has(e, "learning.motor_clip: unknown motor clip rule 'never' (known: inverse, "
+                     "execution)"))
       << e;
   e = error_for("competence_floor = 0.1", "competence_floor = -0.1");
   EXPECT_TRUE(has(e, "learning.competence_floor: must be >= 0")) << e;

@@ -125,5 +125,29 @@ TEST(NearestNeighbourModel, RebuildTiesReturnTheCopyTheTieBreakerChooses) {
   EXPECT_EQ(int(x[0]) % 7, 0);
 }
 
+// The authors' explauto added the exploration noise and returned it as it
+// was: only the execution clips (MotorClip::execution).
+TEST(NearestNeighbourModel, NoiseMayLeaveTheBoundsWhenOnlyTheExecutionClips) {
+  NearestNeighbourModel clipped(box("motor", 12, -1, 1, true), box("b", 1, 0, 1), true);
+  NearestNeighbourModel free(box("motor", 12, -1, 1, true), box("b", 1, 0, 1), true,
+                             {NeighbourTies::oldest, 0}, false);
+  const std::vector<double> x0(12, 1.0);  // every dim at the bound
+  clipped.update(x0, std::vector<double>{0.5});
+  free.update(x0, std::vector<double>{0.5});
+  Random r(4), same(4);
+  std::vector<double> a, b;
+  int outside = 0;
+  for (int i = 0; i < 200; ++i) {
+    clipped.inverse(std::vector<double>{0.5}, r, a);
+    free.inverse(std::vector<double>{0.5}, same, b);  // the same draws
+    for (int j = 0; j < 12; ++j) {
+      EXPECT_LE(a[j], 1.0);
+      EXPECT_EQ(a[j], std::min(b[j], 1.0));
+      outside += b[j] > 1.0;
+    }
+  }
+  EXPECT_NEAR(outside / 2400.0, 0.5, 0.05);
+}
+
 }  // namespace
 }  // namespace tooluse::learning

@@ -80,9 +80,16 @@ TEST(Trial, EveryRuleRunsAndIsRecorded) {
   c.rules.neighbour_ties = "rebuild";
   c.rules.choice_ties = "first";
   c.rules.competence_floor = 0.0;
+  c.rules.motor_clip = "execution";
   Trial t(c);
-  run(t);
+  bool outside = false;
+  while (!t.finished()) {
+    t.step();
+    for (double m : t.last().production.motor) outside = outside || std::abs(m) > 1;
+  }
+  EXPECT_TRUE(outside) << "stored commands beyond the bounds, executed clipped";
   const nlohmann::json j = t.resolved_json();
+  EXPECT_EQ(j["motor_clip"], "execution");
   EXPECT_EQ(j["learning_rule"], "all");
   EXPECT_EQ(j["neighbour_ties"], "rebuild");
   EXPECT_EQ(j["choice_ties"], "first");

@@ -45,11 +45,12 @@ def test_other_options_reach_the_trial(cli, tmp_path):
 
 def test_the_rule_options_reach_the_trial(cli, tmp_path):
     kwargs = dict(profile="cogsci2016", neighbour_ties="rebuild", choice_ties="first",
-                  competence_floor=0, learning_rule="all")
+                  competence_floor=0, learning_rule="all", motor_clip="execution")
     run = tooluse.run("H-RGB-P-AMB-PGITC", 400, 2, tmp_path / "py", **kwargs)
     cli_run(cli, tmp_path / "cli", "--condition", "H-RGB-P-AMB-PGITC", "--iterations", "400",
             "--seed", "2", "--profile", "cogsci2016", "--neighbour-ties", "rebuild",
-            "--choice-ties", "first", "--competence-floor", "0", "--learning-rule", "all")
+            "--choice-ties", "first", "--competence-floor", "0", "--learning-rule", "all",
+            "--motor-clip", "execution")
     for name in DETERMINED:
         assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
     assert run.config["neighbour_ties"] == "rebuild" and run.config["competence_floor"] == 0

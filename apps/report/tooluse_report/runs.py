@@ -16,7 +16,7 @@ TABLES = ["exploration", "behaviours", "interests", "babbling", "tool_choices",
 SETTING_KEYS = ["profile", "engine", "contact", "learning_rule", "interest", "iterations"]
 # Rules added later (issue #7): absent from older runs' config.json (None),
 # where they had the first specified values.
-RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor"]
+RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor", "motor_clip"]
 REQUIRED_KEYS = ["condition", "seed"] + SETTING_KEYS
 
 
@@ -72,13 +72,16 @@ class Run:
 
 def setting_label(setting: tuple) -> str:
     """A short human label: 'paper, analytic, informative/progress, N=300000',
-    with the later rules where a run records them: 'ties oldest/random, floor 0.1'."""
+    with the later rules where a run records them: 'ties oldest/random, floor 0.1'
+    (and 'clip at execution' where the motor clip is not the first specified)."""
     values = dict(zip(SETTING_KEYS + RULE_KEYS, setting))
     engine = values["engine"] if not values["contact"] else f"{values['engine']}-{values['contact']}"
     rules = ""
     if values["neighbour_ties"] is not None:
         rules = (f", ties {values['neighbour_ties']}/{values['choice_ties']}, "
                  f"floor {values['competence_floor']:g}")
+        if values["motor_clip"] not in (None, "inverse"):
+            rules += f", clip at {values['motor_clip']}"
     return (f"{values['profile']}, {engine}, {values['learning_rule']}/{values['interest']}"
             f"{rules}, N={values['iterations']}")
 
