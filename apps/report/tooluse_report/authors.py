@@ -156,7 +156,7 @@ def distance(table: pd.DataFrame) -> dict:
     inside the authors' IQR, and those that differ (Holm p < 0.05)."""
     if table.empty:
         return {}
-    return {"rows": len(table),
+    return {"conditions": ", ".join(dict.fromkeys(table["condition"])), "rows": len(table),
             "mean_abs_percentile_gap": float((table["percentile"] - 50).abs().mean()),
             "inside_iqr": int(table["inside_iqr"].sum()),
             "differ_holm_005": int((table["p_holm"] < 0.05).sum())}

@@ -263,7 +263,8 @@ def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
             "Over each setting's rows of the comparison (conditions x checkpoints), closest "
             "first: the mean distance of the percentile of our median among the authors' "
             "trials from 50, how many of our medians lie inside their IQR, and how many "
-            "checkpoints differ at Holm p < 0.05.", "", tables.markdown(rows, ".3g"), ""]
+            "checkpoints differ at Holm p < 0.05. Settings that compare different conditions "
+            "are not comparable by these numbers.", "", tables.markdown(rows, ".3g"), ""]
 
 
 def write_report(root: Path, out: Path, tooluse: str | None,
