@@ -70,13 +70,20 @@ def object_history(run: Run, checkpoints: list[int]) -> ObjectHistory:
     rest = int(_cells(np.array([REST[0]]))[0] * GRID + _cells(np.array([REST[1]]))[0])
     order = np.argsort(when, kind="stable")
     when, keys = when[order], keys[order]
+    # When each cell was first reached (a movement number), in time order.
+    distinct, first = np.unique(keys, return_index=True)
+    first_when = np.sort(when[first])
+    rest_moved_first = when[first[distinct == rest]] if (distinct == rest).any() else None
     cells = {}
     for c in checkpoints:
-        n = int(np.searchsorted(when, c + BOOTSTRAP, side="right"))
-        reached = set(keys[:n].tolist())
-        if n < c + BOOTSTRAP:  # some movement up to c left the sphere at rest
-            reached.add(rest)
-        cells[c] = len(reached)
+        end = c + BOOTSTRAP  # movements 1..end
+        n = int(np.searchsorted(when, end, side="right"))  # of them, moved the sphere
+        count = int(np.searchsorted(first_when, end, side="right"))
+        # Some movement up to c left the sphere at rest: the rest cell, unless a
+        # move already landed in it.
+        if n < end and (rest_moved_first is None or rest_moved_first[0] > end):
+            count += 1
+        cells[c] = count
     moves = s["iteration"].to_numpy()[main]
     first = float(moves.min()) if len(moves) else math.inf
     # exploration.csv holds the same measure at its rows: they must agree.

@@ -304,6 +304,11 @@ def write_report(root: Path, out: Path, tooluse: str | None,
             md += section
             if "authors_distance" in tabs:
                 distances.append((label, tabs.pop("authors_distance").iloc[0].to_dict()))
+            # Hundreds of runs: keep one setting's tables in memory at a time (a
+            # later use reads them again).
+            for rs in by_condition.values():
+                for r in rs:
+                    r.tables.clear()
             for name, df in tabs.items():
                 if not df.empty:
                     all_tables.append((name, label, df))
