@@ -1,7 +1,8 @@
 #pragma once
 // The learning-rule options shared by `tooluse run` and `tooluse sweep`
 // (--learning-rule, --interest, --neighbour-ties, --choice-ties,
-// --competence-floor): unset, each takes the profile's [learning] default.
+// --motor-clip, --competence-floor): unset, each takes the profile's
+// [learning] default.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

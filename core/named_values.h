@@ -16,15 +16,14 @@ using NamedValue = std::pair<std::string_view, E>;
 
 // `what` names the kind of value in the message ("learning rule").
 template <class E>
-E parse_named(std::span<const NamedValue<E>> table, std::string_view name,
-              std::string_view what) {
+E parse_named(std::span<const NamedValue<E>> table, std::string_view name, std::string_view what) {
   std::string known;
   for (const auto& [n, v] : table) {
     if (n == name) return v;
     known += (known.empty() ? "" : ", ") + std::string(n);
   }
-  throw InputError("unknown " + std::string(what) + " '" + std::string(name) + "' (known: " +
-                   known + ")");
+  throw InputError("unknown " + std::string(what) + " '" + std::string(name) +
+                   "' (known: " + known + ")");
 }
 
 template <class E>

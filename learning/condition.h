@@ -23,7 +23,7 @@ struct Condition {
   std::string name;         // "H1", ...
   std::string description;  // one line, for --help and the docs
   Architecture architecture = Architecture::hierarchical;
-  FlatGoals flat_goals = FlatGoals::none;             // flat only
+  FlatGoals flat_goals = FlatGoals::none;  // flat only
   // Flat only: the module's output space, where it samples goals and
   // inverts them: "sensory" (all 25 dims) or a '+'-joined run of adjacent
   // spaces ("hand+stick1": columns 1-15, the authors' flat goal space).

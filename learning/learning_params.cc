@@ -44,10 +44,11 @@ std::vector<int> read_exploration_steps(core::TableReader& t, const sim::Environ
     if (!sampled && s != last) {
       std::string known;
       for (int k : samples) known += std::to_string(k) + ", ";
-      t.fail("exploration_steps", "step " + std::to_string(s) +
-                                      " is neither a sample step (" + known + "environment.sensory."
-                                      "sample_steps) nor the last step (" + std::to_string(last) +
-                                      ")");
+      t.fail("exploration_steps", "step " + std::to_string(s) + " is neither a sample step (" +
+                                      known +
+                                      "environment.sensory."
+                                      "sample_steps) nor the last step (" +
+                                      std::to_string(last) + ")");
     }
     if (!steps.empty() && s <= steps.back()) {
       t.fail("exploration_steps", "steps must be strictly increasing");
@@ -116,6 +117,12 @@ LearningParams resolve_learning_params(const sim::Profile& profile, RuleOptions&
   resolve(o.choice_ties, p.choice_ties, parse_choice_ties);
   resolve(o.motor_clip, p.motor_clip, parse_motor_clip);
   if (o.competence_floor) {
+    if (p.interest != InterestMeasure::deviation) {
+      throw core::InputError(
+          "--competence-floor applies to the deviation interest measure only (the interest "
+          "measure in force is " +
+          std::string(to_string(p.interest)) + ")");
+    }
     p.competence_floor = *o.competence_floor;
   } else {
     o.competence_floor = p.competence_floor;

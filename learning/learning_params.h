@@ -35,7 +35,7 @@ std::string_view to_string(MotorClip c);
 struct LearningParams {
   LearningRule rule = LearningRule::informative;
   InterestMeasure interest = InterestMeasure::progress;
-  int progress_window = 1000;   // the interest window of each measure
+  int progress_window = 1000;  // the interest window of each measure
   int deviation_window = 200;
   // The `deviation` measure's competence -max(floor, |g - r|)/D (SPEC §4.3).
   double competence_floor = 0.1;
@@ -58,18 +58,19 @@ LearningParams read_learning_params(const sim::Profile& profile);
 // `tooluse run` and `tooluse sweep`, the keyword arguments of tooluse.run.
 // Empty (unset) = the profile's.
 struct RuleOptions {
-  std::string learning_rule;  // --learning-rule
-  std::string interest;       // --interest
-  std::string neighbour_ties; // --neighbour-ties
-  std::string choice_ties;    // --choice-ties
-  std::string motor_clip;     // --motor-clip
+  std::string learning_rule;               // --learning-rule
+  std::string interest;                    // --interest
+  std::string neighbour_ties;              // --neighbour-ties
+  std::string choice_ties;                 // --choice-ties
+  std::string motor_clip;                  // --motor-clip
   std::optional<double> competence_floor;  // --competence-floor
 };
 // Throws core::InputError on an unknown name or a floor that is negative
 // or not finite.
 void validate(const RuleOptions& options);
 // The profile's parameters with the options applied; `options` is completed
-// with the values in force (what config.json records).
+// with the values in force (what config.json records). A competence floor
+// given with the `progress` measure, which has none, is an InputError.
 LearningParams resolve_learning_params(const sim::Profile& profile, RuleOptions& options);
 
 }  // namespace tooluse::learning

@@ -6,9 +6,12 @@ namespace tooluse::learning {
 
 std::string_view to_string(ModuleChoice c) {
   switch (c) {
-    case ModuleChoice::epsilon_prop: return "epsilon-prop";
-    case ModuleChoice::epsilon_greedy: return "epsilon-greedy";
-    case ModuleChoice::random: return "random";
+    case ModuleChoice::epsilon_prop:
+      return "epsilon-prop";
+    case ModuleChoice::epsilon_greedy:
+      return "epsilon-greedy";
+    case ModuleChoice::random:
+      return "random";
   }
   return "?";
 }

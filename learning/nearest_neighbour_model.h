@@ -31,8 +31,8 @@ class NearestNeighbourModel {
   // built on first use: the learning loop never asks for it.
   std::span<const double> forward(std::span<const double> x) const;
   // Empty model: uniform in the input bounds (one draw per dim). Else the x
-  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j) per
-  // dim in explore mode, clipped to the input bounds unless !clip_noise.
+  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j)
+  // per dim in explore mode, clipped to the input bounds unless !clip_noise.
   void inverse(std::span<const double> goal, Random& random, std::vector<double>& x) const;
   // Distance from `point` to the nearest stored y; nullopt when empty.
   std::optional<double> nearest_output_distance(std::span<const double> point) const;

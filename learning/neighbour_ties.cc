@@ -32,9 +32,8 @@ std::uint32_t TieBreaker::choose(std::span<const std::uint32_t> copies, std::siz
   if (rule_ == NeighbourTies::oldest || copies.size() == 1) return copies.front();
   // Points 0..rebuilt-1 are in the main tree: 200 * floor((size - 1) / 200).
   const std::size_t rebuilt = size == 0 ? 0 : kRebuildEvery * ((size - 1) / kRebuildEvery);
-  const std::size_t in_main =
-      static_cast<std::size_t>(std::lower_bound(copies.begin(), copies.end(), rebuilt) -
-                               copies.begin());
+  const std::size_t in_main = static_cast<std::size_t>(
+      std::lower_bound(copies.begin(), copies.end(), rebuilt) - copies.begin());
   // In the main tree: fixed between rebuilds. Only among the newest: the
   // small tree is rebuilt at every insertion, so is the choice.
   const std::uint64_t epoch = in_main > 0 ? 2 * rebuilt : 2 * size + 1;

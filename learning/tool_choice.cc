@@ -9,10 +9,14 @@ namespace tooluse::learning {
 
 std::string_view to_string(ToolChoice c) {
   switch (c) {
-    case ToolChoice::interest: return "interest";
-    case ToolChoice::competence: return "competence";
-    case ToolChoice::global_interest: return "global-interest";
-    case ToolChoice::random: return "random";
+    case ToolChoice::interest:
+      return "interest";
+    case ToolChoice::competence:
+      return "competence";
+    case ToolChoice::global_interest:
+      return "global-interest";
+    case ToolChoice::random:
+      return "random";
   }
   return "?";
 }

@@ -53,10 +53,10 @@ Trial::Trial(const TrialConfig& config)
   std::vector<double> zero(env_.motor_dims(), 0.0);
   rest_sensory_ = env_.execute(zero).sensory;
   if (condition_.architecture == Architecture::flat) {
-    agent_ = std::make_unique<FlatAgent>(condition_.flat_goals, condition_.flat_space,
-                                         env_.motor_dims(), env_.layout(),
-                                         TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
-                                         params_.motor_clip == MotorClip::inverse);
+    agent_ = std::make_unique<FlatAgent>(
+        condition_.flat_goals, condition_.flat_space, env_.motor_dims(), env_.layout(),
+        TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
+        params_.motor_clip == MotorClip::inverse);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
                                                  env_.layout(), rest_sensory_, config_.seed);
@@ -75,14 +75,18 @@ nlohmann::json Trial::resolved_json() const {
   j["learning_rule"] = config_.rules.learning_rule;
   j["interest"] = config_.rules.interest;
   j["interest_window"] = params_.window();
-  j["competence_floor"] = params_.competence_floor;
+  // Only the deviation measure has a floor.
+  j["competence_floor"] = params_.interest == InterestMeasure::deviation
+                              ? nlohmann::json(params_.competence_floor)
+                              : nlohmann::json();
   j["neighbour_ties"] = config_.rules.neighbour_ties;
   j["choice_ties"] = config_.rules.choice_ties;
   j["motor_clip"] = config_.rules.motor_clip;
   j["exploration_steps"] = params_.exploration_steps;
   j["goal_space"] = hierarchical ? nlohmann::json() : nlohmann::json(condition_.flat_space);
-  j["module_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.module_choice)))
-                                    : nlohmann::json();
+  j["module_choice"] = hierarchical
+                           ? nlohmann::json(std::string(to_string(condition_.module_choice)))
+                           : nlohmann::json();
   j["tool_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.tool_choice)))
                                   : nlohmann::json();
   j["bootstrap_iterations"] = kBootstrap;
@@ -137,8 +141,8 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
   if (!r.bootstrap) {
     if (hierarchical) tables_.babbling.push_back(static_cast<std::int8_t>(r.production.babbling));
     if (r.production.tool >= 0) {
-      tables_.tool_choices.push_back({r.iteration, r.production.tool + 1, r.production.tool_point[0],
-                                      r.production.tool_point[1]});
+      tables_.tool_choices.push_back({r.iteration, r.production.tool + 1,
+                                      r.production.tool_point[0], r.production.tool_point[1]});
     }
   }
   const bool end_of_bootstrap = r.bootstrap && r.iteration == kBootstrap;

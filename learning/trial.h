@@ -5,10 +5,9 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "learning/agent.h"
 #include "learning/behaviour_measure.h"
@@ -21,12 +20,12 @@
 namespace tooluse::learning {
 
 struct TrialConfig {
-  std::string profile = "paper";   // name or path
+  std::string profile = "paper";  // name or path
   std::string condition = "H1";
   std::string engine = "analytic";
-  std::string contact;             // "" = none for analytic, kinematic for box2d
-  RuleOptions rules;               // unset: the profile's [learning] defaults
-  std::int64_t iterations = 0;     // N, after the bootstrap
+  std::string contact;          // "" = none for analytic, kinematic for box2d
+  RuleOptions rules;            // unset: the profile's [learning] defaults
+  std::int64_t iterations = 0;  // N, after the bootstrap
   std::uint64_t seed = 0;
   std::int64_t measure_every = 5000;  // exploration rows
 };
@@ -50,7 +49,7 @@ struct ExplorationRow {
 };
 struct BehaviourRow {
   bool bootstrap = false;
-  std::int64_t iteration = 0;  // last iteration of the window
+  std::int64_t iteration = 0;   // last iteration of the window
   std::array<int, 3> counts{};  // hand, stick, object
 };
 struct InterestRow {

@@ -25,8 +25,8 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
              std::string profile, std::string engine, std::optional<std::string> contact,
              std::optional<std::string> interest, std::optional<std::string> learning_rule,
              std::optional<std::string> neighbour_ties, std::optional<std::string> choice_ties,
-             std::optional<std::string> motor_clip,
-             std::optional<double> competence_floor, std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
+             std::optional<std::string> motor_clip, std::optional<double> competence_floor,
+             std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
              bool log_samples, py::object progress) {
   learning::RunOptions o;
   learning::TrialConfig& t = o.trial;
@@ -72,9 +72,8 @@ void bind_run(py::module_& m) {
   m.def("run", &run, py::arg("condition"), py::arg("iterations"), py::arg("seed"), py::arg("out"),
         py::arg("profile"), py::arg("engine"), py::arg("contact"), py::arg("interest"),
         py::arg("learning_rule"), py::arg("neighbour_ties"), py::arg("choice_ties"),
-        py::arg("motor_clip"),
-        py::arg("competence_floor"), py::arg("measure_every"), py::arg("checkpoint_every"),
-        py::arg("resume"), py::arg("log_samples"), py::arg("progress"),
+        py::arg("motor_clip"), py::arg("competence_floor"), py::arg("measure_every"),
+        py::arg("checkpoint_every"), py::arg("resume"), py::arg("log_samples"), py::arg("progress"),
         "One trial into a run folder (see tooluse.run).");
 }
 

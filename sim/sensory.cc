@@ -1,6 +1,7 @@
 #include "sim/sensory.h"
 
 #include <cmath>
+#include <iterator>
 
 #include "core/error.h"
 
@@ -10,15 +11,17 @@ SensoryLayout::SensoryLayout(const EnvironmentDef& env) {
   const SensoryDef& s = env.sensory;
   const int k = static_cast<int>(s.sample_steps.size());
   samples_ = k;
-  struct Channel {
+  // In the order of the Channel enumeration, which column() relies on.
+  struct ChannelDef {
     const char* name;
     Interval bounds;
   };
-  const Channel channels[] = {{"hand_x", s.hand},      {"hand_y", s.hand},
-                              {"gripper", s.gripper},  {"stick1_x", s.stick_x},
-                              {"stick1_y", s.stick_y}, {"stick2_x", s.stick_x},
-                              {"stick2_y", s.stick_y}};
-  for (const Channel& c : channels) {
+  const ChannelDef channels[] = {{"hand_x", s.hand},      {"hand_y", s.hand},
+                                 {"gripper", s.gripper},  {"stick1_x", s.stick_x},
+                                 {"stick1_y", s.stick_y}, {"stick2_x", s.stick_x},
+                                 {"stick2_y", s.stick_y}};
+  static_assert(std::size(channels) == static_cast<std::size_t>(Channel::stick2_y) + 1);
+  for (const ChannelDef& c : channels) {
     for (int step : s.sample_steps) {
       bounds_.push_back(c.bounds);
       names_.push_back(std::string(c.name) + "_" + std::to_string(step));

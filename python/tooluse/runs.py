@@ -150,6 +150,12 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     Raises :class:`tooluse.InputError` with the CLI's messages (which name
     the CLI's options, e.g. ``--iterations must be positive (got 0)``).
     """
+    for name, value in (("interest", interest), ("learning_rule", learning_rule),
+                        ("neighbour_ties", neighbour_ties), ("choice_ties", choice_ties),
+                        ("motor_clip", motor_clip)):
+        if value is not None and (not isinstance(value, str) or not value):
+            raise _tooluse.InputError(f"{name}={value!r}: expected a rule's name (or None: the "
+                                      "profile's)")
     # In range, the library's own checks say the CLI's words (e.g. iterations 0).
     wide = (-_checks.INT64_MAX - 1, _checks.INT64_MAX)
     _tooluse.run(condition, _checks.integer("iterations", iterations, *wide),

@@ -6,9 +6,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli_runner.h"
 
@@ -16,8 +15,8 @@ namespace tooluse::apps {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_tooluse;
 using testing::result_files;
+using testing::run_tooluse;
 using testing::slurp;
 
 fs::path fresh(const std::string& name) {
@@ -26,11 +25,12 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-
 TEST(SweepCommand, RunsEveryTrialIntoItsFolderWithAManifest) {
   fs::path out = fresh("basic");
-  auto r = run_tooluse("sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
-                       "--seed-base 40 --measure-every 500 --out " + out.string());
+  auto r = run_tooluse(
+      "sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
+      "--seed-base 40 --measure-every 500 --out " +
+      out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* c : {"H0-MB", "H1"}) {
     for (const char* t : {"trial-00", "trial-01"}) {
@@ -52,8 +52,10 @@ TEST(SweepCommand, RunsEveryTrialIntoItsFolderWithAManifest) {
 
   // The same command again: nothing to do, the same files.
   auto before = result_files(out);
-  auto again = run_tooluse("sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
-                           "--seed-base 40 --measure-every 500 --out " + out.string());
+  auto again = run_tooluse(
+      "sweep --conditions H0-MB,H1 --trials 2 --iterations 1000 --jobs 2 "
+      "--seed-base 40 --measure-every 500 --out " +
+      out.string());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("0 trials run, 4 already finished"), std::string::npos) << again.err;
   EXPECT_EQ(result_files(out), before);
@@ -92,10 +94,12 @@ TEST(SweepCommand, KilledThenRerunCompletesWithoutRedoingFinishedTrials) {
 // command that resumes the sweep; another value on the same folder is refused.
 TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
   fs::path out = fresh("rules");
-  const std::string cmd = "sweep --conditions authors --trials 1 --iterations 300 --profile "
-                          "cogsci2016 --neighbour-ties rebuild --learning-rule all "
-                          "--choice-ties first --competence-floor 0 --motor-clip execution "
-                          "--out " + out.string();
+  const std::string cmd =
+      "sweep --conditions authors --trials 1 --iterations 300 --profile "
+      "cogsci2016 --neighbour-ties rebuild --learning-rule all "
+      "--choice-ties first --competence-floor 0 --motor-clip execution "
+      "--out " +
+      out.string();
   auto r = run_tooluse(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
@@ -117,17 +121,31 @@ TEST(SweepCommand, RuleOptionsReachTheTrialsAndTheManifest) {
     EXPECT_EQ(config["competence_floor"], 0.0) << c;
     EXPECT_EQ(config["motor_clip"], "execution") << c;
   }
-  auto other = run_tooluse("sweep --conditions authors --trials 1 --iterations 300 --profile "
-                           "cogsci2016 --out " + out.string());
+  auto other = run_tooluse(
+      "sweep --conditions authors --trials 1 --iterations 300 --profile "
+      "cogsci2016 --out " +
+      out.string());
   EXPECT_EQ(other.exit_code, 1);
   EXPECT_NE(other.err.find("other settings (choice_ties was \"first\", now \"\")"),
             std::string::npos)
       << other.err;
+  const fs::path bad_out = fresh("rules_bad");
   auto bad = run_tooluse("sweep --conditions H1 --iterations 10 --choice-ties last --out " +
-                         fresh("rules_bad").string());
+                         bad_out.string());
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_EQ(bad.err, "tooluse: error: unknown choice tie rule 'last' (known: random, first)\n");
-  EXPECT_FALSE(fs::exists(fresh("rules_bad")));
+  EXPECT_FALSE(fs::exists(bad_out));
+  auto floor = run_tooluse("sweep --conditions H1 --iterations 10 --competence-floor 0 --out " +
+                           bad_out.string());  // paper: the progress measure, no floor
+  EXPECT_EQ(floor.exit_code, 1);
+  EXPECT_NE(floor.err.find("--competence-floor applies to the deviation interest measure only"),
+            std::string::npos)
+      << floor.err;
+  auto empty = run_tooluse("sweep --conditions H1 --iterations 10 --neighbour-ties '' --out " +
+                           bad_out.string());
+  EXPECT_NE(empty.exit_code, 0);
+  EXPECT_NE(empty.err.find("--neighbour-ties: a name is needed"), std::string::npos) << empty.err;
+  EXPECT_FALSE(fs::exists(bad_out));
 }
 
 TEST(SweepCommand, BadInputIsRefusedClearly) {
@@ -135,15 +153,18 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   auto unknown = run_tooluse("sweep --conditions H1,H2 --iterations 10 --out " + out.string());
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.err.find("H2"), std::string::npos) << unknown.err;
-  EXPECT_NE(unknown.err.find("H0-MB"), std::string::npos) << "lists the known ones: " << unknown.err;
+  EXPECT_NE(unknown.err.find("H0-MB"), std::string::npos)
+      << "lists the known ones: " << unknown.err;
   EXPECT_FALSE(fs::exists(out));
 
-  auto negative = run_tooluse("sweep --conditions H1 --seed-base -1 --iterations 10 --out " +
-                              out.string());
+  auto negative =
+      run_tooluse("sweep --conditions H1 --seed-base -1 --iterations 10 --out " + out.string());
   EXPECT_NE(negative.exit_code, 0);
   EXPECT_NE(negative.err.find("--seed-base"), std::string::npos) << negative.err;
-  auto wraps = run_tooluse("sweep --conditions H1 --trials 3 --seed-base 18446744073709551614 "
-                           "--iterations 10 --out " + out.string());
+  auto wraps = run_tooluse(
+      "sweep --conditions H1 --trials 3 --seed-base 18446744073709551614 "
+      "--iterations 10 --out " +
+      out.string());
   EXPECT_EQ(wraps.exit_code, 1);
   EXPECT_NE(wraps.err.find("the seeds of 3 trials would pass 2^64 - 1"), std::string::npos)
       << wraps.err;
@@ -152,7 +173,8 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
                            " --out " + out.string());
     EXPECT_NE(run.exit_code, 0) << seed;
     EXPECT_NE(run.err.find(std::string("--seed: a seed is an integer in 0..18446744073709551615, "
-                                       "got '") + seed + "'"),
+                                       "got '") +
+                           seed + "'"),
               std::string::npos)
         << run.err;
   }
@@ -165,8 +187,8 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   ASSERT_EQ(run_tooluse("sweep --conditions H1 --trials 1 --iterations 200 --out " + out.string())
                 .exit_code,
             0);
-  auto other = run_tooluse("sweep --conditions H1 --trials 1 --iterations 300 --out " +
-                           out.string());
+  auto other =
+      run_tooluse("sweep --conditions H1 --trials 1 --iterations 300 --out " + out.string());
   EXPECT_EQ(other.exit_code, 1);
   EXPECT_NE(other.err.find("holds a sweep made with other settings (iterations was 200, now 300)"),
             std::string::npos)
@@ -198,8 +220,7 @@ TEST(ReportCommand, ReportsARealSweep) {
   auto r = run_tooluse("report " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = slurp((out / "report/report.md").string());
-  EXPECT_NE(md.find("## paper, analytic, informative/progress, ties oldest/random, floor 0.1, "
-                    "N=1000"),
+  EXPECT_NE(md.find("## paper, analytic, informative/progress, ties oldest/random, N=1000"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("![Fig. 1](figures/fig1-scene.png)"), std::string::npos) << md;
@@ -214,7 +235,8 @@ TEST(ReportCommand, ReportsARealSweep) {
 TEST(ReportCommand, ComparesTheAuthorsConditionsWithTheirRuns) {
   fs::path out = fresh("authors_report");
   ASSERT_EQ(run_tooluse("sweep --conditions F-RGB,H-RGB-P-AMB,H-RGB-RMB --trials 2 --iterations "
-                        "6000 --measure-every 1000 --profile cogsci2016 --out " + out.string())
+                        "6000 --measure-every 1000 --profile cogsci2016 --out " +
+                        out.string())
                 .exit_code,
             0);
   auto r = run_tooluse("report " + out.string());

@@ -1,5 +1,6 @@
 #include "learning/experiment.h"
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,8 +9,6 @@
 #include <fstream>
 #include <map>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/folder_lock.h"
@@ -69,9 +68,9 @@ TEST(Experiment, SameArgumentsSameFiles) {
     run_experiment(ob);
     const auto fa = contents(a);
     EXPECT_EQ(fa, contents(b));
-    for (const char* f : {"config.json", "exploration.csv", "behaviours.csv", "interests.csv",
-                          "babbling.csv", "tool_choices.csv", "sphere_positions.csv",
-                          "samples.npy"}) {
+    for (const char* f :
+         {"config.json", "exploration.csv", "behaviours.csv", "interests.csv", "babbling.csv",
+          "tool_choices.csv", "sphere_positions.csv", "samples.npy"}) {
       EXPECT_TRUE(fa.count(f)) << f;
     }
     EXPECT_TRUE(fs::exists(a / "provenance.json"));
@@ -122,6 +121,7 @@ TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
         o.trial.rules.learning_rule = "all";
         o.trial.rules.choice_ties = "first";
         o.trial.rules.competence_floor = 0.0;
+        o.trial.rules.motor_clip = "execution";
       }
       return o;
     };
@@ -192,10 +192,11 @@ TEST(Experiment, AFolderInUseByAnotherRunIsRefusedAndLeftAlone) {
 
 TEST(Experiment, BadInput) {
   EXPECT_NE(error_of(options(fresh("bad1"), "H7")).find("known: H0-MB"), std::string::npos);
-  EXPECT_NE(error_of(options(fresh("bad2"), "H1", 0)).find("--iterations must be positive"),
+  const fs::path bad2 = fresh("bad2");
+  EXPECT_NE(error_of(options(bad2, "H1", 0)).find("--iterations must be positive"),
             std::string::npos);
   EXPECT_NE(error_of(options(fresh("bad3"), "H1", -3)).find("positive"), std::string::npos);
-  EXPECT_FALSE(fs::exists(fresh("bad2")));  // nothing written on bad arguments
+  EXPECT_FALSE(fs::exists(bad2));  // nothing written on bad arguments
   EXPECT_NE(error_of(options("/proc/self/no/such")).find("cannot create output folder"),
             std::string::npos);
   // A non-empty folder without --resume.
@@ -225,7 +226,8 @@ TEST(Experiment, BadInput) {
   o2.stop_after = 500;
   run_experiment(o2);
   {
-    std::fstream f(Checkpoint::folder(dir2) / "state.bin", std::ios::in | std::ios::out | std::ios::binary);
+    std::fstream f(Checkpoint::folder(dir2) / "state.bin",
+                   std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(60);
     f.put('\x7f');
   }

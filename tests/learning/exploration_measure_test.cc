@@ -4,7 +4,6 @@
 
 #include "learning/random.h"
 #include "sim/environment.h"
-
 #include "sim/profile.h"
 
 namespace tooluse::learning {
@@ -31,8 +30,8 @@ TEST(ExplorationMeasure, CountsDistinctCellsAndBoxesOneToTen) {
   m.observe(f, s);
   EXPECT_EQ(m.cells(0), 1);
   EXPECT_EQ(m.cells(4), 0);  // "no box" is not a cell
-  f.hand = {0.01, 1.0};  // same cell
-  f.sphere = {5, 5};     // clipped to the bounds [-2,2]
+  f.hand = {0.01, 1.0};      // same cell
+  f.sphere = {5, 5};         // clipped to the bounds [-2,2]
   f.box = 10;
   m.observe(f, s);
   EXPECT_EQ(m.cells(0), 1);
@@ -75,29 +74,36 @@ TEST(ExplorationMeasure, SampleStepsAreReadFromTheSensoryVector) {
 }
 
 // On `cogsci2016` step 49 is both the last sample step and the final state:
-// the measure as first specified, bit for bit, over real movements.
+// its sensory columns are the final positions once clipped, so counting it
+// from the final state (the measure as first specified) is the same.
 TEST(ExplorationMeasure, LastSampleStepEqualsTheFinalPosition) {
   sim::Environment env(sim::load_profile("cogsci2016"), sim::EngineKind::analytic);
   const auto& e = env.profile().environment;
-  ExplorationMeasure by_final(e, env.layout(), {49});
-  // The same step read from the sensory vector, as a `paper`-like sample:
-  // a profile whose counted step 49 is a sample step but not the last.
-  ExplorationMeasure both(e, env.layout(), {15, 32, 49});
+  const auto& layout = env.layout();
+  ExplorationMeasure last(e, layout, {49});
+  ExplorationMeasure all(e, layout, {15, 32, 49});
   Random r(8);
   std::vector<double> m;
-  int more = 0;
   for (int i = 0; i < 3000; ++i) {
     r.uniform_in(std::vector<sim::Interval>(env.motor_dims(), {-1, 1}), m);
     const sim::Outcome o = env.execute(m);
-    by_final.observe(o.final, o.sensory);
-    both.observe(o.final, o.sensory);
+    using sim::Channel;
+    EXPECT_EQ(o.sensory[layout.column(Channel::hand_x, 2)], e.sensory.hand.clip(o.final.hand.x));
+    EXPECT_EQ(o.sensory[layout.column(Channel::hand_y, 2)], e.sensory.hand.clip(o.final.hand.y));
+    EXPECT_EQ(o.sensory[layout.column(Channel::stick1_x, 2)],
+              e.sensory.stick_x.clip(o.final.stick_ends[0].x));
+    EXPECT_EQ(o.sensory[layout.column(Channel::stick1_y, 2)],
+              e.sensory.stick_y.clip(o.final.stick_ends[0].y));
+    EXPECT_EQ(o.sensory[layout.column(Channel::stick2_x, 2)],
+              e.sensory.stick_x.clip(o.final.stick_ends[1].x));
+    EXPECT_EQ(o.sensory[layout.column(Channel::stick2_y, 2)],
+              e.sensory.stick_y.clip(o.final.stick_ends[1].y));
+    last.observe(o.final, o.sensory);
+    all.observe(o.final, o.sensory);
   }
-  for (int s = 0; s < 3; ++s) {
-    EXPECT_GE(both.cells(s), by_final.cells(s));
-    more += both.cells(s) > by_final.cells(s);
-  }
-  EXPECT_EQ(more, 3);  // the earlier samples add cells in every space
-  EXPECT_EQ(both.cells(3), by_final.cells(3));
+  // The earlier samples add cells in every space but the object's.
+  for (int s = 0; s < 3; ++s) EXPECT_GT(all.cells(s), last.cells(s)) << s;
+  EXPECT_EQ(all.cells(3), last.cells(3));
 }
 
 }  // namespace

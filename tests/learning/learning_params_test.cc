@@ -1,9 +1,9 @@
 #include "learning/learning_params.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "sim/profile.h"
@@ -21,7 +21,7 @@ TEST(LearningParams, TheTwoProfiles) {
   EXPECT_EQ(code.interest, InterestMeasure::deviation);
   EXPECT_EQ(code.window(), 200);
   EXPECT_EQ(paper.exploration_steps, (std::vector<int>{12, 25, 37}));  // the sample steps
-  EXPECT_EQ(code.exploration_steps, (std::vector<int>{49}));          // the final position
+  EXPECT_EQ(code.exploration_steps, (std::vector<int>{49}));           // the final position
   EXPECT_EQ(paper.competence_floor, 0.1);
   EXPECT_EQ(paper.neighbour_ties, NeighbourTies::oldest);
   EXPECT_EQ(paper.choice_ties, ChoiceTies::random);
@@ -79,14 +79,16 @@ TEST(LearningParams, TheRuleKeysAreCheckedWithFileLineAndKey) {
   EXPECT_TRUE(has(e, "learning.choice_ties: unknown choice tie rule 'last' (known: random, first)"))
       << e;
   e = error_for("motor_clip = \"inverse\"", "motor_clip = \"never\"");
-  EXPECT_TRUE(has(e, "learning.motor_clip: unknown motor clip rule 'never' (known: inverse, "
-                     "execution)"))
+  EXPECT_TRUE(has(e,
+                  "learning.motor_clip: unknown motor clip rule 'never' (known: inverse, "
+                  "execution)"))
       << e;
   e = error_for("competence_floor = 0.1", "competence_floor = -0.1");
   EXPECT_TRUE(has(e, "learning.competence_floor: must be >= 0")) << e;
   e = error_for("exploration_steps = [12, 25, 37]", "exploration_steps = [12, 30]");
-  EXPECT_TRUE(has(e, "learning.exploration_steps: step 30 is neither a sample step (12, 25, 37, "
-                     "environment.sensory.sample_steps) nor the last step (49)"))
+  EXPECT_TRUE(has(e,
+                  "learning.exploration_steps: step 30 is neither a sample step (12, 25, 37, "
+                  "environment.sensory.sample_steps) nor the last step (49)"))
       << e;
   e = error_for("exploration_steps = [12, 25, 37]", "exploration_steps = [37, 12]");
   EXPECT_TRUE(has(e, "strictly increasing")) << e;
@@ -119,6 +121,18 @@ TEST(LearningParams, RunOptionsOverrideTheProfileAndAreCompleted) {
   bad.competence_floor = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(validate(bad), core::InputError);
   EXPECT_EQ(parse_learning_rule("all"), LearningRule::all);
+  // The progress measure has no floor: setting one is a mistake.
+  RuleOptions progress;
+  progress.interest = "progress";
+  progress.competence_floor = 0.0;
+  try {
+    resolve_learning_params(*profile, progress);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--competence-floor applies to the deviation interest measure only "
+                 "(the interest measure in force is progress)");
+  }
 }
 
 }  // namespace

@@ -57,7 +57,11 @@ def test_the_rule_options_reach_the_trial(cli, tmp_path):
     with pytest.raises(tooluse.InputError, match="competence_floor='x': expected a number"):
         tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor="x")
     with pytest.raises(tooluse.InputError, match="--competence-floor must be a finite number"):
-        tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor=-1.0)
+        tooluse.run("H1", 10, 1, tmp_path / "bad", profile="cogsci2016", competence_floor=-1.0)
+    with pytest.raises(tooluse.InputError, match="applies to the deviation interest measure"):
+        tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor=0.2)  # paper: progress
+    with pytest.raises(tooluse.InputError, match="neighbour_ties='': expected a rule's name"):
+        tooluse.run("H1", 10, 1, tmp_path / "bad", neighbour_ties="")
     with pytest.raises(tooluse.InputError, match="unknown neighbour tie rule 'newest'"):
         tooluse.run("H1", 10, 1, tmp_path / "bad", neighbour_ties="newest")
     assert not (tmp_path / "bad").exists()

@@ -32,6 +32,26 @@ TEST(SensoryLayout, TwentyFiveDimsInFiveNamedSpaces) {
   EXPECT_THROW(layout.space("tool"), core::InputError);
 }
 
+TEST(SensoryLayout, ColumnOfAChannelAtASampleStep) {
+  for (const char* profile : {"paper", "cogsci2016"}) {
+    auto p = load_profile(profile);
+    SensoryLayout layout(p->environment);
+    const std::pair<Channel, const char*> channels[] = {
+        {Channel::hand_x, "hand_x"},     {Channel::hand_y, "hand_y"},
+        {Channel::gripper, "gripper"},   {Channel::stick1_x, "stick1_x"},
+        {Channel::stick1_y, "stick1_y"}, {Channel::stick2_x, "stick2_x"},
+        {Channel::stick2_y, "stick2_y"}};
+    const auto& steps = p->environment.sensory.sample_steps;
+    for (const auto& [channel, name] : channels) {
+      for (int k = 0; k < static_cast<int>(steps.size()); ++k) {
+        EXPECT_EQ(layout.column_names()[layout.column(channel, k)],
+                  std::string(name) + "_" + std::to_string(steps[k]))
+            << profile;
+      }
+    }
+  }
+}
+
 TEST(Boxes, ClosedSquaresAndTheFirstBoxWins) {
   auto p = load_profile("paper");
   const BoxesDef& b = p->environment.boxes;

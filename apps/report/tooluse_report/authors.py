@@ -120,6 +120,8 @@ def compare(by_condition: dict[str, list[Run]], reference: pd.DataFrame,
         n_iter = min(int(r.config["iterations"]) for r in runs)
         theirs = reference[reference["condition"] == cond]
         checkpoints = sorted(c for c in theirs["iteration"].unique() if c <= n_iter)
+        if not checkpoints:  # shorter than their first checkpoint
+            continue
         histories = [object_history(r, checkpoints) for r in runs]
         samples[cond] = {c: np.array([h.cells[c] for h in histories]) for c in checkpoints}
         family = []

@@ -114,7 +114,7 @@ def fig4_trial(run: Run, path: Path) -> None:
 
 
 def fig5_tools(runs: dict[str, Run], path: Path, max_points: int = 20000) -> None:
-    names = [c for c in ("H1", "H1-CL") if c in runs]
+    names = list(runs)
     fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.4), squeeze=False)
     for ax, cond in zip(axes[0], names):
         t = runs[cond].tables["tool_choices"]

@@ -20,9 +20,6 @@ from . import authors, claims, figures, tables
 from .runs import (SETTING_KEYS, SPACES, ReportError, Run, find_runs, group_by_setting,
                    median_trial, setting_label)
 
-HIERARCHICAL = ["H1", "H1-GR", "H1-CL", "H1-RMB"]
-
-
 def _slug(label: str) -> str:
     return "".join(ch if ch.isalnum() else "-" for ch in label).strip("-").lower()
 
@@ -104,6 +101,11 @@ def _authors_section(label: str, slug: str, by_condition: dict[str, list[Run]],
                      fig_dir: Path) -> tuple[list[str], dict[str, pd.DataFrame], dict]:
     t0 = time.time()
     table, moved, samples = authors.compare(by_condition, reference, conditions)
+    if table.empty:
+        first = int(reference["iteration"].min())
+        return ["### Comparison with the authors' runs (January 2016)", "",
+                f"Not made: every run is shorter than the authors' first checkpoint ({first} "
+                "iterations).", ""], {}, {}
     path = fig_dir / f"authors-{slug}.png"
     authors.figure(samples, reference, path, f"Object cells, ours beside the authors' ({label})")
     md = ["### Comparison with the authors' runs (January 2016)", "",
@@ -181,7 +183,8 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
                                             figures.ordered_conditions(covered), out, fig_dir)
         md += section
         out_tables.update(tabs)
-        out_tables["authors_distance"] = pd.DataFrame([d])
+        if d:
+            out_tables["authors_distance"] = pd.DataFrame([d])
 
     babbling = tables.babbling_counts(by_condition)
     tools = tables.tool_counts(by_condition)
@@ -197,19 +200,26 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     medians = {c: median_trial(by_condition[c]) for c in conds}
     rule = ("the trial whose final object-space exploration is the median of its condition "
             "(the lower median for an even number of trials; ties: smaller seed)")
-    if "H1" in medians:
+    # The draft's conditions where they ran; else the hierarchies of the sweep
+    # (the authors' names, a user's condition).
+    hierarchies = [c for c in conds if by_condition[c][0].config.get("module_choice")]
+    fig4_condition = "H1" if "H1" in medians else (hierarchies[0] if hierarchies else None)
+    if fig4_condition:
         fig4 = fig_dir / f"fig4-{slug}.png"
-        figures.fig4_trial(medians["H1"], fig4)
-        md += ["### Fig. 4: one H1 trial", "", f"Trial: seed {medians['H1'].seed}, {rule}.", "",
+        figures.fig4_trial(medians[fig4_condition], fig4)
+        md += [f"### Fig. 4: one {fig4_condition} trial", "",
+               f"Trial: seed {medians[fig4_condition].seed}, {rule}.", "",
                f"![Fig. 4]({fig4.relative_to(out)})", ""]
-    if "H1" in medians or "H1-CL" in medians:
+    fig5_conditions = [c for c in ("H1", "H1-CL") if c in medians] or [
+        c for c in hierarchies if not by_condition[c][0].tables["tool_choices"].empty][:4]
+    if fig5_conditions:
         fig5 = fig_dir / f"fig5-{slug}.png"
-        figures.fig5_tools({c: medians[c] for c in ("H1", "H1-CL") if c in medians}, fig5)
+        figures.fig5_tools({c: medians[c] for c in fig5_conditions}, fig5)
         md += ["### Fig. 5: tool chosen against the goal position", "",
                f"Blue: long stick (stick 1), red: short stick (stick 2); one trial per condition "
                f"({rule}). Inside the dashed circle (|goal| <= {tables.BOTH_STICKS_REACH}) both "
                "sticks can reach the goal.", "", f"![Fig. 5]({fig5.relative_to(out)})", ""]
-        per_trial, test = tables.fig5_statistic(by_condition)
+        per_trial, test = tables.fig5_statistic(by_condition, fig5_conditions)
         out_tables["long_stick_share"] = per_trial
         if not per_trial.empty:
             means = per_trial.groupby("condition")[["long_stick_share",
@@ -221,7 +231,7 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
                    tables.markdown(means.reset_index()), ""]
             if not test.empty:
                 md += [tables.markdown(test.drop(columns=["space"])), ""]
-    hier = {c: medians[c] for c in HIERARCHICAL if c in medians}
+    hier = {c: medians[c] for c in hierarchies}
     if hier:
         waves = fig_dir / f"waves-{slug}.png"
         figures.behaviour_waves(hier, waves)

@@ -78,8 +78,9 @@ def setting_label(setting: tuple) -> str:
     engine = values["engine"] if not values["contact"] else f"{values['engine']}-{values['contact']}"
     rules = ""
     if values["neighbour_ties"] is not None:
-        rules = (f", ties {values['neighbour_ties']}/{values['choice_ties']}, "
-                 f"floor {values['competence_floor']:g}")
+        rules = f", ties {values['neighbour_ties']}/{values['choice_ties']}"
+        if values["competence_floor"] is not None:  # the deviation measure's
+            rules += f", floor {values['competence_floor']:g}"
         if values["motor_clip"] not in (None, "inverse"):
             rules += f", clip at {values['motor_clip']}"
     return (f"{values['profile']}, {engine}, {values['learning_rule']}/{values['interest']}"

@@ -111,11 +111,13 @@ def far_long_stick_share(run: Run) -> float:
     return float((far["tool"] == "stick1").mean()) if len(far) else math.nan
 
 
-def fig5_statistic(by_condition: dict[str, list[Run]]) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Per trial share of long-stick choices (H1, H1-CL) among goals both
-    sticks reach, and among far goals; the U test of the first."""
+def fig5_statistic(by_condition: dict[str, list[Run]],
+                   conditions=("H1", "H1-CL")) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Per trial share of long-stick choices (of `conditions`) among goals both
+    sticks reach, and among far goals; the draft's U test of the first, H1
+    against H1-CL, when both ran."""
     rows = []
-    for cond in ("H1", "H1-CL"):
+    for cond in conditions:
         for r in by_condition.get(cond, []):
             rows.append({"condition": cond, "seed": r.seed, "long_stick_share": long_stick_share(r),
                          "far_long_stick_share": far_long_stick_share(r)})

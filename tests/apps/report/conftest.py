@@ -22,7 +22,8 @@ def write_run(folder: Path, condition: str, seed: int, final: dict, iterations=1
     config = {"bootstrap_iterations": 100, "condition": condition, "contact": contact,
               "engine": engine, "interest": interest, "interest_window": 1000,
               "iterations": iterations, "learning_rule": rule, "log_samples": False,
-              "measure_every": 500, "profile": profile, "seed": seed}
+              "measure_every": 500, "profile": profile, "seed": seed,
+              "module_choice": None if condition.startswith(("H0", "F-")) else "epsilon-prop"}
     (folder / "config.json").write_text(json.dumps(config, indent=2, sort_keys=True))
     (folder / "provenance.json").write_text(json.dumps({"version": "test", "host": "h",
                                                         "seconds": 1.0}))

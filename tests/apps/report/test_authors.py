@@ -24,9 +24,10 @@ def cell(v):
 
 
 def write_authors_run(folder: Path, condition: str, seed: int, moves, iterations=10000,
-                      rules=True):
-    """A cogsci2016 run whose sphere moved at the main iterations `moves`, each to
-    its own cell; exploration.csv agrees at its rows (0, N/2, N)."""
+                      rules=True, bootstrap=()):
+    """A cogsci2016 run whose sphere moved at the main iterations `moves` (and at
+    the bootstrap iterations `bootstrap`, 1..100), each to its own cell;
+    exploration.csv agrees at its rows (0, N/2, N)."""
     write_run(folder, condition, seed, {s: 0.0 for s in runs.SPACES}, iterations=iterations,
               profile="cogsci2016", rule="chain", interest="deviation")
     if rules:
@@ -34,13 +35,15 @@ def write_authors_run(folder: Path, condition: str, seed: int, moves, iterations
         config.update({"neighbour_ties": "rebuild", "choice_ties": "first",
                        "competence_floor": 0.0})
         (folder / "config.json").write_text(json.dumps(config, sort_keys=True))
-    xs = [-1.9 + 0.04 * k for k in range(len(moves))]  # distinct cells, away from rest
-    pd.DataFrame([("main", it, x, -1.5, 0) for it, x in zip(moves, xs)],
-                 columns=["phase", "iteration", "x", "y", "box"]).to_csv(
+    xs = [-1.9 + 0.04 * k for k in range(len(moves) + len(bootstrap))]  # distinct cells
+    rows = [("bootstrap", it, x, 1.5, 0) for it, x in zip(bootstrap, xs)]
+    rows += [("main", it, x, -1.5, 0) for it, x in zip(moves, xs[len(bootstrap):])]
+    pd.DataFrame(rows, columns=["phase", "iteration", "x", "y", "box"]).to_csv(
         folder / "sphere_positions.csv", index=False)
     e = pd.read_csv(folder / "exploration.csv")
     for it in e["iteration"].unique():
-        cells = 1 + sum(m <= it for m in moves)  # the rest cell, then one per move
+        # The rest cell, the bootstrap's moves, then one per main move.
+        cells = 1 + len(bootstrap) + sum(m <= it for m in moves)
         e.loc[(e["iteration"] == it) & (e["space"] == "object"), "cells"] = cells
     e.to_csv(folder / "exploration.csv", index=False)
 
@@ -66,7 +69,10 @@ def sweep(tmp_path):
     root = tmp_path / "sweep"
     moves = {0: [500, 800, 4000, 9000], 1: [2000, 6000], 2: [], 3: [30, 40, 50, 60, 70, 9990]}
     for seed, m in moves.items():
-        write_authors_run(root / "H-RGB-RMB" / f"trial-{seed:02d}", "H-RGB-RMB", seed, m)
+        # Seed 1 also moved it twice in the bootstrap, at iterations 99 and 100:
+        # counted from the start, and not as a move of the main iterations.
+        write_authors_run(root / "H-RGB-RMB" / f"trial-{seed:02d}", "H-RGB-RMB", seed, m,
+                          bootstrap=(99, 100) if seed == 1 else ())
     # One of ours, not in the reference: no comparison for it.
     write_authors_run(root / "H1-CL" / "trial-00", "H1-CL", 0, [100])
     return root, moves
@@ -80,7 +86,8 @@ def test_object_cells_at_any_checkpoint_from_the_sphere_positions(sweep):
             continue
         h = authors.object_history(run, CHECKPOINTS)
         m = moves[run.seed]
-        assert h.cells == {c: 1 + sum(x <= c for x in m) for c in CHECKPOINTS}
+        extra = 2 if run.seed == 1 else 0
+        assert h.cells == {c: 1 + extra + sum(x <= c for x in m) for c in CHECKPOINTS}
         assert h.first_move == (min(m) if m else math.inf)
 
 
@@ -95,7 +102,8 @@ def test_the_comparison_matches_scipy_on_the_same_numbers(sweep, assets, tmp_pat
     ref = pd.read_csv(assets / "reference" / "authors-2016" / "object_cells.csv")
     family = []
     for row in t.itertuples():
-        ours = [1 + sum(x <= row.iteration for x in m) for m in moves.values()]
+        ours = [1 + (2 if seed == 1 else 0) + sum(x <= row.iteration for x in m)
+                for seed, m in moves.items()]
         theirs = ref[(ref["condition"] == "H-RGB-RMB") & (ref["iteration"] == row.iteration)]
         theirs = theirs["object_cells"].to_numpy()
         assert row.median == np.median(ours)
@@ -134,6 +142,14 @@ def test_only_cogsci2016_runs_of_the_authors_conditions_are_compared(sweep, asse
     assert not (tmp_path / "r2").exists()
 
 
+def test_runs_shorter_than_the_first_checkpoint_are_not_compared(assets, tmp_path):
+    root = tmp_path / "short"
+    write_authors_run(root / "H-RGB-RMB" / "trial-00", "H-RGB-RMB", 0, [30], iterations=500)
+    text = report.write_report(root, tmp_path / "r", tooluse=None, assets=assets).read_text()
+    assert "Not made: every run is shorter than the authors' first checkpoint (1000" in text
+    assert not (tmp_path / "r" / "authors_object_cells.csv").exists()
+
+
 def test_several_settings_get_a_distance_summary(sweep, assets, tmp_path):
     root, moves = sweep
     for seed, m in moves.items():
@@ -153,6 +169,15 @@ def test_a_damaged_run_whose_tables_disagree_is_refused(sweep, assets, tmp_path)
     with pytest.raises(runs.ReportError, match="exploration.csv has 99 object cells at "
                                                "iteration 5000"):
         report.write_report(root, tmp_path / "r", tooluse=None, assets=assets)
+
+
+def test_the_grid_constants_are_the_cogsci2016_profiles():
+    import tomllib
+    profile = tomllib.loads((ASSETS / "profiles" / "cogsci2016.toml").read_text())
+    env = profile["environment"]
+    assert tuple(env["sensory"]["sphere"]) == authors.SPHERE_BOUNDS
+    assert tuple(env["sphere"]["rest"]) == authors.REST
+    assert env["dmp"]["steps"] == 50 and authors.BOOTSTRAP == 100
 
 
 def test_the_shipped_reference():
