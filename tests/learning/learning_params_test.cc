@@ -111,7 +111,8 @@ TEST(LearningParams, RunOptionsOverrideTheProfileAndAreCompleted) {
   EXPECT_EQ(p.rule, LearningRule::chain);  // the profile's
   EXPECT_EQ(o.learning_rule, "chain");     // completed with the values in force
   EXPECT_EQ(o.interest, "deviation");
-  EXPECT_EQ(o.choice_ties, "random");
+  EXPECT_EQ(o.choice_ties, "first");
+  EXPECT_EQ(o.motor_clip, "execution");
   RuleOptions bad;
   bad.learning_rule = "some";
   EXPECT_THROW(resolve_learning_params(*profile, bad), core::InputError);

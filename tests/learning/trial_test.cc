@@ -165,8 +165,11 @@ TEST(Trial, InformativeKeepsEachToolModulesObjectDataAboutItsOwnTool) {
   };
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     TrialConfig c = config("H1", 20000, seed);
-    c.profile = "cogsci2016";
+    c.profile = "cogsci2016";  // its grasp tolerance, with the first specified rules
     c.rules.learning_rule = "informative";
+    c.rules.choice_ties = "random";
+    c.rules.motor_clip = "inverse";
+    c.rules.competence_floor = 0.1;
     Trial t(c);
     run(t);
     const auto& agent = dynamic_cast<const HierarchicalAgent&>(t.agent());
