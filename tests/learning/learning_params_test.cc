@@ -22,6 +22,11 @@ TEST(LearningParams, TheTwoProfiles) {
   EXPECT_EQ(code.window(), 200);
   EXPECT_EQ(paper.exploration_steps, (std::vector<int>{12, 25, 37}));  // the sample steps
   EXPECT_EQ(code.exploration_steps, (std::vector<int>{49}));           // the final position
+  // cogsci2016: the rules of the authors' code (docs/fidelity.md).
+  EXPECT_EQ(code.competence_floor, 0.0);
+  EXPECT_EQ(code.neighbour_ties, NeighbourTies::oldest);
+  EXPECT_EQ(code.choice_ties, ChoiceTies::first);
+  EXPECT_EQ(code.motor_clip, MotorClip::execution);
   EXPECT_EQ(paper.competence_floor, 0.1);
   EXPECT_EQ(paper.neighbour_ties, NeighbourTies::oldest);
   EXPECT_EQ(paper.choice_ties, ChoiceTies::random);
