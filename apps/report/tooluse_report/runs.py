@@ -50,6 +50,7 @@ class Run:
     config: dict
     provenance: dict
     tables: dict[str, pd.DataFrame] = field(default_factory=dict)
+    _final: dict[str, float] | None = field(default=None, repr=False)
 
     @property
     def condition(self) -> str:
@@ -64,10 +65,13 @@ class Run:
         return tuple(self.config.get(k) for k in SETTING_KEYS + RULE_KEYS)
 
     def final_exploration(self) -> dict[str, float]:
-        """Fraction of cells reached at the last measurement row, per space."""
-        e = self.tables["exploration"]
-        last = e[e["iteration"] == e["iteration"].max()]
-        return {row.space: float(row.fraction) for row in last.itertuples()}
+        """Fraction of cells reached at the last measurement row, per space
+        (computed once: every table and test of the report asks for it)."""
+        if self._final is None:
+            e = self.tables["exploration"]
+            last = e[e["iteration"] == e["iteration"].max()]
+            self._final = {row.space: float(row.fraction) for row in last.itertuples()}
+        return self._final
 
 
 def setting_label(setting: tuple) -> str:
