@@ -6,15 +6,18 @@
 // movement every goal in such a space replays.
 //
 // - `oldest`: the first copy (as first specified): every such inverse
-//   replays one early movement.
-// - `rebuild`: what the authors' model did in effect. Their BufferedDataset
+//   replays one early movement. This is what the authors' January runs did
+//   in effect: their sliding-midpoint tree (explauto bc85484) returns the
+//   first copy in 74-98 % of exact ties (scripts/kdtree-ties,
+//   docs/fidelity.md §2.1).
+// - `rebuild`: the hypothesis this rule was built to test. Their BufferedDataset
 //   (explauto divavrep, "provide models dependency code", 2dff228) keeps a
 //   scipy k-d tree over all points but the newest, rebuilt each time 200
 //   new points have arrived, and a small tree over those newest points,
 //   rebuilt at every insertion; the main tree wins exact ties against the
-//   small one. A k-d tree returns one arbitrary copy of a repeated value
-//   (the first it meets in its leaf order), the same until it is rebuilt.
-//   So here: among the copies stored before the last rebuild (every
+//   small one. A k-d tree returns one copy of a repeated value (the first
+//   it meets in its leaf order), the same until it is rebuilt; a balanced
+//   tree's choice is spread over the copies. So here: among the copies stored before the last rebuild (every
 //   kRebuildEvery points), one drawn uniformly, fixed until the next
 //   rebuild; a value with no copy there draws among its newest copies anew
 //   at every insertion. The draw is a hash of the trial's seed, the model,
