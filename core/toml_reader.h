@@ -45,6 +45,8 @@ class TableReader {
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   // Rejects every key of the table that was not read.
   void finish() const;
+  // The line of `key` if it exists, else the table's (for later messages).
+  int line(std::string_view key) const { return line_of(key); }
 
   const std::string& file() const { return file_; }
   const std::string& prefix() const { return prefix_; }

@@ -19,7 +19,8 @@ add_library(learning STATIC
   learning_params.cc
   module.cc
   module_choice.cc
-  tool_choice.cc
+  producer_choice.cc
+  module_graph.cc
   condition.cc
   flat_agent.cc
   hierarchical_agent.cc

@@ -16,8 +16,11 @@ struct Production {
   std::vector<double> motor;       // the command to execute, in [-1,1]^dims
   int babbling = -1;               // babbling module index; -1 = motor babbling
   std::vector<double> goal;        // its goal (empty for motor babbling)
-  int tool = -1;                   // 0 stick 1 (mod3), 1 stick 2 (mod6), -1 no choice
-  std::vector<double> tool_point;  // the S_Object point the tool was chosen for
+  // Where several modules produce the input of a module on the chain (in
+  // the study: mod3 and mod6, S_Object; the tool), which of them, as an
+  // index into its producers (0 = mod3, stick 1); -1 no choice.
+  int choice = -1;
+  std::vector<double> choice_point;  // the point it was chosen for
 };
 
 class Agent {

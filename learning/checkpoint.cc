@@ -61,15 +61,15 @@ void encode_record(const IterationRecord& r, std::string& out) {
   put(out, std::uint8_t(r.bootstrap));
   put(out, r.iteration);
   put(out, std::int8_t(p.babbling));
-  put(out, std::int8_t(p.tool));
+  put(out, std::int8_t(p.choice));
   put(out, std::uint8_t(p.motor.size()));
   put(out, std::uint8_t(r.sensory.size()));
   put(out, std::uint8_t(p.goal.size()));
-  put(out, std::uint8_t(p.tool_point.size()));
+  put(out, std::uint8_t(p.choice_point.size()));
   put_doubles(out, p.motor);
   put_doubles(out, r.sensory);
   put_doubles(out, p.goal);
-  put_doubles(out, p.tool_point);
+  put_doubles(out, p.choice_point);
   const sim::FinalState& f = r.final;
   const double fin[8] = {f.hand.x,          f.hand.y,          f.stick_ends[0].x, f.stick_ends[0].y,
                          f.stick_ends[1].x, f.stick_ends[1].y, f.sphere.x,        f.sphere.y};
@@ -93,11 +93,11 @@ bool decode_record(const char*& at, const char* end, IterationRecord& r) {
   r.bootstrap = boot != 0;
   Production& p = r.production;
   p.babbling = babbling;
-  p.tool = tool;
+  p.choice = tool;
   get_doubles(at, end, p.motor, nm);
   get_doubles(at, end, r.sensory, ns);
   get_doubles(at, end, p.goal, ng);
-  get_doubles(at, end, p.tool_point, nt);
+  get_doubles(at, end, p.choice_point, nt);
   std::vector<double> fin;
   get_doubles(at, end, fin, 8);
   r.final.hand = {fin[0], fin[1]};

@@ -1,18 +1,28 @@
 #pragma once
-// The built-in conditions (SPEC §5): the seven of the study, and the eight
-// the authors ran in January 2016 under their own names, with exactly the
+// A condition (SPEC §5): an architecture (a module graph, module_graph.h)
+// and the policy that explores with it, read from a condition file
+// (assets/conditions/*.toml, docs/experiments.md). The built-ins are the
+// files of assets/conditions: the seven of the study and the eight the
+// authors ran in January 2016 under their own names, with exactly the
 // semantics of their saved configurations (assets/reference/authors-2016/
-// configs). Three of the authors' equal one of ours (`equals`).
+// configs); `sets.toml` there names the sets `all`, `paper` and `authors`.
+// A user's condition is a path to such a file.
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "learning/module_choice.h"
-#include "learning/tool_choice.h"
+#include "learning/module_graph.h"
+#include "learning/producer_choice.h"
 
 namespace tooluse::learning {
 
-enum class Architecture { flat, hierarchical };
+enum class AgentKind {
+  flat,          // one module M -> space, goals by `goals`
+  hierarchical,  // any module graph, the babbling module chosen by interest
+};
 enum class FlatGoals {
   none,       // H0-MB: uniform random motor commands
   random,     // H0-GB: uniform goals in the goal space
@@ -20,26 +30,43 @@ enum class FlatGoals {
 };
 
 struct Condition {
-  std::string name;         // "H1", ...
+  std::string name;         // "H1", ...; a file's stem
   std::string description;  // one line, for --help and the docs
-  Architecture architecture = Architecture::hierarchical;
+  std::string file;         // the condition file it was read from
+  bool builtin = false;     // one of assets/conditions (config.json keeps its old keys)
+  std::shared_ptr<const ModuleGraph> graph;
+  AgentKind kind = AgentKind::hierarchical;
   FlatGoals flat_goals = FlatGoals::none;  // flat only
-  // Flat only: the module's output space, where it samples goals and
-  // inverts them: "sensory" (all 25 dims) or a '+'-joined run of adjacent
-  // spaces ("hand+stick1": columns 1-15, the authors' flat goal space).
-  std::string flat_space = "sensory";
+  // Flat only: the module's output space, where it samples goals and inverts
+  // them ("sensory", "hand+stick1", or a space the architecture declares).
+  std::string flat_space;
   ModuleChoice module_choice = ModuleChoice::epsilon_prop;  // hierarchical only
-  ToolChoice tool_choice = ToolChoice::interest;            // hierarchical only
+  double module_epsilon = kModuleEpsilon;
+  // Hierarchical only: among several modules producing one space (the
+  // architecture's [choice], or the condition's `choice`).
+  ProducerChoice choice = ProducerChoice::interest;
+  double choice_epsilon = kProducerEpsilon;
+  // The condition's own learning defaults over the profile's ("" / unset:
+  // the profile's); run and sweep options still win over them.
+  std::string learning_rule;
+  std::string interest;
+  std::optional<int> interest_window;
   bool authors = false;  // one of the authors' eight (--conditions authors)
   std::string equals;    // a built-in with the same semantics (identical CSV files), or ""
 };
 
-// All built-ins: the seven of SPEC §5, then the authors' eight.
+// All built-ins: the set `all`, then `authors`, then any other files of
+// assets/conditions by name. Read once per assets folder.
 const std::vector<Condition>& conditions();
-// By name; an unknown name throws core::InputError listing the known ones.
-const Condition& condition(std::string_view name);
+// A built-in by name, or a condition file by path (anything with a '/' or
+// ending in .toml; a path to a built-in's file is that built-in). An
+// unknown name throws core::InputError listing the known ones; a bad file
+// throws "file:line: key: message".
+Condition condition(std::string_view name_or_path);
 // "all" (the seven of SPEC §5), "paper" (the draft's six), "authors" (the
-// authors' eight), else one name.
+// authors' eight), else one name or path (returned as given).
 std::vector<std::string> condition_names(std::string_view selector);
+// Reads one condition file.
+Condition load_condition(const std::string& path);
 
 }  // namespace tooluse::learning

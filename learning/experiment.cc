@@ -212,15 +212,15 @@ void write_sample_log(const fs::path& run_dir, const fs::path& path, int motor_d
     row[c++] = r.bootstrap ? 0 : 1;
     row[c++] = double(r.iteration);
     row[c++] = r.production.babbling < 0 ? nan : r.production.babbling + 1;
-    row[c++] = r.production.tool < 0 ? nan : r.production.tool + 1;
+    row[c++] = r.production.choice < 0 ? nan : r.production.choice + 1;
     for (int j = 0; j < motor_dims; ++j) row[c + j] = r.production.motor[j];
     c += motor_dims;
     for (int j = 0; j < sensory_dims; ++j) row[c + j] = r.sensory[j];
     c += sensory_dims;
     for (std::size_t j = 0; j < r.production.goal.size(); ++j) row[c + j] = r.production.goal[j];
     c += sensory_dims;
-    for (std::size_t j = 0; j < r.production.tool_point.size(); ++j) {
-      row[c + j] = r.production.tool_point[j];
+    for (std::size_t j = 0; j < r.production.choice_point.size(); ++j) {
+      row[c + j] = r.production.choice_point[j];
     }
     o.write(reinterpret_cast<const char*>(row.data()), cols * sizeof(double));
   }

@@ -14,18 +14,17 @@ std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s)
 
 }  // namespace
 
-FlatAgent::FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
-                     const sim::SensoryLayout& layout, TieBreaker ties, bool clip_noise)
+FlatAgent::FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties,
+                     bool clip_noise, bool noise)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
-      module_("flat", motor_, sensory_space(layout, space),
-              flat_interest(goals, sensory_space(layout, space)), ties, clip_noise) {}
+      module_("flat", motor_, space, flat_interest(goals, space), ties, clip_noise, noise) {}
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   out.babbling = -1;
   out.goal.clear();
-  out.tool = -1;
-  out.tool_point.clear();
+  out.choice = -1;
+  out.choice_point.clear();
   if (bootstrap || goals_ == FlatGoals::none) {
     random.uniform_in(motor_.bounds, out.motor);
     return;
@@ -40,7 +39,7 @@ void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
   // the index upkeep of 300 000 points.
   learners_ = 0;
   if (goals_ == FlatGoals::none) return;
-  module_.model.update(p.motor, module_.output().slice(p.motor, sensory));
+  module_.model.update(p.motor, module_.output().values(p.motor, sensory, scratch_));
   learners_ = 1;
 }
 
@@ -48,14 +47,14 @@ void FlatAgent::perceive(const Production& p, std::span<const double> sensory, b
                          Random& random) {
   learn(p, sensory);
   if (!bootstrap && p.babbling == 0) {
-    module_.interest->update(p.goal, module_.output().slice(p.motor, sensory), random);
+    module_.interest->update(p.goal, module_.output().values(p.motor, sensory, scratch_), random);
   }
 }
 
 void FlatAgent::replay(const Production& p, std::span<const double> sensory, bool bootstrap) {
   learn(p, sensory);
   if (!bootstrap && p.babbling == 0) {
-    module_.interest->replay(p.goal, module_.output().slice(p.motor, sensory));
+    module_.interest->replay(p.goal, module_.output().values(p.motor, sensory, scratch_));
   }
 }
 

@@ -13,10 +13,10 @@ namespace tooluse::learning {
 
 class FlatAgent final : public Agent {
  public:
-  // `space`: the module's output space (Condition::flat_space); `ties`,
-  // `clip_noise`: its model's rules (NearestNeighbourModel).
-  FlatAgent(FlatGoals goals, const std::string& space, int motor_dims,
-            const sim::SensoryLayout& layout, TieBreaker ties, bool clip_noise);
+  // `space`: the module's output space (Condition::flat_space, resolved);
+  // `ties`, `clip_noise`, `noise`: its model's rules (NearestNeighbourModel).
+  FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties, bool clip_noise,
+            bool noise = true);
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,
@@ -37,6 +37,7 @@ class FlatAgent final : public Agent {
   SpaceDef motor_;
   Module module_;
   std::uint32_t learners_ = 0;
+  std::vector<double> scratch_;  // a gathered output space's values
 };
 
 }  // namespace tooluse::learning

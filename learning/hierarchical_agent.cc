@@ -3,34 +3,12 @@
 #include <istream>
 #include <ostream>
 
+#include "core/error.h"
 #include "learning/module_choice.h"
+#include "learning/producer_choice.h"
 #include "learning/progress_interest.h"
-#include "learning/tool_choice.h"
 
 namespace tooluse::learning {
-
-namespace {
-
-struct ModuleDef {
-  const char* name;
-  const char* input;  // "motor" or a sensory space
-  const char* output;
-};
-constexpr std::array<ModuleDef, HierarchicalAgent::kModules> kDefs = {{
-    {"mod1", "motor", "hand"},
-    {"mod2", "hand", "stick1"},
-    {"mod3", "stick1", "object"},
-    {"mod4", "object", "boxes"},
-    {"mod5", "hand", "stick2"},
-    {"mod6", "stick2", "object"},
-}};
-
-}  // namespace
-
-int HierarchicalAgent::producer(int k) {
-  static constexpr std::array<int, kModules> p = {-1, 0, 1, -2, 0, 4};
-  return p[k];
-}
 
 HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningParams& params,
                                      int motor_dims, const sim::SensoryLayout& layout,
@@ -39,16 +17,22 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
       params_(params),
       motor_(motor_space(motor_dims)),
       rest_(std::move(rest_sensory)) {
-  modules_.reserve(kModules);
-  for (std::size_t k = 0; k < kDefs.size(); ++k) {
-    const ModuleDef& d = kDefs[k];
-    SpaceDef in = std::string(d.input) == "motor" ? motor_ : sensory_space(layout, d.input);
-    SpaceDef out = sensory_space(layout, d.output);
+  const ModuleGraph& g = *condition_.graph;
+  if (g.modules.empty() || g.modules.size() > kMaxModules) {
+    throw core::InputError(g.file + ": an architecture has 1 to " + std::to_string(kMaxModules) +
+                           " modules, this one " + std::to_string(g.modules.size()));
+  }
+  check_against(g, layout, motor_dims);
+  modules_.reserve(g.modules.size());
+  for (std::size_t k = 0; k < g.modules.size(); ++k) {
+    const ModuleSpec& d = g.modules[k];
+    SpaceDef in = resolve_space(g, layout, motor_dims, d.input, d.line);
+    SpaceDef out = resolve_space(g, layout, motor_dims, d.output, d.line);
     auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
                                                        params_.competence_floor);
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
-                          params_.motor_clip == MotorClip::inverse);
+                          params_.motor_clip == MotorClip::inverse, d.noise);
   }
 }
 
@@ -63,36 +47,43 @@ void HierarchicalAgent::interests(std::vector<double>& out) const {
   for (const Module& m : modules_) out.push_back(m.interest->interest());
 }
 
+int HierarchicalAgent::below(int m, const Production& p) const {
+  const std::vector<int>& from = producers(m);
+  if (from.empty()) return -1;
+  return from.size() == 1 ? from[0] : from[p.choice];
+}
+
 void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out) {
   out.babbling = -1;
   out.goal.clear();
-  out.tool = -1;
-  out.tool_point.clear();
+  out.choice = -1;
+  out.choice_point.clear();
   if (bootstrap) {
     random.uniform_in(motor_.bounds, out.motor);
     return;
   }
   // SPEC §4.7: read the interests, choose the babbling module, sample its
-  // goal, invert down the chain choosing the tool where needed.
+  // goal, invert down the graph choosing among producers where needed.
   interests(interests_scratch_);
-  const int k =
-      choose_module(condition_.module_choice, interests_scratch_, params_.choice_ties, random);
+  const int k = choose_module(condition_.module_choice, interests_scratch_, params_.choice_ties,
+                              random, condition_.module_epsilon);
   out.babbling = k;
   modules_[k].interest->sample_goal(random, out.goal);
   point_ = out.goal;
   int m = k;
   while (true) {
     modules_[m].model.inverse(point_, random, next_);
-    if (m == 0) break;  // mod1's inverse is the motor command, noise added and clipped
-    int below = producer(m);
-    if (below == -2) {
-      out.tool = choose_tool(condition_.tool_choice, params_.choice_ties, modules_[kStick1Tool],
-                             modules_[kStick2Tool], next_, random);
-      out.tool_point = next_;
-      below = out.tool == 0 ? kStick1Tool : kStick2Tool;
+    const std::vector<int>& from = producers(m);
+    if (from.empty()) break;  // m's input is the motor space: next_ is the command
+    if (from.size() > 1) {
+      std::vector<const Module*> candidates;
+      for (int j : from) candidates.push_back(&modules_[j]);
+      out.choice = choose_producer(condition_.choice, condition_.choice_epsilon,
+                                   params_.choice_ties, candidates, next_, random);
+      out.choice_point = next_;
     }
+    m = below(m, out);
     point_.swap(next_);
-    m = below;
   }
   out.motor = next_;
 }
@@ -100,34 +91,30 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
 std::uint32_t HierarchicalAgent::learner_mask(const Production& p,
                                               std::span<const double> sensory,
                                               bool bootstrap) const {
+  const int n = modules();
+  const std::uint32_t everyone = n == 32 ? ~0u : (1u << n) - 1;
   std::uint32_t mask = 0;
   if (params_.rule == LearningRule::informative) {
-    for (int k = 0; k < kModules; ++k) {
+    for (int k = 0; k < n; ++k) {
       const SpaceDef& in = modules_[k].input();
-      if (in.motor || left_rest(in.slice(p.motor, sensory), in.slice(p.motor, rest_))) {
+      if (in.motor || left_rest(in.values(p.motor, sensory, scratch_a_),
+                                in.values(p.motor, rest_, scratch_b_))) {
         mask |= 1u << k;
       }
     }
     return mask;
   }
-  if (params_.rule == LearningRule::all || bootstrap || p.babbling < 0) {
-    return (1u << kModules) - 1;
-  }
+  if (params_.rule == LearningRule::all || bootstrap || p.babbling < 0) return everyone;
   // The production chain...
-  for (int m = p.babbling; m >= 0;) {
-    mask |= 1u << m;
-    int below = producer(m);
-    if (below == -2) below = p.tool == 0 ? kStick1Tool : kStick2Tool;
-    m = below;
-  }
+  for (int m = p.babbling; m >= 0; m = below(m, p)) mask |= 1u << m;
   // ...plus every module that (transitively) uses the babbling module's output.
   std::uint32_t users = 1u << p.babbling;
   bool grew = true;
   while (grew) {
     grew = false;
-    for (int u = 0; u < kModules; ++u) {
+    for (int u = 0; u < n; ++u) {
       if (users & (1u << u)) continue;
-      for (int v = 0; v < kModules; ++v) {
+      for (int v = 0; v < n; ++v) {
         if ((users & (1u << v)) && modules_[u].input().name == modules_[v].output().name) {
           users |= 1u << u;
           grew = true;
@@ -142,13 +129,13 @@ std::uint32_t HierarchicalAgent::learner_mask(const Production& p,
 void HierarchicalAgent::learn(const Production& p, std::span<const double> sensory,
                               bool bootstrap) {
   learners_ = learner_mask(p, sensory, bootstrap);
-  // Bottom-up; nearest-neighbour models draw nothing, so the order only
-  // documents the data flow.
-  static constexpr std::array<int, kModules> order = {0, 1, 4, 2, 5, 3};
-  for (int k : order) {
+  // Nearest-neighbour models draw nothing, so the order of the updates does
+  // not matter: file order.
+  for (int k = 0; k < modules(); ++k) {
     if (!(learners_ & (1u << k))) continue;
     Module& mod = modules_[k];
-    mod.model.update(mod.input().slice(p.motor, sensory), mod.output().slice(p.motor, sensory));
+    mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
+                     mod.output().values(p.motor, sensory, scratch_b_));
   }
 }
 
@@ -157,7 +144,7 @@ void HierarchicalAgent::perceive(const Production& p, std::span<const double> se
   learn(p, sensory, bootstrap);
   if (bootstrap || p.babbling < 0) return;
   Module& b = modules_[p.babbling];
-  b.interest->update(p.goal, b.output().slice(p.motor, sensory), random);
+  b.interest->update(p.goal, b.output().values(p.motor, sensory, scratch_a_), random);
 }
 
 void HierarchicalAgent::replay(const Production& p, std::span<const double> sensory,
@@ -165,7 +152,7 @@ void HierarchicalAgent::replay(const Production& p, std::span<const double> sens
   learn(p, sensory, bootstrap);
   if (bootstrap || p.babbling < 0) return;
   Module& b = modules_[p.babbling];
-  b.interest->replay(p.goal, b.output().slice(p.motor, sensory));
+  b.interest->replay(p.goal, b.output().values(p.motor, sensory, scratch_a_));
 }
 
 void HierarchicalAgent::save(std::ostream& out) const {

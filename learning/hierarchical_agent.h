@@ -1,10 +1,11 @@
 #pragma once
-// The six-module hierarchy (SPEC §4.1, §4.4-§4.6, Fig. 2 of the draft):
-//   mod1 M -> S_Hand, mod2 S_Hand -> S_Stick1, mod3 S_Stick1 -> S_Object,
-//   mod4 S_Object -> S_Boxes, mod5 S_Hand -> S_Stick2, mod6 S_Stick2 -> S_Object.
-// The babbling module's goal is inverted down the chain to a motor command;
-// mod4's input comes from mod3 or mod6, the tool choice.
-#include <array>
+// A hierarchy of modules from a module graph (module_graph.h; the study's is
+// assets/architectures/hierarchy.toml: SPEC §4.1, §4.4-§4.6, Fig. 2 of the
+// draft). Each iteration one module babbles, chosen by the interests; its
+// goal is inverted down the graph to a motor command: a module's input is
+// the output of the module below it, and where several modules produce that
+// space the condition's choice rule picks one (in the study, the tool).
+#include <cstdint>
 #include <vector>
 
 #include "learning/agent.h"
@@ -17,10 +18,7 @@ namespace tooluse::learning {
 
 class HierarchicalAgent final : public Agent {
  public:
-  static constexpr int kModules = 6;
-  static constexpr int kStick1Tool = 2;  // mod3
-  static constexpr int kStick2Tool = 5;  // mod6
-  static constexpr int kObjectModule = 3;  // mod4, whose input needs a tool
+  static constexpr int kMaxModules = 32;  // learner masks are 32-bit
 
   // `rest_sensory`: the sensory vector of the zero motor command (the rest
   // values of SPEC §4.6). `seed`: the trial's, from which each module's
@@ -39,16 +37,18 @@ class HierarchicalAgent final : public Agent {
   void interests(std::vector<double>& out) const override;
   std::uint32_t learners() const override { return learners_; }
 
+  int modules() const { return static_cast<int>(modules_.size()); }
   const Module& module(int k) const { return modules_[k]; }
+  // The modules producing module k's input, in file order (empty: motor).
+  const std::vector<int>& producers(int k) const { return condition_.graph->producers[k]; }
   // Which modules learn from a trial (bit k = module k), by the rule.
   std::uint32_t learner_mask(const Production& p, std::span<const double> sensory,
                              bool bootstrap) const;
-  // The module whose output is module k's input (-1 for mod1; -2 for mod4:
-  // the tool choice decides).
-  static int producer(int k);
 
  private:
   void learn(const Production& p, std::span<const double> sensory, bool bootstrap);
+  // The module below m in production p (p.choice picks among several).
+  int below(int m, const Production& p) const;
 
   Condition condition_;
   LearningParams params_;
@@ -58,6 +58,7 @@ class HierarchicalAgent final : public Agent {
   std::uint32_t learners_ = 0;
   std::vector<double> interests_scratch_;
   std::vector<double> point_, next_;
+  mutable std::vector<double> scratch_a_, scratch_b_;  // gathered spaces' values
 };
 
 }  // namespace tooluse::learning

@@ -5,10 +5,10 @@
 namespace tooluse::learning {
 
 Module::Module(std::string name_, SpaceDef input, SpaceDef output,
-               std::unique_ptr<InterestModel> interest_, TieBreaker ties, bool clip_noise)
+               std::unique_ptr<InterestModel> interest_, TieBreaker ties, bool clip_noise,
+               std::optional<bool> noise)
     : name(std::move(name_)),
-      // Only the module whose input is M explores: noise once, at the bottom.
-      model(input, std::move(output), /*explore=*/input.motor, ties, clip_noise),
+      model(input, std::move(output), /*explore=*/noise.value_or(input.motor), ties, clip_noise),
       interest(std::move(interest_)) {}
 
 bool left_rest(std::span<const double> values, std::span<const double> rest) {

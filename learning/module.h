@@ -2,6 +2,7 @@
 // A module (SPEC §4.1): a sensorimotor model from an input space to an
 // output space and the interest model that picks its goals.
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -12,8 +13,10 @@ namespace tooluse::learning {
 
 struct Module {
   // `ties`, `clip_noise`: the model's tie and noise rules (NearestNeighbourModel).
+  // `noise`: whether its inverses add exploration noise; unset: when the
+  // input is the motor space (the study's rule: noise once, at the bottom).
   Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest,
-         TieBreaker ties, bool clip_noise = true);
+         TieBreaker ties, bool clip_noise = true, std::optional<bool> noise = std::nullopt);
 
   std::string name;  // "mod1".."mod6", or "flat"
   NearestNeighbourModel model;

@@ -1,6 +1,9 @@
 #include "learning/module_choice.h"
 
+#include <string>
 #include <vector>
+
+#include "core/error.h"
 
 namespace tooluse::learning {
 
@@ -14,6 +17,15 @@ std::string_view to_string(ModuleChoice c) {
       return "random";
   }
   return "?";
+}
+
+ModuleChoice parse_module_choice(std::string_view name) {
+  for (ModuleChoice c : {ModuleChoice::epsilon_prop, ModuleChoice::epsilon_greedy,
+                         ModuleChoice::random}) {
+    if (to_string(c) == name) return c;
+  }
+  throw core::InputError("unknown module choice '" + std::string(name) +
+                         "' (known: epsilon-prop, epsilon-greedy, random)");
 }
 
 int argmax(std::span<const double> values, ChoiceTies ties, Random& random) {
@@ -30,14 +42,14 @@ int argmax(std::span<const double> values, ChoiceTies ties, Random& random) {
 }
 
 int choose_module(ModuleChoice choice, std::span<const double> interests, ChoiceTies ties,
-                  Random& random) {
+                  Random& random, double epsilon) {
   const int n = static_cast<int>(interests.size());
   if (choice == ModuleChoice::random) return random.index(n);
   const double u = random.uniform01();
   if (choice == ModuleChoice::epsilon_prop) {
     double sum = 0;
     for (double i : interests) sum += i;
-    if (u < kModuleEpsilon || sum <= 0) return random.index(n);
+    if (u < epsilon || sum <= 0) return random.index(n);
     double x = random.uniform01() * sum;
     for (int k = 0; k < n; ++k) {
       if (x < interests[k]) return k;
@@ -49,7 +61,7 @@ int choose_module(ModuleChoice choice, std::span<const double> interests, Choice
     }
     return n - 1;
   }
-  if (u < kModuleEpsilon) return random.index(n);
+  if (u < epsilon) return random.index(n);
   return argmax(interests, ties, random);
 }
 

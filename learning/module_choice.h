@@ -14,14 +14,17 @@ enum class ModuleChoice {
   random,          // uniform
 };
 std::string_view to_string(ModuleChoice c);
+ModuleChoice parse_module_choice(std::string_view name);  // InputError lists the known
 
 inline constexpr double kModuleEpsilon = 0.1;
 
 // Draw order: epsilon-prop and epsilon-greedy draw u in [0,1) first; then
 // one uniform index (random choice, a tie broken at random) or one more u
 // (proportional).
+// `epsilon`: the share of uniform choices (the condition file's; the
+// study's is kModuleEpsilon).
 int choose_module(ModuleChoice choice, std::span<const double> interests, ChoiceTies ties,
-                  Random& random);
+                  Random& random, double epsilon = kModuleEpsilon);
 
 // The index of the largest value; ties by `ties` (an index drawn among the
 // tied, or the first of them).

@@ -67,10 +67,17 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
   }
   {
     std::ostringstream s;
-    s << "iteration,tool,goal_x,goal_y\n";
-    for (const ToolChoiceRow& row : t.tool_choices) {
-      s << row.iteration << ',' << (row.tool == 1 ? "stick1" : "stick2") << ','
-        << format_number(row.x) << ',' << format_number(row.y) << '\n';
+    // The column names of the study's plane (S_Object: x, y), else 1-based.
+    std::size_t dims = t.choices.empty() ? 2 : t.choices.front().point.size();
+    s << "iteration,tool";
+    for (std::size_t j = 0; j < dims; ++j) {
+      s << ",goal_" << (dims == 2 ? std::string(j == 0 ? "x" : "y") : std::to_string(j + 1));
+    }
+    s << '\n';
+    for (const ChoiceRow& row : t.choices) {
+      s << row.iteration << ',' << t.choice_names.at(row.choice);
+      for (double v : row.point) s << ',' << format_number(v);
+      s << '\n';
     }
     write_table(dir / "tool_choices.csv", s.str());
   }

@@ -13,9 +13,21 @@ double SpaceDef::diagonal() const {
   return std::sqrt(s);
 }
 
-std::span<const double> SpaceDef::slice(std::span<const double> motor,
-                                        std::span<const double> sensory) const {
-  return (this->motor ? motor : sensory).subspan(offset, size);
+std::vector<int> SpaceDef::columns() const {
+  if (!contiguous()) return gathered;
+  std::vector<int> c(size);
+  for (int j = 0; j < size; ++j) c[j] = offset + j;
+  return c;
+}
+
+std::span<const double> SpaceDef::values(std::span<const double> motor,
+                                         std::span<const double> sensory,
+                                         std::vector<double>& scratch) const {
+  const std::span<const double> v = this->motor ? motor : sensory;
+  if (contiguous()) return v.subspan(offset, size);
+  scratch.resize(gathered.size());
+  for (std::size_t j = 0; j < gathered.size(); ++j) scratch[j] = v[gathered[j]];
+  return scratch;
 }
 
 SpaceDef motor_space(int dims) {
@@ -49,6 +61,22 @@ SpaceDef sensory_space(const sim::SensoryLayout& layout, const std::string& name
     }
   }
   s.bounds.assign(layout.bounds().begin() + s.offset, layout.bounds().begin() + s.offset + s.size);
+  return s;
+}
+
+SpaceDef sensory_columns(const sim::SensoryLayout& layout, const std::string& name,
+                         const std::vector<int>& columns) {
+  assert(!columns.empty());
+  SpaceDef s;
+  s.name = name;
+  s.offset = columns.front();
+  s.size = static_cast<int>(columns.size());
+  bool run = true;
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    run = run && columns[j] == s.offset + static_cast<int>(j);
+    s.bounds.push_back(layout.bounds().at(columns[j]));
+  }
+  if (!run) s.gathered = columns;
   return s;
 }
 

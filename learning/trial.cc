@@ -25,6 +25,20 @@ void read_pod(std::istream& in, void* p, std::size_t n) {
   if (!in) throw core::InputError("checkpoint: truncated trial state");
 }
 
+// The profile's learning parameters under the condition's own defaults,
+// under the run's options; `rules` is completed with the values in force.
+LearningParams resolve_params(const sim::Profile& profile, const Condition& condition,
+                              RuleOptions& rules) {
+  if (rules.learning_rule.empty()) rules.learning_rule = condition.learning_rule;
+  if (rules.interest.empty()) rules.interest = condition.interest;
+  LearningParams p = resolve_learning_params(profile, rules);
+  if (condition.interest_window) {
+    (p.interest == InterestMeasure::progress ? p.progress_window : p.deviation_window) =
+        *condition.interest_window;
+  }
+  return p;
+}
+
 }  // namespace
 
 void validate(const TrialConfig& c) {
@@ -45,28 +59,38 @@ Trial::Trial(const TrialConfig& config)
       condition_((validate(config), learning::condition(config.condition))),
       env_(sim::load_profile(config.profile), sim::parse_engine_kind(config.engine),
            contact_of(config)),
-      params_(resolve_learning_params(env_.profile(), config_.rules)),
+      params_(resolve_params(env_.profile(), condition_, config_.rules)),
       random_(config.seed),
       exploration_(env_.profile().environment, env_.layout(), params_.exploration_steps) {
   if (env_.contact()) config_.contact = std::string(sim::to_string(*env_.contact()));
   // The rest values of SPEC §4.6: what the zero motor command yields.
   std::vector<double> zero(env_.motor_dims(), 0.0);
   rest_sensory_ = env_.execute(zero).sensory;
-  if (condition_.architecture == Architecture::flat) {
+  const ModuleGraph& g = *condition_.graph;
+  if (condition_.kind == AgentKind::flat) {
+    check_against(g, env_.layout(), env_.motor_dims());
+    const ModuleSpec& m = g.modules.front();
     agent_ = std::make_unique<FlatAgent>(
-        condition_.flat_goals, condition_.flat_space, env_.motor_dims(), env_.layout(),
-        TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
-        params_.motor_clip == MotorClip::inverse);
+        condition_.flat_goals,
+        resolve_space(g, env_.layout(), env_.motor_dims(), condition_.flat_space, m.line),
+        env_.motor_dims(), TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
+        params_.motor_clip == MotorClip::inverse, m.noise);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
                                                  env_.layout(), rest_sensory_, config_.seed);
+    for (std::size_t k = 0; k < g.modules.size(); ++k) {
+      if (g.producers[k].size() < 2) continue;
+      for (int j : g.producers[k]) tables_.choice_names.push_back(g.modules[j].input);
+      break;
+    }
   }
   for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) tables_.totals[s] = exploration_.total(s);
 }
 
 nlohmann::json Trial::resolved_json() const {
   nlohmann::json j;
-  const bool hierarchical = condition_.architecture == Architecture::hierarchical;
+  const bool hierarchical = condition_.kind == AgentKind::hierarchical;
+  const bool chooses = hierarchical && !condition_.graph->choice_space().empty();
   j["profile"] = env_.profile().name;
   j["condition"] = condition_.name;
   j["condition_description"] = condition_.description;
@@ -87,8 +111,17 @@ nlohmann::json Trial::resolved_json() const {
   j["module_choice"] = hierarchical
                            ? nlohmann::json(std::string(to_string(condition_.module_choice)))
                            : nlohmann::json();
-  j["tool_choice"] = hierarchical ? nlohmann::json(std::string(to_string(condition_.tool_choice)))
-                                  : nlohmann::json();
+  j["tool_choice"] =
+      chooses ? nlohmann::json(std::string(to_string(condition_.choice))) : nlohmann::json();
+  if (!condition_.builtin) {
+    // A condition from a user's file: what ran, resolved, so that the run
+    // folder alone says it (the built-ins' names say it, and their
+    // config.json keeps the keys it always had).
+    j["condition_file"] = condition_.file;
+    j["architecture"] = to_json(*condition_.graph, env_.layout(), env_.motor_dims());
+    j["module_epsilon"] = hierarchical ? nlohmann::json(condition_.module_epsilon) : nlohmann::json();
+    j["choice_epsilon"] = chooses ? nlohmann::json(condition_.choice_epsilon) : nlohmann::json();
+  }
   j["bootstrap_iterations"] = kBootstrap;
   j["iterations"] = config_.iterations;
   j["seed"] = config_.seed;
@@ -137,12 +170,11 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
     tables_.sphere_positions.push_back(
         {r.bootstrap, r.iteration, r.final.sphere.x, r.final.sphere.y, r.final.box});
   }
-  const bool hierarchical = condition_.architecture == Architecture::hierarchical;
+  const bool hierarchical = condition_.kind == AgentKind::hierarchical;
   if (!r.bootstrap) {
     if (hierarchical) tables_.babbling.push_back(static_cast<std::int8_t>(r.production.babbling));
-    if (r.production.tool >= 0) {
-      tables_.tool_choices.push_back({r.iteration, r.production.tool + 1,
-                                      r.production.tool_point[0], r.production.tool_point[1]});
+    if (r.production.choice >= 0) {
+      tables_.choices.push_back({r.iteration, r.production.choice, r.production.choice_point});
     }
   }
   const bool end_of_bootstrap = r.bootstrap && r.iteration == kBootstrap;

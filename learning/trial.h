@@ -56,10 +56,11 @@ struct InterestRow {
   std::int64_t iteration = 0;
   std::vector<double> interests;
 };
-struct ToolChoiceRow {
+// A choice among several modules producing one space (tool_choices.csv).
+struct ChoiceRow {
   std::int64_t iteration = 0;
-  int tool = 0;  // 1 = stick 1 (mod3), 2 = stick 2 (mod6)
-  double x = 0, y = 0;
+  int choice = 0;             // index into the producers (0 = the first in file order)
+  std::vector<double> point;  // the point it was chosen for
 };
 struct SpherePositionRow {
   bool bootstrap = false;
@@ -75,7 +76,9 @@ struct TrialTables {
   std::vector<BehaviourRow> behaviours;
   std::vector<InterestRow> interests;
   std::vector<std::int8_t> babbling;  // per main iteration; -1 none
-  std::vector<ToolChoiceRow> tool_choices;
+  std::vector<ChoiceRow> choices;
+  // What tool_choices.csv calls each producer: its input space (stick1, stick2).
+  std::vector<std::string> choice_names;
   std::vector<SpherePositionRow> sphere_positions;
 };
 

@@ -8,7 +8,8 @@ tooluse_test(learning_tests
   progress_interest_test.cc
   sagg_riac_test.cc
   module_choice_test.cc
-  tool_choice_test.cc
+  producer_choice_test.cc
+  module_graph_test.cc
   learning_params_test.cc
   condition_test.cc
   hierarchical_agent_test.cc

@@ -36,9 +36,9 @@ TEST(HierarchicalAgent, ChainRuleLearnsTheProductionChainAndItsUsers) {
   p.babbling = 4;  // mod5: chain 5,1; users 6, 4
   EXPECT_EQ(f.agent->learner_mask(p, s, false), bit(1) | bit(5) | bit(6) | bit(4));
   p.babbling = 3;  // mod4 through stick 2: 4,6,5,1; nobody uses S_Boxes
-  p.tool = 1;
+  p.choice = 1;
   EXPECT_EQ(f.agent->learner_mask(p, s, false), bit(4) | bit(6) | bit(5) | bit(1));
-  p.tool = 0;
+  p.choice = 0;
   EXPECT_EQ(f.agent->learner_mask(p, s, false), bit(4) | bit(3) | bit(2) | bit(1));
 }
 
@@ -48,7 +48,7 @@ TEST(HierarchicalAgent, AllRuleLearnsEveryModuleFromEveryTrial) {
   p.motor.assign(f.env.motor_dims(), 0.0);
   for (int babbling = 0; babbling < 6; ++babbling) {
     p.babbling = babbling;
-    p.tool = babbling == 3 ? 1 : -1;
+    p.choice = babbling == 3 ? 1 : -1;
     EXPECT_EQ(f.agent->learner_mask(p, f.rest, false), 0x3fu) << "mod" << babbling + 1;
   }
 }
@@ -92,10 +92,10 @@ TEST(HierarchicalAgent, ProducesAMotorCommandInBoundsDownTheChain) {
       ASSERT_EQ(p.goal.size(), std::size_t(f.agent->module(p.babbling).output().size));
       if (p.babbling == 3) {
         ++tools;
-        EXPECT_GE(p.tool, 0);
-        EXPECT_EQ(p.tool_point.size(), 2u);
+        EXPECT_GE(p.choice, 0);
+        EXPECT_EQ(p.choice_point.size(), 2u);
       } else {
-        EXPECT_EQ(p.tool, -1);
+        EXPECT_EQ(p.choice, -1);
       }
     }
     f.env.execute(p.motor, false, o);

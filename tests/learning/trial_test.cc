@@ -43,13 +43,13 @@ TEST(Trial, EveryConditionRuns2000AnalyticIterations) {
     int counted = 0;
     for (const auto& row : tab.behaviours) counted += row.counts[0] + row.counts[1] + row.counts[2];
     EXPECT_EQ(counted, 2100);
-    if (cond.architecture == Architecture::hierarchical) {
+    if (cond.kind == AgentKind::hierarchical) {
       EXPECT_EQ(tab.babbling.size(), 2000u);
       EXPECT_EQ(tab.interests.size(), 21u);
-      EXPECT_FALSE(tab.tool_choices.empty());
+      EXPECT_FALSE(tab.choices.empty());
     } else {
       EXPECT_TRUE(tab.babbling.empty());
-      EXPECT_TRUE(tab.tool_choices.empty());
+      EXPECT_TRUE(tab.choices.empty());
     }
   }
 }
@@ -173,8 +173,8 @@ TEST(Trial, InformativeKeepsEachToolModulesObjectDataAboutItsOwnTool) {
     Trial t(c);
     run(t);
     const auto& agent = dynamic_cast<const HierarchicalAgent&>(t.agent());
-    const auto& mod3 = agent.module(HierarchicalAgent::kStick1Tool).model;
-    const auto& mod6 = agent.module(HierarchicalAgent::kStick2Tool).model;
+    const auto& mod3 = agent.module(2).model;  // mod3, stick 1
+    const auto& mod6 = agent.module(5).model;  // mod6, stick 2
     const auto a = moved(mod3), b = moved(mod6);
     if (a.empty() || b.empty()) continue;
     EXPECT_NE(a, b) << "seed " << seed;
