@@ -69,7 +69,7 @@ void derive_producers(ModuleGraph& g) {
       if (g.modules[j].output == m.input) g.producers[k].push_back(j);
     }
     if (g.producers[k].empty()) {
-      fail_at(g, m.line, "module." + m.name + ".input",
+      fail_at(g, m.line, "module[" + std::to_string(k) + "].input",
               "no module produces space '" + m.input +
                   "' (and it is not motor): this module's goals cannot reach the motor space");
     }
@@ -80,7 +80,7 @@ void derive_producers(ModuleGraph& g) {
     state[k] = 1;
     for (int j : g.producers[k]) {
       if (state[j] == 1) {
-        fail_at(g, g.modules[k].line, "module." + g.modules[k].name + ".input",
+        fail_at(g, g.modules[k].line, "module[" + std::to_string(k) + "].input",
                 "a cycle: '" + g.modules[j].name + "' produces '" + g.modules[k].input +
                     "' and depends on '" + g.modules[k].name + "'");
       }
@@ -200,14 +200,15 @@ void check_against(const ModuleGraph& g, const sim::SensoryLayout& layout, int m
     }
     resolve_space(g, layout, motor_dims, d.name, d.line);
   }
-  for (const ModuleSpec& m : g.modules) {
+  for (std::size_t k = 0; k < g.modules.size(); ++k) {
+    const ModuleSpec& m = g.modules[k];
     const SpaceDef in = resolve_space(g, layout, motor_dims, m.input, m.line);
     const SpaceDef out = resolve_space(g, layout, motor_dims, m.output, m.line);
     if (in.motor) continue;
     const std::vector<int> a = in.columns(), b = out.columns();
     for (int c : a) {
       if (std::find(b.begin(), b.end(), c) != b.end()) {
-        fail_at(g, m.line, "module." + m.name,
+        fail_at(g, m.line, "module[" + std::to_string(k) + "]",
                 "its input '" + m.input + "' and output '" + m.output + "' share column " +
                     std::to_string(c + 1));
       }
@@ -220,12 +221,20 @@ nlohmann::json to_json(const ModuleGraph& g, const sim::SensoryLayout& layout, i
   j["name"] = g.name;
   j["description"] = g.description;
   nlohmann::json modules = nlohmann::json::array();
+  // 1-based runs, as a file writes them: "1-9", "1-2, 10-11, 20".
   auto columns = [&](const std::string& space, int line) {
     const SpaceDef s = resolve_space(g, layout, motor_dims, space, line);
-    if (s.motor) return nlohmann::json("motor");
-    std::vector<int> c = s.columns();
-    for (int& x : c) ++x;  // 1-based, as written
-    return nlohmann::json(c);
+    if (s.motor) return std::string("motor");
+    const std::vector<int> c = s.columns();
+    std::string text;
+    for (std::size_t i = 0; i < c.size();) {
+      std::size_t j = i;
+      while (j + 1 < c.size() && c[j + 1] == c[j] + 1) ++j;
+      text += (text.empty() ? "" : ", ") + std::to_string(c[i] + 1);
+      if (j > i) text += "-" + std::to_string(c[j] + 1);
+      i = j + 1;
+    }
+    return text;
   };
   for (const ModuleSpec& m : g.modules) {
     modules.push_back({{"name", m.name},

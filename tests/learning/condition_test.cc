@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/error.h"
+#include "sim/profile.h"
 
 namespace tooluse::learning {
 namespace {
@@ -68,6 +71,71 @@ TEST(Condition, UnknownNameListsTheKnownOnes) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find("all, paper, authors"), std::string::npos) << e.what();
   }
+}
+
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/condition_test_" + name + ".toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of loading a condition file, without its path prefix.
+std::string error_of(const std::string& text) {
+  const std::string path = write("bad", text);
+  try {
+    load_condition(path);
+  } catch (const core::InputError& e) {
+    std::string m = e.what();
+    const std::string prefix = path + ":";
+    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : "(no file:line) " + m;
+  }
+  return "no error";
+}
+
+TEST(Condition, FilesAreCheckedAsStrictlyAsProfiles) {
+  const std::string arch = "architecture = \"hierarchy\"\n";
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "module_choice = \"epsilon-prop\"\ncolour = 2\n"),
+            "4: colour: unknown key");
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch),
+            "1: goals: give exactly one of `goals` (one-module architectures: motor-babbling, "
+            "random, sagg-riac) and `module_choice` (epsilon-prop, epsilon-greedy, random)");
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "goals = \"random\"\nmodule_choice = \"random\"\n"),
+            "4: module_choice: give exactly one of `goals` (one-module architectures: "
+            "motor-babbling, random, sagg-riac) and `module_choice` (epsilon-prop, "
+            "epsilon-greedy, random)");
+  const std::string sagg = error_of("description = \"x\"\n" + arch + "goals = \"sagg-riac\"\n");
+  EXPECT_EQ(sagg.substr(0, sagg.find(" '")),
+            "3: goals: goals `sagg-riac` need an architecture of one module whose input is motor;");
+  EXPECT_NE(sagg.find("hierarchy.toml' has 6 modules"), std::string::npos) << sagg;
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "module_choice = \"epsilon-prop\"\nepsilon = 1.2\n"),
+            "4: epsilon: must be in [0, 1]");
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "module_choice = \"epsilon-prop\"\nepsilon = -0.1\n"),
+            "4: epsilon: must be in [0, 1]");
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "module_choice = \"greedy\"\n"),
+            "3: module_choice: unknown module choice 'greedy' (known: epsilon-prop, "
+            "epsilon-greedy, random)");
+  EXPECT_EQ(error_of("description = \"x\"\narchitecture = \"flat\"\ngoals = \"random\"\nepsilon = 0.2\n"),
+            "4: epsilon: applies to `module_choice` only");
+  EXPECT_EQ(error_of("description = \"x\"\n" + arch + "module_choice = \"random\"\n[learning]\nrule = \"most\"\n"),
+            "5: learning.rule: unknown learning rule 'most' (known: informative, chain, all)");
+  const std::string missing =
+      error_of("description = \"x\"\narchitecture = \"no/such.toml\"\ngoals = \"random\"\n");
+  EXPECT_EQ(missing.substr(0, missing.find('\'')), "2: architecture: no architecture file ");
+  EXPECT_NE(missing.find("no/such.toml'"), std::string::npos) << missing;
+  EXPECT_THROW(condition("no/such/condition.toml"), core::InputError);
+}
+
+TEST(Condition, APathToABuiltinsFileIsThatBuiltin) {
+  const Condition c = condition(sim::assets_dir() + "/conditions/H1-CL.toml");
+  EXPECT_TRUE(c.builtin);
+  EXPECT_EQ(c.name, "H1-CL");
+  // Any other path is a user's condition, passed on as given.
+  const std::string mine = sim::assets_dir() + "/examples/conditions/H1-one-tool.toml";
+  EXPECT_EQ(condition_names(mine), std::vector<std::string>{mine});
+  EXPECT_FALSE(condition(mine).builtin);
+  EXPECT_EQ(condition(mine).name, "H1-one-tool");
+  EXPECT_THROW(condition_names("some/where/my.toml"), core::InputError);
 }
 
 }  // namespace
