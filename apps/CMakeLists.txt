@@ -13,6 +13,7 @@ add_library(cli STATIC
   slurm_sweep.cc
   sweep_command.cc
   report_command.cc
+  conditions_command.cc
 )
 target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli PUBLIC sim core render learning CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,5 +9,6 @@ void add_run_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_conditions_command(CLI::App& app);
 
 }  // namespace tooluse::apps

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   tooluse::apps::add_render_command(app);
   tooluse::apps::add_sweep_command(app);
   tooluse::apps::add_report_command(app);
+  tooluse::apps::add_conditions_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

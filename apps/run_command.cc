@@ -24,10 +24,15 @@ struct RunCommandOptions {
 };
 
 std::string condition_help() {
-  std::string s = "condition:";
-  for (const auto& c : learning::conditions()) {
-    s += "\n  " + c.name + ": " + c.description;
-    if (!c.equals.empty()) s += " (= " + c.equals + ")";
+  std::string s = "a built-in condition or a path to a condition file (docs/experiments.md):";
+  try {
+    for (const auto& c : learning::conditions()) {
+      s += "\n  " + c.name + ": " + c.description;
+      if (!c.equals.empty()) s += " (= " + c.equals + ")";
+    }
+  } catch (const std::exception& e) {
+    // Help must not fail: a run names the problem again.
+    s += "\n  (the built-in conditions cannot be read: " + std::string(e.what()) + ")";
   }
   return s;
 }

@@ -311,8 +311,9 @@ void add_sweep_command(CLI::App& app) {
   o->environment.add_to(*cmd);
   cmd->add_option("--conditions", o->settings.conditions_text,
                   "comma-separated names (H0-MB,H0-GB,H0-TR,H1,H1-GR,H1-CL,H1-RMB, the "
-                  "authors' F-RmB,F-RGB,...: tooluse run --help lists them), 'paper' (the "
-                  "draft's six), 'all' (the seven) or 'authors' (the authors' eight)")
+                  "authors' F-RmB,F-RGB,...: tooluse conditions lists them), 'paper' (the "
+                  "draft's six), 'all' (the seven), 'authors' (the authors' eight), or paths "
+                  "to condition files (their folders are named after the files)")
       ->required();
   cmd->add_option("--trials", o->settings.trials, "trials per condition")->capture_default_str();
   cmd->add_option("--iterations", o->settings.iterations, "N, iterations after the bootstrap")

@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   s.conditions.clear();
-  // "H1,H1-CL" -> each name resolved; "paper" / "all" expand.
+  // "H1,H1-CL" -> each name resolved; "paper" / "all" expand; a path to a
+  // condition file is kept as given, its folder named after the file.
+  std::vector<std::string> names;
   std::string text = s.conditions_text;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -26,9 +28,14 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
                                                                     : comma - start);
     if (name.empty()) throw core::InputError("--conditions: empty name in '" + text + "'");
     for (const std::string& c : learning::condition_names(name)) {
-      for (const std::string& seen : s.conditions) {
-        if (seen == c) throw core::InputError("--conditions: '" + c + "' is listed twice");
+      const std::string folder = learning::condition(c).name;
+      for (const std::string& seen : names) {
+        if (seen == folder) {
+          throw core::InputError("--conditions: '" + folder + "' is listed twice" +
+                                 (folder == c ? "" : " (as " + c + ")"));
+        }
       }
+      names.push_back(folder);
       s.conditions.push_back(c);
     }
     if (comma == std::string::npos) break;
@@ -79,11 +86,12 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   }
 
   std::vector<PlannedTrial> plan;
-  for (const std::string& c : s.conditions) {
+  for (std::size_t i = 0; i < s.conditions.size(); ++i) {
     for (int k = 0; k < s.trials; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "trial-%02d", k);
-      plan.push_back({c, k, s.seed_base + static_cast<std::uint64_t>(k), s.out / c / name});
+      plan.push_back({s.conditions[i], k, s.seed_base + static_cast<std::uint64_t>(k),
+                      s.out / names[i] / name});
     }
   }
   return plan;

@@ -16,7 +16,7 @@ namespace tooluse::apps {
 inline constexpr const char* kManifestName = "sweep.json";
 
 struct SweepSettings {
-  std::string conditions_text;          // as given: "H1,H1-CL", "paper", "all" or "authors"
+  std::string conditions_text;          // as given: "H1,H1-CL", "paper", "all", "authors", paths
   std::vector<std::string> conditions;  // resolved by plan_sweep
   int trials = 10;
   std::int64_t iterations = 0;
@@ -34,7 +34,7 @@ struct PlannedTrial {
   std::string condition;
   int trial = 0;                   // 0-based
   std::uint64_t seed = 0;          // seed_base + trial
-  std::filesystem::path folder;    // out/<condition>/trial-<kk>
+  std::filesystem::path folder;    // out/<condition name>/trial-<kk> (a file: its stem)
 };
 
 // Validates the settings (conditions, trials >= 1, iterations >= 1, and that

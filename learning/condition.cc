@@ -33,7 +33,8 @@ constexpr std::pair<std::string_view, FlatGoals> kGoals[] = {
 std::string architecture_path(const std::string& condition_file, const std::string& value) {
   if (looks_like_path(value)) {
     const fs::path p(value);
-    return p.is_absolute() ? value : (fs::path(condition_file).parent_path() / p).string();
+    return p.is_absolute() ? value
+                           : (fs::path(condition_file).parent_path() / p).lexically_normal().string();
   }
   return sim::assets_dir() + "/architectures/" + value + ".toml";
 }

@@ -119,7 +119,7 @@ def load_run(dir: PathLike) -> Run:
     return Run(path=path, config=config, provenance=provenance, samples=samples, **tables)
 
 
-def run(condition: str, iterations: int, seed: int, out: PathLike, *,
+def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLike, *,
         profile: str = "paper", engine: str = "analytic", contact: Optional[str] = None,
         interest: Optional[str] = None, learning_rule: Optional[str] = None,
         neighbour_ties: Optional[str] = None, choice_ties: Optional[str] = None,
@@ -131,7 +131,8 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
     :func:`load_run` of it.
 
     The arguments are ``tooluse run``'s options: the condition (a built-in
-    name: ``tooluse run --help`` lists them), N iterations after the 100 of
+    name: ``tooluse conditions`` lists them; or a path to a condition file,
+    docs/experiments.md: config.json then records its resolved modules), N iterations after the 100 of
     bootstrap, the seed, the folder (new or empty, or the run's own with
     ``resume=True``), the environment (``profile``, ``engine``, ``contact``),
     the learning rules (``None``: the profile's): ``interest`` (progress,
@@ -158,7 +159,7 @@ def run(condition: str, iterations: int, seed: int, out: PathLike, *,
                                       "profile's)")
     # In range, the library's own checks say the CLI's words (e.g. iterations 0).
     wide = (-_checks.INT64_MAX - 1, _checks.INT64_MAX)
-    _tooluse.run(condition, _checks.integer("iterations", iterations, *wide),
+    _tooluse.run(os.fspath(condition), _checks.integer("iterations", iterations, *wide),
                  _checks.integer("seed", seed, 0, _checks.UINT64_MAX), os.fspath(out),
                  str(profile), engine, contact, interest, learning_rule, neighbour_ties,
                  choice_ties, motor_clip,

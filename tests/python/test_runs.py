@@ -165,3 +165,28 @@ def test_ctrl_c_stops_a_run(tmp_path):
     timer.join()
     assert time.perf_counter() - t0 < 10
     assert (tmp_path / "r" / ".checkpoint").exists()
+
+
+def test_run_takes_a_condition_file(cli, tmp_path):
+    """A user's condition file, as a path: the CLI's files, and config.json
+    records the resolved modules."""
+    arch = tmp_path / "two.toml"
+    arch.write_text('description = "hand and stick 1"\n'
+                    '[[module]]\nname = "m1"\ninput = "motor"\noutput = "hand"\n'
+                    '[[module]]\nname = "m2"\ninput = "hand"\noutput = "stick1"\n')
+    cond = tmp_path / "Two.toml"
+    cond.write_text('description = "two modules"\narchitecture = "two.toml"\n'
+                    'module_choice = "random"\n')
+    run = tooluse.run(cond, 500, 2, tmp_path / "py", measure_every=100)
+    cli_run(cli, tmp_path / "cli", "--condition", str(cond), "--iterations", "500", "--seed", "2",
+            "--measure-every", "100")
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert run.condition == "Two"
+    modules = run.config["architecture"]["modules"]
+    assert [(m["name"], m["input"], m["output"], m["output_columns"]) for m in modules] == [
+        ("m1", "motor", "hand", "1-9"), ("m2", "hand", "stick1", "10-15")]
+    assert set(run.babbling["module"]) == {"m1", "m2"}
+    with pytest.raises(tooluse.InputError, match=r"Two\.toml:3: module_choice: unknown"):
+        cond.write_text('description = "two"\narchitecture = "two.toml"\nmodule_choice = "x"\n')
+        tooluse.run(cond, 500, 2, tmp_path / "bad")

@@ -135,6 +135,22 @@ def _authors_section(label: str, slug: str, by_condition: dict[str, list[Run]],
     return md, {"authors_object_cells": table, "authors_moved_by": moved}, d
 
 
+def _conditions_table(by_condition: dict[str, list[Run]], conds: list[str]) -> list[str]:
+    """What each condition is, from its runs' config.json: the description,
+    and for a user's condition file its path and modules."""
+    rows = ["| condition | description | modules | trials |", "|---|---|---|---|"]
+    for c in conds:
+        config = by_condition[c][0].config
+        text = str(config.get("condition_description", "")).replace("|", "\\|")
+        if config.get("condition_file"):
+            text += f" (file `{config['condition_file']}`)"
+        arch = config.get("architecture")
+        modules = ", ".join(f"{m['name']}: {m['input']} -> {m['output']}"
+                            for m in arch["modules"]) if isinstance(arch, dict) else "built-in"
+        rows.append(f"| {c} | {text} | {modules} | {len(by_condition[c])} |")
+    return rows + [""]
+
+
 def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
              scene_note: list[str], profile: str = "",
              reference: pd.DataFrame | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
@@ -146,6 +162,7 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     md.append("Conditions and trials: " + ", ".join(f"{c} x {trials[c]}" for c in conds) +
               f". Seeds: {seeds[0]}..{seeds[-1]}." if seeds else "")
     md.append("")
+    md += _conditions_table(by_condition, conds)
 
     fig3 = fig_dir / f"fig3-{slug}.png"
     figures.fig3_exploration(by_condition, fig3, label)

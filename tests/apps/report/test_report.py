@@ -127,3 +127,30 @@ def test_claims_are_checked_against_the_tests():
     assert v[2] == "not tested (conditions missing)"
     assert v[3] == "does not hold"      # H1 explored less than H1-GR, expected more
     assert v[4] == "not tested (conditions missing)"
+
+
+def test_user_conditions_are_reported_with_their_descriptions_and_modules(tmp_path):
+    """A condition from a user's file: any name, its description, file and
+    modules in the conditions table, a stable colour, and no claim of the
+    draft checked without the draft's conditions."""
+    from tooluse_report import figures
+    root = tmp_path / "sweep"
+    final = {"hand": 0.2, "stick1": 0.01, "stick2": 0.0, "object": 0.001, "boxes": 0.0}
+    for k in range(2):
+        write_run(root / "H1-one-tool" / f"trial-{k:02d}", "H1-one-tool", k, final)
+        config_path = root / "H1-one-tool" / f"trial-{k:02d}" / "config.json"
+        config = json.loads(config_path.read_text())
+        config.update({"condition_description": "H1 with | one tool",
+                       "condition_file": "my/H1-one-tool.toml",
+                       "architecture": {"name": "one-tool", "modules": [
+                           {"name": "mod1", "input": "motor", "output": "hand"},
+                           {"name": "mod2", "input": "hand", "output": "stick1"}]}})
+        config_path.write_text(json.dumps(config))
+        write_run(root / "F-RGB-15" / f"trial-{k:02d}", "F-RGB-15", k, final)
+    text = report.write_report(root, root / "report", tooluse=None).read_text()
+    assert ("| H1-one-tool | H1 with \\| one tool (file `my/H1-one-tool.toml`) | "
+            "mod1: motor -> hand, mod2: hand -> stick1 | 2 |") in text
+    assert "| F-RGB-15 |  | built-in | 2 |" in text
+    assert "The draft's claims" not in text  # none of the draft's conditions ran
+    assert figures.colour_of("H1-one-tool") == figures.colour_of("H1-one-tool")
+    assert figures.colour_of("H1-one-tool") in figures.PALETTE
