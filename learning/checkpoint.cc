@@ -81,11 +81,11 @@ void encode_record(const IterationRecord& r, std::string& out) {
 bool decode_record(const char*& at, const char* end, IterationRecord& r) {
   if (at == end) return false;
   std::uint8_t boot, nm, ns, ng, nt;
-  std::int8_t babbling, tool;
+  std::int8_t babbling, choice;
   get(at, end, boot);
   get(at, end, r.iteration);
   get(at, end, babbling);
-  get(at, end, tool);
+  get(at, end, choice);
   get(at, end, nm);
   get(at, end, ns);
   get(at, end, ng);
@@ -93,7 +93,7 @@ bool decode_record(const char*& at, const char* end, IterationRecord& r) {
   r.bootstrap = boot != 0;
   Production& p = r.production;
   p.babbling = babbling;
-  p.choice = tool;
+  p.choice = choice;
   get_doubles(at, end, p.motor, nm);
   get_doubles(at, end, r.sensory, ns);
   get_doubles(at, end, p.goal, ng);

@@ -140,6 +140,47 @@ TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
   }
 }
 
+// A user's condition file (a non-contiguous declared space, a module graph
+// of its own) resumes to the same files too.
+TEST(Experiment, AConditionFromAFileStopsAndResumesToTheSameFiles) {
+  const fs::path dir = fresh("file_condition");
+  fs::create_directories(dir);
+  std::ofstream(dir / "arch.toml") << R"(description = "three modules, one gathered space"
+[spaces]
+hand_first = "1, 4"
+[[module]]
+name = "m1"
+input = "motor"
+output = "hand_first"
+[[module]]
+name = "m2"
+input = "hand_first"
+output = "stick1"
+[[module]]
+name = "m3"
+input = "hand_first"
+output = "stick2"
+)";
+  std::ofstream(dir / "Mine.toml") << "description = \"mine\"\narchitecture = \"arch.toml\"\n"
+                                      "module_choice = \"epsilon-greedy\"\nepsilon = 0.3\n";
+  const std::string condition = (dir / "Mine.toml").string();
+  const fs::path ref = fresh("file_ref");
+  run_experiment(options(ref, condition));
+  const fs::path stopped = fresh("file_stopped");
+  RunOptions o = options(stopped, condition);
+  o.stop_after = 1777;
+  run_experiment(o);
+  o.stop_after = 0;
+  o.resume = true;
+  run_experiment(o);
+  EXPECT_EQ(contents(stopped), contents(ref));
+  const auto config = nlohmann::json::parse(contents(ref).at("config.json"));
+  EXPECT_EQ(config["architecture"]["modules"][1]["input_columns"], "1, 4");
+  EXPECT_EQ(config["module_epsilon"], 0.3);
+  EXPECT_TRUE(config["tool_choice"].is_null());
+  EXPECT_NE(contents(ref).at("babbling.csv").find(",m3\n"), std::string::npos);
+}
+
 TEST(Experiment, SigkillAtARandomMomentThenResume) {
   const fs::path ref = fresh("kill_ref");
   run_experiment(options(ref, "H1", 6000));
