@@ -6,7 +6,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
-#include "learning/condition.h"
+#include "learning/agents/condition.h"
 #include "sim/environment.h"
 
 namespace tooluse::apps {

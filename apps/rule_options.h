@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/learning_params.h"
+#include "learning/agents/learning_params.h"
 
 namespace tooluse::apps {
 

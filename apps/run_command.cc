@@ -10,8 +10,8 @@
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
 #include "apps/rule_options.h"
-#include "learning/condition.h"
-#include "learning/experiment.h"
+#include "learning/agents/condition.h"
+#include "learning/experiment/experiment.h"
 
 namespace tooluse::apps {
 

@@ -16,7 +16,7 @@
 #include "core/error.h"
 #include "core/host.h"
 #include "core/subprocess.h"
-#include "learning/experiment.h"
+#include "learning/experiment/experiment.h"
 
 namespace tooluse::apps {
 

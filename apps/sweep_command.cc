@@ -22,8 +22,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/host.h"
-#include "learning/condition.h"
-#include "learning/experiment.h"
+#include "learning/agents/condition.h"
+#include "learning/experiment/experiment.h"
 
 namespace tooluse::apps {
 

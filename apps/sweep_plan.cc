@@ -8,8 +8,8 @@
 #include "apps/shell_words.h"
 #include "core/error.h"
 #include "core/host.h"
-#include "learning/condition.h"
-#include "learning/trial.h"
+#include "learning/agents/condition.h"
+#include "learning/experiment/trial.h"
 
 namespace tooluse::apps {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "learning/experiment.h"
+#include "learning/experiment/experiment.h"
 
 namespace tooluse::apps {
 

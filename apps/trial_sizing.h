@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/trial.h"
+#include "learning/experiment/trial.h"
 
 namespace tooluse::apps {
 

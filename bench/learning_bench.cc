@@ -2,7 +2,7 @@
 // engine). Figures in docs/benchmarks.md, section "Learning".
 #include <benchmark/benchmark.h>
 
-#include "learning/trial.h"
+#include "learning/experiment/trial.h"
 
 namespace {
 

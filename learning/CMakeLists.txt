@@ -1,35 +1,39 @@
 # tooluse::learning — sensorimotor and interest models, modules, agents,
-# conditions, measures, the trial runner and its outputs (SPEC §4-§7).
+# conditions, measures, the trial runner and its outputs (SPEC §4-§7), one
+# folder per layer: models/ (nearest-neighbour models and their index),
+# interest/ (competence and interest models, SAGG-RIAC), agents/ (modules,
+# choices, module graphs, conditions, the flat and hierarchical agents),
+# experiment/ (measures, the trial, its run folder and resume).
 find_package(cereal REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_library(learning STATIC
-  random.cc
-  space.cc
-  tight_kd_tree.cc
-  bucketed_search.cc
-  nearest_index.cc
-  neighbour_ties.cc
-  nearest_neighbour_model.cc
-  competence.cc
-  random_interest.cc
-  progress_interest.cc
-  sagg_riac.cc
-  choice_ties.cc
-  learning_params.cc
-  module.cc
-  module_choice.cc
-  producer_choice.cc
-  module_graph.cc
-  condition.cc
-  flat_agent.cc
-  hierarchical_agent.cc
-  exploration_measure.cc
-  behaviour_measure.cc
-  trial.cc
-  run_writer.cc
-  checkpoint.cc
-  experiment.cc
+  models/random.cc
+  models/space.cc
+  models/tight_kd_tree.cc
+  models/bucketed_search.cc
+  models/nearest_index.cc
+  models/neighbour_ties.cc
+  models/nearest_neighbour_model.cc
+  interest/competence.cc
+  interest/random_interest.cc
+  interest/progress_interest.cc
+  interest/sagg_riac.cc
+  agents/choice_ties.cc
+  agents/learning_params.cc
+  agents/module.cc
+  agents/module_choice.cc
+  agents/producer_choice.cc
+  agents/module_graph.cc
+  agents/condition.cc
+  agents/flat_agent.cc
+  agents/hierarchical_agent.cc
+  experiment/exploration_measure.cc
+  experiment/behaviour_measure.cc
+  experiment/trial.cc
+  experiment/run_writer.cc
+  experiment/checkpoint.cc
+  experiment/experiment.cc
 )
 target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(learning PUBLIC sim core nlohmann_json::nlohmann_json

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "learning/experiment.h"
+#include "learning/experiment/experiment.h"
 #include "python/bindings.h"
 
 namespace tooluse::python {

@@ -26,13 +26,13 @@ from .runs import ReportError, Run
 
 REFERENCE = Path("reference") / "authors-2016" / "object_cells.csv"  # under the assets folder
 PROFILE = "cogsci2016"
-# The built-in conditions named after the authors' (learning/condition.cc).
+# The built-in conditions named after the authors' (learning/agents/condition.cc).
 CONDITIONS = ["F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-RMB",
               "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"]
 MOVED_BY = [1000, 5000, 10000, 20000]
 FIGURE_CHECKPOINTS = [20000, 50000, 100000]
 BOOTSTRAP = 100
-# The object grid of SPEC §6 (learning/exploration_measure.h), with the
+# The object grid of SPEC §6 (learning/experiment/exploration_measure.h), with the
 # cogsci2016 profile's sphere bounds.
 GRID, GRID_MIN, CELL, SPHERE_BOUNDS, REST = 100, -2.0, 0.04, (-2.0, 2.0), (0.0, 1.2)
 

@@ -1,0 +1,64 @@
+#include "learning/agents/flat_agent.h"
+
+#include "learning/interest/random_interest.h"
+#include "learning/interest/sagg_riac.h"
+
+namespace tooluse::learning {
+
+namespace {
+
+std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s) {
+  if (goals == FlatGoals::sagg_riac) return std::make_unique<SaggRiac>(s);
+  return std::make_unique<RandomInterest>(s);
+}
+
+}  // namespace
+
+FlatAgent::FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties,
+                     bool clip_noise, bool noise)
+    : goals_(goals),
+      motor_(motor_space(motor_dims)),
+      module_("flat", motor_, space, flat_interest(goals, space), ties, clip_noise, noise) {}
+
+void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
+  out.babbling = -1;
+  out.goal.clear();
+  out.choice = -1;
+  out.choice_point.clear();
+  if (bootstrap || goals_ == FlatGoals::none) {
+    random.uniform_in(motor_.bounds, out.motor);
+    return;
+  }
+  out.babbling = 0;
+  module_.interest->sample_goal(random, out.goal);
+  module_.model.inverse(out.goal, random, out.motor);
+}
+
+void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
+  // H0-MB never reads its model: it keeps none, which saves the memory and
+  // the index upkeep of 300 000 points.
+  learners_ = 0;
+  if (goals_ == FlatGoals::none) return;
+  module_.model.update(p.motor, module_.output().values(p.motor, sensory, scratch_));
+  learners_ = 1;
+}
+
+void FlatAgent::perceive(const Production& p, std::span<const double> sensory, bool bootstrap,
+                         Random& random) {
+  learn(p, sensory);
+  if (!bootstrap && p.babbling == 0) {
+    module_.interest->update(p.goal, module_.output().values(p.motor, sensory, scratch_), random);
+  }
+}
+
+void FlatAgent::replay(const Production& p, std::span<const double> sensory, bool bootstrap) {
+  learn(p, sensory);
+  if (!bootstrap && p.babbling == 0) {
+    module_.interest->replay(p.goal, module_.output().values(p.motor, sensory, scratch_));
+  }
+}
+
+void FlatAgent::save(std::ostream& out) const { module_.interest->save(out); }
+void FlatAgent::load(std::istream& in) { module_.interest->load(in); }
+
+}  // namespace tooluse::learning

@@ -1,0 +1,166 @@
+#include "learning/agents/hierarchical_agent.h"
+
+#include <istream>
+#include <ostream>
+
+#include "core/error.h"
+#include "learning/agents/module_choice.h"
+#include "learning/agents/producer_choice.h"
+#include "learning/interest/progress_interest.h"
+
+namespace tooluse::learning {
+
+HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningParams& params,
+                                     int motor_dims, const sim::SensoryLayout& layout,
+                                     std::vector<double> rest_sensory, std::uint64_t seed)
+    : condition_(condition),
+      params_(params),
+      motor_(motor_space(motor_dims)),
+      rest_(std::move(rest_sensory)) {
+  const ModuleGraph& g = *condition_.graph;
+  if (g.modules.empty() || g.modules.size() > kMaxModules) {
+    throw core::InputError(g.file + ": an architecture has 1 to " + std::to_string(kMaxModules) +
+                           " modules, this one " + std::to_string(g.modules.size()));
+  }
+  check_against(g, layout, motor_dims);
+  modules_.reserve(g.modules.size());
+  for (std::size_t k = 0; k < g.modules.size(); ++k) {
+    const ModuleSpec& d = g.modules[k];
+    SpaceDef in = resolve_space(g, layout, motor_dims, d.input, d.line);
+    SpaceDef out = resolve_space(g, layout, motor_dims, d.output, d.line);
+    auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
+                                                       params_.competence_floor);
+    modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
+                          TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
+                          params_.motor_clip == MotorClip::inverse, d.noise);
+  }
+}
+
+std::vector<std::string> HierarchicalAgent::module_names() const {
+  std::vector<std::string> names;
+  for (const Module& m : modules_) names.push_back(m.name);
+  return names;
+}
+
+void HierarchicalAgent::interests(std::vector<double>& out) const {
+  out.clear();
+  for (const Module& m : modules_) out.push_back(m.interest->interest());
+}
+
+int HierarchicalAgent::below(int m, const Production& p) const {
+  const std::vector<int>& from = producers(m);
+  if (from.empty()) return -1;
+  return from.size() == 1 ? from[0] : from[p.choice];
+}
+
+void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out) {
+  out.babbling = -1;
+  out.goal.clear();
+  out.choice = -1;
+  out.choice_point.clear();
+  if (bootstrap) {
+    random.uniform_in(motor_.bounds, out.motor);
+    return;
+  }
+  // SPEC §4.7: read the interests, choose the babbling module, sample its
+  // goal, invert down the graph choosing among producers where needed.
+  interests(interests_scratch_);
+  const int k = choose_module(condition_.module_choice, interests_scratch_, params_.choice_ties,
+                              random, condition_.module_epsilon);
+  out.babbling = k;
+  modules_[k].interest->sample_goal(random, out.goal);
+  point_ = out.goal;
+  int m = k;
+  while (true) {
+    modules_[m].model.inverse(point_, random, next_);
+    const std::vector<int>& from = producers(m);
+    if (from.empty()) break;  // m's input is the motor space: next_ is the command
+    if (from.size() > 1) {
+      std::vector<const Module*> candidates;
+      for (int j : from) candidates.push_back(&modules_[j]);
+      out.choice = choose_producer(condition_.choice, condition_.choice_epsilon,
+                                   params_.choice_ties, candidates, next_, random);
+      out.choice_point = next_;
+    }
+    m = below(m, out);
+    point_.swap(next_);
+  }
+  out.motor = next_;
+}
+
+std::uint32_t HierarchicalAgent::learner_mask(const Production& p,
+                                              std::span<const double> sensory,
+                                              bool bootstrap) const {
+  const int n = modules();
+  const std::uint32_t everyone = n == 32 ? ~0u : (1u << n) - 1;
+  std::uint32_t mask = 0;
+  if (params_.rule == LearningRule::informative) {
+    for (int k = 0; k < n; ++k) {
+      const SpaceDef& in = modules_[k].input();
+      if (in.motor || left_rest(in.values(p.motor, sensory, scratch_a_),
+                                in.values(p.motor, rest_, scratch_b_))) {
+        mask |= 1u << k;
+      }
+    }
+    return mask;
+  }
+  if (params_.rule == LearningRule::all || bootstrap || p.babbling < 0) return everyone;
+  // The production chain...
+  for (int m = p.babbling; m >= 0; m = below(m, p)) mask |= 1u << m;
+  // ...plus every module that (transitively) uses the babbling module's output.
+  std::uint32_t users = 1u << p.babbling;
+  bool grew = true;
+  while (grew) {
+    grew = false;
+    for (int u = 0; u < n; ++u) {
+      if (users & (1u << u)) continue;
+      for (int v = 0; v < n; ++v) {
+        if ((users & (1u << v)) && modules_[u].input().name == modules_[v].output().name) {
+          users |= 1u << u;
+          grew = true;
+          break;
+        }
+      }
+    }
+  }
+  return mask | users;
+}
+
+void HierarchicalAgent::learn(const Production& p, std::span<const double> sensory,
+                              bool bootstrap) {
+  learners_ = learner_mask(p, sensory, bootstrap);
+  // Nearest-neighbour models draw nothing, so the order of the updates does
+  // not matter: file order.
+  for (int k = 0; k < modules(); ++k) {
+    if (!(learners_ & (1u << k))) continue;
+    Module& mod = modules_[k];
+    mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
+                     mod.output().values(p.motor, sensory, scratch_b_));
+  }
+}
+
+void HierarchicalAgent::perceive(const Production& p, std::span<const double> sensory,
+                                 bool bootstrap, Random& random) {
+  learn(p, sensory, bootstrap);
+  if (bootstrap || p.babbling < 0) return;
+  Module& b = modules_[p.babbling];
+  b.interest->update(p.goal, b.output().values(p.motor, sensory, scratch_a_), random);
+}
+
+void HierarchicalAgent::replay(const Production& p, std::span<const double> sensory,
+                               bool bootstrap) {
+  learn(p, sensory, bootstrap);
+  if (bootstrap || p.babbling < 0) return;
+  Module& b = modules_[p.babbling];
+  b.interest->replay(p.goal, b.output().values(p.motor, sensory, scratch_a_));
+}
+
+void HierarchicalAgent::save(std::ostream& out) const {
+  for (const Module& m : modules_) m.interest->save(out);
+}
+
+void HierarchicalAgent::load(std::istream& in) {
+  for (Module& m : modules_) m.interest->load(in);
+}
+
+}  // namespace tooluse::learning

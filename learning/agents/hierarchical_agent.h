@@ -1,0 +1,64 @@
+#pragma once
+// A hierarchy of modules from a module graph (module_graph.h; the study's is
+// assets/architectures/hierarchy.toml: SPEC §4.1, §4.4-§4.6, Fig. 2 of the
+// draft). Each iteration one module babbles, chosen by the interests; its
+// goal is inverted down the graph to a motor command: a module's input is
+// the output of the module below it, and where several modules produce that
+// space the condition's choice rule picks one (in the study, the tool).
+#include <cstdint>
+#include <vector>
+
+#include "learning/agents/agent.h"
+#include "learning/agents/condition.h"
+#include "learning/agents/learning_params.h"
+#include "learning/agents/module.h"
+#include "sim/sensory.h"
+
+namespace tooluse::learning {
+
+class HierarchicalAgent final : public Agent {
+ public:
+  static constexpr int kMaxModules = 32;  // learner masks are 32-bit
+
+  // `rest_sensory`: the sensory vector of the zero motor command (the rest
+  // values of SPEC §4.6). `seed`: the trial's, from which each module's
+  // tie rule derives its own (no draw from the trial's random stream).
+  HierarchicalAgent(const Condition& condition, const LearningParams& params, int motor_dims,
+                    const sim::SensoryLayout& layout, std::vector<double> rest_sensory,
+                    std::uint64_t seed);
+
+  void produce(bool bootstrap, Random& random, Production& out) override;
+  void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,
+                Random& random) override;
+  void replay(const Production& p, std::span<const double> sensory, bool bootstrap) override;
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) override;
+  std::vector<std::string> module_names() const override;
+  void interests(std::vector<double>& out) const override;
+  std::uint32_t learners() const override { return learners_; }
+
+  int modules() const { return static_cast<int>(modules_.size()); }
+  const Module& module(int k) const { return modules_[k]; }
+  // The modules producing module k's input, in file order (empty: motor).
+  const std::vector<int>& producers(int k) const { return condition_.graph->producers[k]; }
+  // Which modules learn from a trial (bit k = module k), by the rule.
+  std::uint32_t learner_mask(const Production& p, std::span<const double> sensory,
+                             bool bootstrap) const;
+
+ private:
+  void learn(const Production& p, std::span<const double> sensory, bool bootstrap);
+  // The module below m in production p (p.choice picks among several).
+  int below(int m, const Production& p) const;
+
+  Condition condition_;
+  LearningParams params_;
+  SpaceDef motor_;
+  std::vector<Module> modules_;
+  std::vector<double> rest_;
+  std::uint32_t learners_ = 0;
+  std::vector<double> interests_scratch_;
+  std::vector<double> point_, next_;
+  mutable std::vector<double> scratch_a_, scratch_b_;  // gathered spaces' values
+};
+
+}  // namespace tooluse::learning

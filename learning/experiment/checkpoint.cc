@@ -1,0 +1,272 @@
+#include "learning/experiment/checkpoint.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tooluse::learning {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[] = "tooluse-checkpoint-1";
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void put_doubles(std::string& out, const std::vector<double>& v) {
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+template <class T>
+void get(const char*& at, const char* end, T& v) {
+  if (end - at < static_cast<std::ptrdiff_t>(sizeof v)) {
+    throw core::InputError("checkpoint: the dataset log is truncated");
+  }
+  std::memcpy(&v, at, sizeof v);
+  at += sizeof v;
+}
+void get_doubles(const char*& at, const char* end, std::vector<double>& v, std::size_t n) {
+  v.resize(n);
+  if (end - at < static_cast<std::ptrdiff_t>(n * sizeof(double))) {
+    throw core::InputError("checkpoint: the dataset log is truncated");
+  }
+  std::memcpy(v.data(), at, n * sizeof(double));
+  at += n * sizeof(double);
+}
+
+std::string read_whole(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw core::InputError("checkpoint: cannot read '" + p.string() + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+void encode_record(const IterationRecord& r, std::string& out) {
+  out.clear();
+  const Production& p = r.production;
+  put(out, std::uint8_t(r.bootstrap));
+  put(out, r.iteration);
+  put(out, std::int8_t(p.babbling));
+  put(out, std::int8_t(p.choice));
+  put(out, std::uint8_t(p.motor.size()));
+  put(out, std::uint8_t(r.sensory.size()));
+  put(out, std::uint8_t(p.goal.size()));
+  put(out, std::uint8_t(p.choice_point.size()));
+  put_doubles(out, p.motor);
+  put_doubles(out, r.sensory);
+  put_doubles(out, p.goal);
+  put_doubles(out, p.choice_point);
+  const sim::FinalState& f = r.final;
+  const double fin[8] = {f.hand.x,          f.hand.y,          f.stick_ends[0].x, f.stick_ends[0].y,
+                         f.stick_ends[1].x, f.stick_ends[1].y, f.sphere.x,        f.sphere.y};
+  out.append(reinterpret_cast<const char*>(fin), sizeof fin);
+  put(out, std::int32_t(f.held));
+  put(out, std::int32_t(f.box));
+}
+
+bool decode_record(const char*& at, const char* end, IterationRecord& r) {
+  if (at == end) return false;
+  std::uint8_t boot, nm, ns, ng, nt;
+  std::int8_t babbling, choice;
+  get(at, end, boot);
+  get(at, end, r.iteration);
+  get(at, end, babbling);
+  get(at, end, choice);
+  get(at, end, nm);
+  get(at, end, ns);
+  get(at, end, ng);
+  get(at, end, nt);
+  r.bootstrap = boot != 0;
+  Production& p = r.production;
+  p.babbling = babbling;
+  p.choice = choice;
+  get_doubles(at, end, p.motor, nm);
+  get_doubles(at, end, r.sensory, ns);
+  get_doubles(at, end, p.goal, ng);
+  get_doubles(at, end, p.choice_point, nt);
+  std::vector<double> fin;
+  get_doubles(at, end, fin, 8);
+  r.final.hand = {fin[0], fin[1]};
+  r.final.stick_ends[0] = {fin[2], fin[3]};
+  r.final.stick_ends[1] = {fin[4], fin[5]};
+  r.final.sphere = {fin[6], fin[7]};
+  std::int32_t held, box;
+  get(at, end, held);
+  get(at, end, box);
+  r.final.held = held;
+  r.final.box = box;
+  return true;
+}
+
+Checkpoint::Checkpoint(fs::path run_dir) : dir_(folder(run_dir)), log_hash_(fnv1a(nullptr, 0)) {}
+
+Checkpoint::~Checkpoint() {
+  if (log_) std::fclose(log_);
+}
+
+fs::path Checkpoint::folder(const fs::path& run_dir) { return run_dir / ".checkpoint"; }
+
+bool Checkpoint::has_snapshot() const { return fs::exists(dir_ / "state.bin"); }
+
+void Checkpoint::start() {
+  fs::create_directories(dir_);
+  if (log_) std::fclose(log_);
+  fs::remove(dir_ / "state.bin");
+  log_ = std::fopen((dir_ / "datasets.log").c_str(), "wb");
+  if (!log_) throw core::InputError("cannot write '" + (dir_ / "datasets.log").string() + "'");
+  log_bytes_ = 0;
+  log_hash_ = fnv1a(nullptr, 0);
+}
+
+void Checkpoint::append(const IterationRecord& r) {
+  encode_record(r, buffer_);
+  const std::uint32_t n = static_cast<std::uint32_t>(buffer_.size());
+  // A length prefix lets the reader step over records without decoding.
+  if (std::fwrite(&n, sizeof n, 1, log_) != 1 ||
+      std::fwrite(buffer_.data(), 1, buffer_.size(), log_) != buffer_.size()) {
+    throw core::InputError("cannot append to the dataset log (disk full?)");
+  }
+  log_hash_ = fnv1a(&n, sizeof n, log_hash_);
+  log_hash_ = fnv1a(buffer_.data(), buffer_.size(), log_hash_);
+  log_bytes_ += sizeof n + buffer_.size();
+}
+
+void Checkpoint::snapshot(const Trial& trial) {
+  // The log reaches the kernel before the snapshot that counts on it: a
+  // killed process loses neither (the page cache outlives it).
+  if (std::fflush(log_) != 0) throw core::InputError("cannot flush the dataset log");
+  std::ostringstream body;
+  const std::string config = trial.resolved_json().dump();
+  const std::uint64_t config_size = config.size();
+  body.write(reinterpret_cast<const char*>(&config_size), sizeof config_size);
+  body << config;
+  body.write(reinterpret_cast<const char*>(&log_bytes_), sizeof log_bytes_);
+  body.write(reinterpret_cast<const char*>(&log_hash_), sizeof log_hash_);
+  trial.save_state(body);
+  std::string payload = body.str();
+  std::string file(kMagic, sizeof kMagic);
+  const std::uint64_t size = payload.size();
+  file.append(reinterpret_cast<const char*>(&size), sizeof size);
+  file += payload;
+  const std::uint64_t sum = fnv1a(payload.data(), payload.size());
+  file.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  core::write_file_atomically(dir_ / "state.bin", file);
+}
+
+void Checkpoint::resume(Trial& trial) {
+  const fs::path state = dir_ / "state.bin";
+  const std::string file = read_whole(state);
+  const std::string where = "checkpoint '" + state.string() + "'";
+  const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
+  if (file.size() < head || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0) {
+    throw core::InputError(where + " is not a tooluse checkpoint (or is truncated); "
+                           "remove the folder to start over");
+  }
+  std::uint64_t size = 0;
+  std::memcpy(&size, file.data() + sizeof kMagic, sizeof size);
+  if (file.size() != head + size + sizeof(std::uint64_t)) {
+    throw core::InputError(where + " is truncated or corrupt; remove the folder to start over");
+  }
+  const char* payload = file.data() + head;
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, payload + size, sizeof sum);
+  if (sum != fnv1a(payload, size)) {
+    throw core::InputError(where + " is corrupt (checksum mismatch); remove the folder to start "
+                           "over");
+  }
+  std::istringstream body(std::string(payload, size));
+  std::uint64_t config_size = 0;
+  body.read(reinterpret_cast<char*>(&config_size), sizeof config_size);
+  if (!body || config_size > size) throw core::InputError(where + " is corrupt");
+  std::string config(config_size, '\0');
+  body.read(config.data(), static_cast<std::streamsize>(config_size));
+  if (config != trial.resolved_json().dump()) {
+    throw core::InputError(where + " belongs to another configuration: " + config +
+                           "; this run is " + trial.resolved_json().dump());
+  }
+  std::uint64_t log_bytes = 0, log_hash = 0;
+  body.read(reinterpret_cast<char*>(&log_bytes), sizeof log_bytes);
+  body.read(reinterpret_cast<char*>(&log_hash), sizeof log_hash);
+  if (!body) throw core::InputError(where + " is corrupt");
+
+  // Replay the log's prefix that the snapshot counts on; anything after it
+  // was written after the snapshot and is discarded.
+  const fs::path log_path = dir_ / "datasets.log";
+  std::error_code ec;
+  const std::uintmax_t on_disk = fs::file_size(log_path, ec);
+  if (ec || on_disk < log_bytes) {
+    throw core::InputError("checkpoint: the dataset log '" + log_path.string() +
+                           "' is missing or shorter than the snapshot expects");
+  }
+  std::ifstream in(log_path, std::ios::binary);
+  std::string chunk;
+  std::uint64_t hash = fnv1a(nullptr, 0), read = 0;
+  IterationRecord r;
+  while (read < log_bytes) {
+    std::uint32_t n = 0;
+    in.read(reinterpret_cast<char*>(&n), sizeof n);
+    if (!in || read + sizeof n + n > log_bytes) {
+      throw core::InputError("checkpoint: the dataset log is corrupt");
+    }
+    chunk.resize(n);
+    in.read(chunk.data(), n);
+    if (!in) throw core::InputError("checkpoint: the dataset log is truncated");
+    hash = fnv1a(&n, sizeof n, hash);
+    hash = fnv1a(chunk.data(), chunk.size(), hash);
+    read += sizeof n + n;
+    const char* at = chunk.data();
+    decode_record(at, chunk.data() + chunk.size(), r);
+    trial.replay(r);
+  }
+  if (hash != log_hash) {
+    throw core::InputError("checkpoint: the dataset log does not match the snapshot (hash)");
+  }
+  trial.load_state(body);
+  in.close();
+  fs::resize_file(log_path, log_bytes);
+  log_ = std::fopen(log_path.c_str(), "ab");
+  if (!log_) throw core::InputError("cannot append to '" + log_path.string() + "'");
+  log_bytes_ = log_bytes;
+  log_hash_ = log_hash;
+}
+
+void Checkpoint::for_each_record(const std::function<void(const IterationRecord&)>& f) const {
+  if (log_) std::fflush(log_);
+  std::ifstream in(dir_ / "datasets.log", std::ios::binary);
+  std::string chunk;
+  IterationRecord r;
+  std::uint64_t read = 0;
+  while (read < log_bytes_) {
+    std::uint32_t n = 0;
+    in.read(reinterpret_cast<char*>(&n), sizeof n);
+    chunk.resize(n);
+    in.read(chunk.data(), n);
+    if (!in) throw core::InputError("the dataset log is truncated");
+    read += sizeof n + n;
+    const char* at = chunk.data();
+    decode_record(at, chunk.data() + chunk.size(), r);
+    f(r);
+  }
+}
+
+void Checkpoint::remove() {
+  if (log_) std::fclose(log_);
+  log_ = nullptr;
+  fs::remove_all(dir_);
+}
+
+}  // namespace tooluse::learning

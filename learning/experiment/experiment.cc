@@ -1,0 +1,230 @@
+#include "learning/experiment/experiment.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/folder_lock.h"
+#include "core/host.h"
+#include "learning/experiment/checkpoint.h"
+#include "learning/experiment/run_writer.h"
+
+#ifndef TOOLUSE_VERSION
+#define TOOLUSE_VERSION "unknown"
+#endif
+
+namespace tooluse::learning {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw core::InputError("cannot read '" + p.string() + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError("'" + p.string() + "' is not valid JSON: " + e.what());
+  }
+}
+
+// Empty but for the lock file a killed run leaves behind.
+bool empty_folder(const fs::path& p) {
+  for (const auto& e : fs::directory_iterator(p)) {
+    if (e.path().filename() != core::FolderLock::kFileName) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json run_config_json(const Trial& trial, const RunOptions& options) {
+  nlohmann::json j = trial.resolved_json();
+  j["log_samples"] = options.log_samples;
+  return j;
+}
+
+bool run_finished(const fs::path& out) {
+  return fs::exists(out / "provenance.json") && !fs::exists(Checkpoint::folder(out));
+}
+
+RunResult run_experiment(const RunOptions& options) {
+  validate(options.trial);
+  if (options.checkpoint_every < 0) {
+    throw core::InputError("--checkpoint-every must be >= 0 (0: no snapshots)");
+  }
+  Trial trial(options.trial);
+  const nlohmann::json config = run_config_json(trial, options);
+  const fs::path& out = options.out;
+  const fs::path config_path = out / "config.json";
+  RunResult result;
+
+  if (fs::exists(out) && !fs::is_directory(out)) {
+    throw core::InputError("--out '" + out.string() + "' exists and is not a folder");
+  }
+  auto not_empty = [&] {
+    return core::InputError("output folder '" + out.string() +
+                            "' is not empty; pass --resume to continue the run in it, or choose "
+                            "a new folder");
+  };
+  if (fs::exists(out) && !empty_folder(out) && !options.resume) throw not_empty();
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    throw core::InputError("cannot create output folder '" + out.string() + "': " +
+                           ec.message());
+  }
+  // Held to the end of the run: a second process on this folder stops here.
+  // A finished folder keeps no lock file, however this call ends (finished
+  // now, found finished, or refused).
+  core::FolderLock lock(out);
+  struct RemoveLockIfFinished {
+    core::FolderLock& lock;
+    const fs::path& out;
+    ~RemoveLockIfFinished() {
+      if (run_finished(out)) lock.remove();
+    }
+  } remove_lock_if_finished{lock, out};
+  const bool existing = !empty_folder(out);
+  if (existing && !options.resume) throw not_empty();
+  if (existing) {
+    if (!fs::exists(config_path)) {
+      throw core::InputError("cannot resume in '" + out.string() + "': it holds no config.json");
+    }
+    const nlohmann::json old = read_json(config_path);
+    if (old != config) {
+      throw core::InputError("cannot resume in '" + out.string() +
+                             "': its config.json differs from these arguments (was " +
+                             old.dump() + ", now " + config.dump() + ")");
+    }
+  } else {
+    write_json(config_path, config);
+  }
+
+  Checkpoint checkpoint(out);
+  if (existing && checkpoint.has_snapshot()) {
+    checkpoint.resume(trial);
+    result.resumed_from = trial.completed();
+  } else if (existing && run_finished(out)) {
+    result.already_complete = true;  // a finished run: its files are final
+    return result;
+  } else {
+    checkpoint.start();
+  }
+
+  const std::string started = core::utc_now_iso();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  double next_report = 0;
+  const std::int64_t start_count = trial.completed();
+  while (!trial.finished()) {
+    trial.step();
+    checkpoint.append(trial.last());
+    const std::int64_t main_done = trial.completed() - Trial::kBootstrap;
+    if (options.checkpoint_every > 0 && main_done > 0 &&
+        main_done % options.checkpoint_every == 0 && !trial.finished()) {
+      checkpoint.snapshot(trial);
+    }
+    if (options.stop_after > 0 && trial.completed() >= options.stop_after) return result;
+    if (options.progress && (trial.completed() & 255) == 0 && elapsed() >= next_report) {
+      options.progress(trial.completed(), trial.total(), elapsed());
+      next_report = elapsed() + 0.2;
+    }
+  }
+  result.seconds = elapsed();
+  const std::int64_t stepped = trial.completed() - start_count;
+  result.iterations_per_second = result.seconds > 0 ? double(stepped) / result.seconds : 0;
+  if (options.progress) options.progress(trial.completed(), trial.total(), result.seconds);
+
+  // The final snapshot first: a kill while the tables are written resumes
+  // to rewriting them.
+  checkpoint.snapshot(trial);
+  write_tables(trial, out);
+  if (options.log_samples) {
+    write_sample_log(out, out / "samples.npy", trial.environment().motor_dims(),
+                     trial.environment().layout().dims());
+  }
+  nlohmann::json prov;
+  prov["version"] = TOOLUSE_VERSION;
+  prov["host"] = core::host_name();
+  prov["compiler"] = __VERSION__;
+  prov["started"] = started;
+  prov["finished"] = core::utc_now_iso();
+  prov["resumed_from_iteration"] = result.resumed_from;
+  prov["iterations_stepped"] = stepped;
+  prov["seconds"] = result.seconds;
+  prov["iterations_per_second"] = result.iterations_per_second;
+  write_json(out / "provenance.json", prov);
+  checkpoint.remove();
+  return result;
+}
+
+void write_sample_log(const fs::path& run_dir, const fs::path& path, int motor_dims,
+                      int sensory_dims) {
+  Checkpoint checkpoint(run_dir);
+  // Count the records first: the .npy header states the shape.
+  const fs::path log_path = Checkpoint::folder(run_dir) / "datasets.log";
+  std::ifstream in(log_path, std::ios::binary);
+  if (!in) throw core::InputError("cannot read the dataset log '" + log_path.string() + "'");
+  std::uint64_t rows = 0;
+  std::uint32_t n = 0;
+  while (in.read(reinterpret_cast<char*>(&n), sizeof n)) {
+    in.seekg(n, std::ios::cur);
+    ++rows;
+  }
+  const int cols = 4 + motor_dims + sensory_dims + sensory_dims + 2;
+  std::ostringstream dict;
+  dict << "{'descr': '<f8', 'fortran_order': False, 'shape': (" << rows << ", " << cols
+       << "), }";
+  std::string header = dict.str();
+  const std::size_t preamble = 10;  // magic (6), version (2), header length (2)
+  while ((preamble + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  core::AtomicFile file(path);
+  std::ostream& o = file.stream();
+  o.write("\x93NUMPY\x01\x00", 8);
+  const std::uint16_t hl = static_cast<std::uint16_t>(header.size());
+  o.write(reinterpret_cast<const char*>(&hl), 2);
+  o << header;
+  in.clear();
+  in.seekg(0);
+  std::string chunk;
+  IterationRecord r;
+  std::vector<double> row(cols);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  while (in.read(reinterpret_cast<char*>(&n), sizeof n)) {
+    chunk.resize(n);
+    if (!in.read(chunk.data(), n)) throw core::InputError("the dataset log is truncated");
+    const char* at = chunk.data();
+    decode_record(at, chunk.data() + n, r);
+    std::fill(row.begin(), row.end(), nan);
+    std::size_t c = 0;
+    row[c++] = r.bootstrap ? 0 : 1;
+    row[c++] = double(r.iteration);
+    row[c++] = r.production.babbling < 0 ? nan : r.production.babbling + 1;
+    row[c++] = r.production.choice < 0 ? nan : r.production.choice + 1;
+    for (int j = 0; j < motor_dims; ++j) row[c + j] = r.production.motor[j];
+    c += motor_dims;
+    for (int j = 0; j < sensory_dims; ++j) row[c + j] = r.sensory[j];
+    c += sensory_dims;
+    for (std::size_t j = 0; j < r.production.goal.size(); ++j) row[c + j] = r.production.goal[j];
+    c += sensory_dims;
+    for (std::size_t j = 0; j < r.production.choice_point.size(); ++j) {
+      row[c + j] = r.production.choice_point[j];
+    }
+    o.write(reinterpret_cast<const char*>(row.data()), cols * sizeof(double));
+  }
+  file.commit();
+}
+
+}  // namespace tooluse::learning

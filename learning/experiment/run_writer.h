@@ -1,0 +1,23 @@
+#pragma once
+// The files of a run folder (docs/run-outputs.md): the tidy CSV tables, the
+// resolved configuration and the provenance, each written to a temporary
+// name and renamed into place.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/experiment/trial.h"
+
+namespace tooluse::learning {
+
+// Shortest text that reads back to the same double ("0.1", "1e-05", "3").
+std::string format_number(double v);
+
+// exploration.csv, behaviours.csv, interests.csv, babbling.csv,
+// tool_choices.csv, sphere_positions.csv.
+void write_tables(const Trial& trial, const std::filesystem::path& dir);
+// Pretty JSON with a final newline (deterministic: keys sorted).
+void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+
+}  // namespace tooluse::learning

@@ -1,0 +1,137 @@
+#pragma once
+// One trial (SPEC §5): 100 iterations of random motor babbling, then N
+// iterations of a condition, with the measures of SPEC §6. A trial is fully
+// determined by its resolved configuration.
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "learning/agents/agent.h"
+#include "learning/experiment/behaviour_measure.h"
+#include "learning/agents/condition.h"
+#include "learning/experiment/exploration_measure.h"
+#include "learning/agents/learning_params.h"
+#include "learning/models/random.h"
+#include "sim/environment.h"
+
+namespace tooluse::learning {
+
+struct TrialConfig {
+  std::string profile = "paper";  // name or path
+  std::string condition = "H1";
+  std::string engine = "analytic";
+  std::string contact;          // "" = none for analytic, kinematic for box2d
+  RuleOptions rules;            // unset: the profile's [learning] defaults
+  std::int64_t iterations = 0;  // N, after the bootstrap
+  std::uint64_t seed = 0;
+  std::int64_t measure_every = 5000;  // exploration rows
+};
+
+// Throws core::InputError on bad values (N <= 0, measure_every <= 0, names,
+// rules).
+void validate(const TrialConfig& c);
+
+// One iteration as it happened: the dataset log's record.
+struct IterationRecord {
+  bool bootstrap = true;
+  std::int64_t iteration = 0;  // 1..100 in the bootstrap, 1..N after
+  Production production;
+  std::vector<double> sensory;
+  sim::FinalState final;
+};
+
+struct ExplorationRow {
+  std::int64_t iteration = 0;
+  std::array<int, ExplorationMeasure::kSpaces> cells{};
+};
+struct BehaviourRow {
+  bool bootstrap = false;
+  std::int64_t iteration = 0;   // last iteration of the window
+  std::array<int, 3> counts{};  // hand, stick, object
+};
+struct InterestRow {
+  std::int64_t iteration = 0;
+  std::vector<double> interests;
+};
+// A choice among several modules producing one space (tool_choices.csv).
+struct ChoiceRow {
+  std::int64_t iteration = 0;
+  int choice = 0;             // index into the producers (0 = the first in file order)
+  std::vector<double> point;  // the point it was chosen for
+};
+struct SpherePositionRow {
+  bool bootstrap = false;
+  std::int64_t iteration = 0;
+  double x = 0, y = 0;
+  int box = 0;
+};
+
+// Everything a run reports (docs/run-outputs.md).
+struct TrialTables {
+  std::vector<ExplorationRow> exploration;
+  std::array<int, ExplorationMeasure::kSpaces> totals{};
+  std::vector<BehaviourRow> behaviours;
+  std::vector<InterestRow> interests;
+  std::vector<std::int8_t> babbling;  // per main iteration; -1 none
+  std::vector<ChoiceRow> choices;
+  // What tool_choices.csv calls each producer: its input space (stick1, stick2).
+  std::vector<std::string> choice_names;
+  std::vector<SpherePositionRow> sphere_positions;
+};
+
+class Trial {
+ public:
+  static constexpr int kBootstrap = 100;
+  static constexpr int kInterestEvery = 100;
+
+  explicit Trial(const TrialConfig& config);
+
+  // The configuration with every default resolved (profile's rule, ...).
+  const TrialConfig& config() const { return config_; }
+  nlohmann::json resolved_json() const;
+  const Condition& condition() const { return condition_; }
+  const LearningParams& params() const { return params_; }
+
+  std::int64_t completed() const { return completed_; }  // bootstrap included
+  std::int64_t total() const { return kBootstrap + config_.iterations; }
+  bool finished() const { return completed_ >= total(); }
+
+  // One iteration (SPEC §4.7); last() is its record.
+  void step();
+  const IterationRecord& last() const { return record_; }
+
+  // Resuming: apply a logged iteration (the next one) without executing it.
+  void replay(const IterationRecord& r);
+  // The state that the log cannot rebuild: random state, interests, tables
+  // of interests. load_state() after replaying the log up to its point.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
+
+  const TrialTables& tables() const { return tables_; }
+  const Agent& agent() const { return *agent_; }
+  const sim::Environment& environment() const { return env_; }
+  std::vector<std::string> module_names() const { return agent_->module_names(); }
+
+ private:
+  void measure(const IterationRecord& r, bool replaying);
+
+  TrialConfig config_;
+  Condition condition_;
+  sim::Environment env_;
+  LearningParams params_;
+  std::vector<double> rest_sensory_;
+  std::unique_ptr<Agent> agent_;
+  Random random_;
+  ExplorationMeasure exploration_;
+  BehaviourMeasure behaviour_;
+  TrialTables tables_;
+  std::int64_t completed_ = 0;
+  IterationRecord record_;
+  sim::Outcome outcome_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace tooluse::learning

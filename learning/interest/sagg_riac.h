@@ -1,0 +1,63 @@
+#pragma once
+// SAGG-RIAC (Baranes & Oudeyer 2013), the goals of H0-TR (SPEC §4.3): an
+// axis-aligned binary tree over the output box whose leaves are sampled by
+// their competence progress times their volume.
+#include <cstdint>
+#include <vector>
+
+#include "learning/interest/interest_model.h"
+#include "learning/models/space.h"
+
+namespace tooluse::learning {
+
+struct SaggRiacParams {
+  int max_goals_per_leaf = 100;   // a leaf holding this many splits when one more arrives
+  int max_depth = 20;
+  int progress_goals = 50;        // progress of a node: its last 50 goals
+  int random_split_values = 100;  // candidates when the leaf holds more than this many goals
+  double temperature = 0.2;       // leaf weight exp(v / (0.2 max v))
+};
+
+class SaggRiac final : public InterestModel {
+ public:
+  struct Node {
+    std::vector<double> lo, hi;          // the node's box
+    int depth = 0;
+    int split_dim = -1;                  // -1: a leaf
+    double split_value = 0;
+    int lower = -1, greater = -1;        // children (node indices)
+    std::vector<std::uint32_t> goals;    // a leaf's goals, in time order
+    double progress = 0;                 // a leaf's, kept current
+  };
+
+  explicit SaggRiac(SpaceDef space, SaggRiacParams params = {});
+
+  void sample_goal(Random& random, std::vector<double>& goal) override;
+  void update(std::span<const double> goal, std::span<const double> reached,
+              Random& random) override;
+  void replay(std::span<const double> goal, std::span<const double> reached) override;
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) override;
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  std::size_t goals() const { return competences_.size(); }
+  double competence(std::size_t i) const { return competences_[i]; }
+  // |mean(newer half) - mean(older half)| of the competences of the last
+  // `progress_goals` of these goals (time order).
+  double progress(const std::vector<std::uint32_t>& ids) const;
+  double volume(const Node& n) const;
+  int leaf_of(std::span<const double> goal) const;
+
+ private:
+  void append(std::span<const double> goal, std::span<const double> reached);
+  void split(int leaf, Random& random);
+  double coordinate(std::uint32_t id, int dim) const { return goals_[id * space_.size + dim]; }
+
+  SpaceDef space_;
+  SaggRiacParams params_;
+  std::vector<Node> nodes_;
+  std::vector<double> goals_;        // flat, time order
+  std::vector<double> competences_;  // exp(-10 |g - r|)
+};
+
+}  // namespace tooluse::learning

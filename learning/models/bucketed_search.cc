@@ -1,0 +1,356 @@
+#include "learning/models/bucketed_search.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <tuple>
+
+#include "learning/models/space.h"
+#include "learning/models/tight_kd_tree.h"
+
+namespace tooluse::learning {
+
+namespace {
+
+// A key byte: 0 for a dim that varies, 1 + the value's position otherwise.
+constexpr char kVaries = 0;
+
+// The newest members of a bucket, scanned, before they become a tree.
+constexpr std::size_t kTail = 256;
+constexpr std::size_t kMergeFactor = 8;
+
+// The k best (squared distance, point index) pairs, compared exactly:
+// distances are recomputed over all dims by squared_distance(), whatever
+// proposed the point, so that results do not depend on the path taken.
+class Collector {
+ public:
+  Collector(const std::vector<double>& points, int dims, const double* query, std::size_t k)
+      : points_(points), dims_(dims), query_(query), k_(k) {
+    best_.reserve(k + 1);
+  }
+
+  bool full() const { return best_.size() >= k_; }
+
+  // The largest squared distance that may still enter. Box bounds and the
+  // partial distances of trees and tail scan are accumulated in other
+  // orders (and without the constant dims), so they may round a few
+  // ulps away from the exact distance of a point that ties the current
+  // worst; a relative margin of 1e-10 (rounding is ~1e-15 here) keeps every
+  // tie reachable, and offer() then decides exactly. The margin is relative
+  // to the full distance, so it stays valid after the constant part of a
+  // bucket is subtracted.
+  double bound() const {
+    if (!full()) return std::numeric_limits<double>::max();
+    const double worst = best_.back().squared_distance;
+    return worst + worst * 1e-10 + std::numeric_limits<double>::min();
+  }
+
+  void offer(std::uint32_t index) {
+    const double d = squared_distance(
+        std::span<const double>(query_, dims_),
+        std::span<const double>(points_.data() + std::size_t(index) * dims_, dims_));
+    const Neighbour n{d, index};
+    auto less = [](const Neighbour& a, const Neighbour& b) {
+      return a.squared_distance < b.squared_distance ||
+             (a.squared_distance == b.squared_distance && a.id < b.id);
+    };
+    if (full() && !less(n, best_.back())) return;
+    // Buckets are disjoint and tree and tail never overlap: each point is
+    // offered at most once per query, so no duplicate check is needed.
+    best_.insert(std::upper_bound(best_.begin(), best_.end(), n, less), n);
+    if (best_.size() > k_) best_.pop_back();
+  }
+
+  const std::vector<Neighbour>& best() const { return best_; }
+
+ private:
+  const std::vector<double>& points_;
+  int dims_;
+  const double* query_;
+  std::size_t k_;
+  std::vector<Neighbour> best_;
+};
+
+// A bucket's tree proposes rows by their distance over the varying dims
+// only, so the admission limit is lowered by the bucket's constant part.
+class BucketVisitor {
+ public:
+  BucketVisitor(Collector& result, const std::uint32_t* members, double constant)
+      : result_(result), members_(members), constant_(constant) {}
+  double limit() const { return result_.bound() - constant_; }
+  void offer(std::uint32_t row, double /*partial_distance*/) { result_.offer(members_[row]); }
+
+ private:
+  Collector& result_;
+  const std::uint32_t* members_;
+  double constant_;
+};
+
+}  // namespace
+
+struct BucketedSearch::Bucket {
+  std::vector<int> varying;            // the dims that vary in this bucket
+  std::vector<int> keyed;              // the dims at a frequent value ...
+  std::vector<double> keyed_values;    // ... and that value
+  std::vector<std::uint32_t> members;  // point indices, ascending
+  std::vector<double> lo, hi;          // bounding box of the varying dims
+  // Trees over consecutive runs of members, oldest and largest first, each
+  // more than kMergeFactor times the size of the next. They cover the first
+  // `built` members; the varying dims of the others (fewer than kTail) are
+  // in `tail`, scanned.
+  struct Run {
+    std::size_t start = 0;
+    TightKdTree tree;
+  };
+  std::vector<Run> runs;
+  std::size_t built = 0;
+  std::vector<double> tail;
+
+  void add(std::uint32_t index, const double* p) {
+    members.push_back(index);
+    for (std::size_t d = 0; d < varying.size(); ++d) {
+      const double v = p[varying[d]];
+      tail.push_back(v);
+      if (members.size() == 1) {
+        lo[d] = hi[d] = v;
+      } else {
+        lo[d] = std::min(lo[d], v);
+        hi[d] = std::max(hi[d], v);
+      }
+    }
+  }
+
+  // A full tail becomes a tree, merged with the newest runs while they are
+  // not much larger (a logarithmic method): the tail scan stays short, a
+  // query searches about log(n / kTail) / log(kMergeFactor) trees, and each
+  // member is rebuilt into a tree a few times per such level. Measured on
+  // H0-GB's 300 000 25-D points (kTail 128-512, factor 2-16): factor 2
+  // searched too many trees, 8 and 16 were equal, kTail barely mattered.
+  void grow_trees() {
+    if (varying.empty()) return;  // all members are the same point
+    if (members.size() - built < kTail) return;
+    std::size_t first = runs.size();  // the runs to merge: [first, end)
+    std::size_t start = built;
+    while (first > 0 && (members.size() - start) * kMergeFactor >= start - runs[first - 1].start) {
+      start = runs[--first].start;
+    }
+    const std::size_t nv = varying.size();
+    std::vector<double> rows((members.size() - start) * nv);
+    for (std::size_t r = first; r < runs.size(); ++r) {
+      runs[r].tree.copy_rows(rows.data() + (runs[r].start - start) * nv);
+    }
+    std::copy(tail.begin(), tail.end(), rows.data() + (built - start) * nv);
+    runs.resize(first);
+    runs.push_back({start, TightKdTree(rows.data(), members.size() - start, nv)});
+    built = members.size();
+    tail.clear();
+  }
+
+  // The squared distance from `query` to the keyed values.
+  double constant(const double* query) const {
+    double s = 0;
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+      const double d = query[keyed[i]] - keyed_values[i];
+      s += d * d;
+    }
+    return s;
+  }
+
+  // The squared distance from `query` to the bounding box of the varying dims.
+  double box_distance(const double* query) const {
+    double s = 0;
+    for (std::size_t d = 0; d < varying.size(); ++d) {
+      const double v = query[varying[d]];
+      const double out = v < lo[d] ? lo[d] - v : (v > hi[d] ? v - hi[d] : 0.0);
+      s += out * out;
+    }
+    return s;
+  }
+
+  // Offers the members that may be among the k nearest. `scratch` holds
+  // room for the query's varying dims.
+  void search(const double* query, double constant, std::size_t k, double* scratch,
+              Collector& result) const {
+    if (varying.empty()) {
+      // Copies of one point (a store without deduplication): equal
+      // distances, so only the k oldest can enter.
+      const std::size_t n = std::min(k, members.size());
+      for (std::size_t i = 0; i < n; ++i) result.offer(members[i]);
+      return;
+    }
+    const std::size_t nv = varying.size();
+    for (std::size_t d = 0; d < nv; ++d) scratch[d] = query[varying[d]];
+    for (const Run& run : runs) {
+      BucketVisitor visitor(result, members.data() + run.start, constant);
+      run.tree.search(scratch, visitor);
+    }
+    double limit = result.bound() - constant;
+    for (std::size_t i = built; i < members.size(); ++i) {
+      const double* c = tail.data() + (i - built) * nv;
+      double s = 0;
+      for (std::size_t d = 0; d < nv; ++d) {
+        const double diff = scratch[d] - c[d];
+        s += diff * diff;
+      }
+      if (s < limit) {
+        result.offer(members[i]);
+        limit = result.bound() - constant;
+      }
+    }
+  }
+};
+
+BucketedSearch::BucketedSearch(const std::vector<double>& points, int dims)
+    : points_(points), dims_(dims), values_(std::size_t(dims)) {
+  assert(dims > 0);
+}
+
+BucketedSearch::~BucketedSearch() = default;
+
+std::string BucketedSearch::key_of(const double* p) const {
+  std::string key(std::size_t(dims_), kVaries);
+  for (int j = 0; j < dims_; ++j) {
+    const auto& vs = values_[j];
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      if (p[j] == vs[i]) {  // -0.0 == 0.0: both add the same to a distance
+        key[j] = static_cast<char>(i + 1);
+        break;
+      }
+    }
+  }
+  return key;
+}
+
+BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index) {
+  const double* p = points_.data() + std::size_t(index) * dims_;
+  std::string key = key_of(p);
+  auto [it, inserted] =
+      bucket_of_key_.try_emplace(key, static_cast<std::uint32_t>(buckets_.size()));
+  if (inserted) {
+    auto nb = std::make_unique<Bucket>();
+    for (int j = 0; j < dims_; ++j) {
+      if (key[j] == kVaries) {
+        nb->varying.push_back(j);
+      } else {
+        nb->keyed.push_back(j);
+        nb->keyed_values.push_back(values_[j][std::size_t(key[j] - 1)]);
+      }
+    }
+    nb->lo.resize(nb->varying.size());
+    nb->hi.resize(nb->varying.size());
+    buckets_.push_back(std::move(nb));
+  }
+  Bucket& b = *buckets_[it->second];
+  b.add(index, p);
+  return b;
+}
+
+void BucketedSearch::grew() {
+  assert(points_.size() == (count_ + 1) * std::size_t(dims_));
+  const auto index = static_cast<std::uint32_t>(count_++);
+  if (count_ == next_examination_) {
+    next_examination_ *= 2;
+    if (examine()) return;  // every point, this one included, placed anew
+  }
+  place(index).grow_trees();
+}
+
+bool BucketedSearch::examine() {
+  // A deterministic, evenly spread sample of the points so far.
+  const std::size_t n = count_;
+  const std::size_t s = std::min(n, kSample);
+  std::vector<std::size_t> sample(s);
+  for (std::size_t i = 0; i < s; ++i) sample[i] = i * n / s;
+  const std::size_t min_count = std::max<std::size_t>(s / kFrequentShare, 4);
+
+  std::vector<std::vector<double>> values(static_cast<std::size_t>(dims_));
+  std::vector<std::size_t> coverage(std::size_t(dims_), 0);  // sample points keyed in dim j
+  std::vector<double> column;
+  std::vector<std::pair<std::size_t, double>> frequent;  // (count, value)
+  for (int j = 0; j < dims_; ++j) {
+    column.clear();
+    for (std::size_t i : sample) {
+      const double v = points_[i * dims_ + j];
+      if (!std::isnan(v)) column.push_back(v == 0 ? 0.0 : v);
+    }
+    std::sort(column.begin(), column.end());
+    frequent.clear();
+    for (std::size_t a = 0; a < column.size();) {
+      std::size_t b = a;
+      while (b < column.size() && column[b] == column[a]) ++b;
+      if (b - a >= min_count) frequent.emplace_back(b - a, column[a]);
+      a = b;
+    }
+    // Most frequent first (the key lookup scans the list), then by value.
+    std::sort(frequent.begin(), frequent.end(), [](const auto& x, const auto& y) {
+      return x.first > y.first || (x.first == y.first && x.second < y.second);
+    });
+    if (frequent.size() > kMaxValues) frequent.resize(kMaxValues);
+    for (const auto& [c, v] : frequent) {
+      values[j].push_back(v);
+      coverage[j] += c;
+    }
+  }
+
+  // Too many distinct keys: stop keying the dims that key the fewest points
+  // (they save the least) until the sample fits in kMaxBuckets buckets.
+  std::swap(values_, values);
+  for (;;) {
+    std::unordered_map<std::string, int> keys;
+    for (std::size_t i : sample) {
+      keys.emplace(key_of(points_.data() + i * dims_), 0);
+      if (keys.size() > kMaxBuckets) break;
+    }
+    if (keys.size() <= kMaxBuckets) break;
+    int drop = -1;
+    for (int j = 0; j < dims_; ++j) {
+      if (!values_[j].empty() && (drop < 0 || coverage[j] < coverage[drop])) drop = j;
+    }
+    values_[drop].clear();
+  }
+  if (values_ == values) return false;  // same keys: the buckets stand
+
+  buckets_.clear();
+  bucket_of_key_.clear();
+  for (std::size_t i = 0; i < n; ++i) place(static_cast<std::uint32_t>(i));
+  for (auto& b : buckets_) b->grow_trees();
+  return true;
+}
+
+void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbour>& out) const {
+  out.clear();
+  if (count_ == 0 || k == 0) return;
+  // (lower bound, constant part, bucket), visited nearest bound first.
+  std::vector<std::tuple<double, double, std::uint32_t>> order;
+  order.reserve(buckets_.size());
+  for (std::size_t b = 0; b < buckets_.size(); ++b) {
+    const double c = buckets_[b]->constant(query);
+    order.emplace_back(c + buckets_[b]->box_distance(query), c, static_cast<std::uint32_t>(b));
+  }
+  std::sort(order.begin(), order.end());
+  Collector result(points_, dims_, query, k);
+  std::vector<double> scratch(static_cast<std::size_t>(dims_));
+  for (const auto& [bound, constant, b] : order) {
+    if (bound > result.bound()) break;
+    buckets_[b]->search(query, constant, k, scratch.data(), result);
+  }
+  out = result.best();
+}
+
+BucketedSearch::Stats BucketedSearch::stats() const {
+  Stats s;
+  s.buckets = buckets_.size();
+  for (const auto& vs : values_) s.keyed_values += vs.size();
+  s.fewest_varying_dims = dims_;
+  for (const auto& b : buckets_) {
+    s.largest_bucket = std::max(s.largest_bucket, b->members.size());
+    if (b->members.size() > 1) {
+      s.fewest_varying_dims = std::min(s.fewest_varying_dims, static_cast<int>(b->varying.size()));
+    }
+  }
+  return s;
+}
+
+}  // namespace tooluse::learning

@@ -1,0 +1,94 @@
+#pragma once
+// Exact k-nearest search over a growing array of points that uses the
+// structure of the sensory spaces (DESIGN §4): some dims take a few exact
+// values (the gripper's -1/+1, box ids, rest positions, values clipped to a
+// bound). Each point goes to the bucket of its key, which says for each dim
+// which of these frequent values it has, or that it varies there. Inside a
+// bucket the keyed dims are constant, so they add the same amount to the
+// distance of every member. Buckets are visited in order of a lower bound
+// (that amount plus the distance to the bucket's bounding box in its varying
+// dims) and skipped once the bound exceeds the k-th distance found. Inside a
+// bucket, k-d trees with tight node boxes over the varying dims only
+// (learning/models/tight_kd_tree.h), a few of them merged as the bucket grows, plus
+// a scan of the newest members, propose candidates.
+//
+// The frequent values are learned from the data and re-examined whenever it
+// doubles; data without such values make a single bucket, a plain k-d tree.
+// Every candidate's distance is recomputed over all dims in dimension order
+// (learning/models/space.h) and compared exactly, so the result is the brute-force
+// one, ties included: equal distances are ordered by point index.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace tooluse::learning {
+
+struct Neighbour {
+  double squared_distance = 0;
+  std::uint32_t id = 0;  // insertion number, from 0
+};
+
+class BucketedSearch {
+ public:
+  // `points` is flat, `dims` values per point; the search reads it through
+  // the vector (never a cached data pointer), so it may reallocate as it
+  // grows, but it must outlive this object.
+  BucketedSearch(const std::vector<double>& points, int dims);
+  ~BucketedSearch();
+  BucketedSearch(const BucketedSearch&) = delete;
+  BucketedSearch& operator=(const BucketedSearch&) = delete;
+
+  // Call after appending one point to `points`.
+  void grew();
+  // The k nearest points, as (squared distance, point index) ordered by
+  // distance then index; fewer if fewer points.
+  void knn(const double* query, std::size_t k, std::vector<Neighbour>& out) const;
+
+  // What the data taught the index, for tests and benchmarks.
+  struct Stats {
+    std::size_t buckets = 0;
+    std::size_t keyed_values = 0;    // frequent values over all dims
+    std::size_t largest_bucket = 0;  // members
+    int fewest_varying_dims = 0;     // among buckets of more than one member
+  };
+  Stats stats() const;
+
+  // Sizes at which the frequent values are re-examined: first at
+  // kFirstExamination points, then each time the count doubles.
+  static constexpr std::size_t kFirstExamination = 128;
+  // A value is frequent when it holds at least 1/kFrequentShare of a
+  // sample of at most kSample points (a continuous dim never repeats that
+  // often); at most kMaxValues per dim.
+  static constexpr std::size_t kSample = 4096;
+  static constexpr std::size_t kFrequentShare = 64;
+  static constexpr std::size_t kMaxValues = 16;
+  // Every query bounds every bucket, so their number is capped: when the
+  // sample has more keys than this (many dims with frequent values, such as
+  // clipped motor dims), the dims that key the fewest points stop being
+  // keyed until it fits.
+  static constexpr std::size_t kMaxBuckets = 256;
+
+ private:
+  struct Bucket;  // bucketed_search.cc
+
+  // Re-learns the frequent values from a sample; when they changed, places
+  // every point anew and returns true.
+  bool examine();
+  Bucket& place(std::uint32_t index);
+  std::string key_of(const double* p) const;
+
+  const std::vector<double>& points_;
+  int dims_;
+  std::size_t count_ = 0;
+  std::size_t next_examination_ = kFirstExamination;
+  // values_[j]: the frequent values of dim j; a point's key holds, per dim,
+  // the position of its value in this list, or kVaries.
+  std::vector<std::vector<double>> values_;
+  std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
+  std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
+};
+
+}  // namespace tooluse::learning

@@ -1,0 +1,69 @@
+#pragma once
+// Exact nearest-neighbour search over a growing set of points (SPEC §4.2).
+// Results equal a brute-force scan of the points in insertion order, ties
+// included: of equally near points the oldest wins. The search itself is a
+// BucketedSearch (learning/models/bucketed_search.h), which splits the points along
+// the dims that take a few exact values (DESIGN §4) and falls back to a
+// plain k-d tree when the data have no such dims.
+//
+// With `deduplicate`, each distinct point is indexed once under the id of
+// its first insertion: later copies can never win a tie, and thousands of
+// identical points (the sphere at rest) make k-d trees slower than a scan.
+// Without it (goal stores), every insertion counts, so k-NN sees copies.
+// With `keep_copies` as well, the index remembers the id of every copy of
+// each distinct point, for a tie rule that spreads over them (SPEC §4.2).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "learning/models/bucketed_search.h"
+
+namespace tooluse::learning {
+
+class NearestIndex {
+ public:
+  NearestIndex(int dims, bool deduplicate, bool keep_copies = false);
+  ~NearestIndex();
+  NearestIndex(NearestIndex&&) noexcept;
+  NearestIndex& operator=(NearestIndex&&) noexcept;
+
+  // Adds a point; returns its id (the number of points added before it).
+  std::uint32_t add(std::span<const double> point);
+  std::size_t size() const { return count_; }
+  std::size_t distinct() const { return first_id_.size(); }
+  int dims() const { return dims_; }
+
+  // The nearest point (oldest among ties). Requires size() > 0.
+  Neighbour nearest(std::span<const double> query) const;
+  // The nearest distinct point: its index among the distinct points (in
+  // first-seen order) and its squared distance. Requires size() > 0.
+  Neighbour nearest_distinct(std::span<const double> query) const;
+  // The ids of every copy of distinct point `d`, ascending. Without
+  // keep_copies, only the first.
+  std::span<const std::uint32_t> copies(std::uint32_t d) const;
+  // The k nearest, ordered by (distance, id); fewer if fewer are indexed.
+  // With deduplication a distinct point appears once, under its first id.
+  void knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const;
+
+  // How the search split the points (tests, benchmarks).
+  BucketedSearch::Stats stats() const { return search_->stats(); }
+
+ private:
+  int dims_;
+  bool deduplicate_;
+  bool keep_copies_;
+  std::uint32_t count_ = 0;
+  // The distinct points, flat, in first-seen order. Behind a pointer so that
+  // the search's reference survives moving the index.
+  std::unique_ptr<std::vector<double>> points_;
+  std::vector<std::uint32_t> first_id_;  // insertion id of each distinct point
+  std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash_;  // hash -> distinct index
+  // keep_copies: distinct index -> ids of all its copies, for the points
+  // seen more than once (most are seen once: no entry, no allocation).
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
+  std::unique_ptr<BucketedSearch> search_;
+};
+
+}  // namespace tooluse::learning

@@ -1,0 +1,54 @@
+#include "learning/models/nearest_neighbour_model.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace tooluse::learning {
+
+NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
+                                             TieBreaker ties, bool clip_noise)
+    : input_(std::move(input)),
+      output_(std::move(output)),
+      explore_(explore),
+      ties_(ties),
+      clip_noise_(clip_noise),
+      ys_index_(output_.size, true, ties.rule() != NeighbourTies::oldest),
+      xs_index_(input_.size, true) {}
+
+void NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y) {
+  assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
+  xs_.insert(xs_.end(), x.begin(), x.end());
+  ys_.insert(ys_.end(), y.begin(), y.end());
+  ys_index_.add(y);
+}
+
+std::span<const double> NearestNeighbourModel::forward(std::span<const double> x_query) const {
+  assert(size() > 0);
+  while (xs_index_.size() < size()) xs_index_.add(x(xs_index_.size()));
+  return y(xs_index_.nearest(x_query).id);
+}
+
+void NearestNeighbourModel::inverse(std::span<const double> goal, Random& random,
+                                    std::vector<double>& out) const {
+  if (size() == 0) {
+    random.uniform_in(input_.bounds, out);
+    return;
+  }
+  const Neighbour n = ys_index_.nearest_distinct(goal);
+  std::span<const double> best = x(ties_.choose(ys_index_.copies(n.id), size(), n.id));
+  out.assign(best.begin(), best.end());
+  if (!explore_) return;
+  for (int j = 0; j < input_.size; ++j) {
+    const sim::Interval& b = input_.bounds[j];
+    out[j] += kNoiseFraction * b.width() * random.normal();
+    if (clip_noise_) out[j] = b.clip(out[j]);
+  }
+}
+
+std::optional<double> NearestNeighbourModel::nearest_output_distance(
+    std::span<const double> point) const {
+  if (size() == 0) return std::nullopt;
+  return std::sqrt(ys_index_.nearest(point).squared_distance);
+}
+
+}  // namespace tooluse::learning

@@ -1,0 +1,65 @@
+#pragma once
+// The nearest-neighbour sensorimotor model (SPEC §4.2): a growing list of
+// (x, y) pairs in insertion order. forward(x) is the y of the nearest stored
+// x; inverse(y) the x of the nearest stored y (exact copies of that y: the
+// tie rule, learning/models/neighbour_ties.h), with Gaussian exploration noise when
+// the input is the motor space.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "learning/models/nearest_index.h"
+#include "learning/models/neighbour_ties.h"
+#include "learning/models/random.h"
+#include "learning/models/space.h"
+
+namespace tooluse::learning {
+
+class NearestNeighbourModel {
+ public:
+  // `explore`: add noise on inverse (only the module whose input is M).
+  // `ties`: which copy of the nearest output an inverse takes; `clip_noise`:
+  // whether the noisy input is clipped to the input bounds (MotorClip).
+  NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
+                        TieBreaker ties = {NeighbourTies::oldest, 0}, bool clip_noise = true);
+
+  void update(std::span<const double> x, std::span<const double> y);
+  std::size_t size() const { return ys_index_.size(); }
+
+  // The y of the nearest stored x. Requires size() > 0. The x index is
+  // built on first use: the learning loop never asks for it.
+  std::span<const double> forward(std::span<const double> x) const;
+  // Empty model: uniform in the input bounds (one draw per dim). Else the x
+  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j)
+  // per dim in explore mode, clipped to the input bounds unless !clip_noise.
+  void inverse(std::span<const double> goal, Random& random, std::vector<double>& x) const;
+  // Distance from `point` to the nearest stored y; nullopt when empty.
+  std::optional<double> nearest_output_distance(std::span<const double> point) const;
+
+  const SpaceDef& input() const { return input_; }
+  const SpaceDef& output() const { return output_; }
+  bool explores() const { return explore_; }
+  std::span<const double> x(std::size_t i) const {
+    return {xs_.data() + i * input_.size, std::size_t(input_.size)};
+  }
+  std::span<const double> y(std::size_t i) const {
+    return {ys_.data() + i * output_.size, std::size_t(output_.size)};
+  }
+
+  static constexpr double kNoiseFraction = 0.01;  // of each input dim's range
+
+ private:
+  SpaceDef input_;
+  SpaceDef output_;
+  bool explore_;
+  TieBreaker ties_;
+  bool clip_noise_;
+  std::vector<double> xs_;  // flat, insertion order
+  std::vector<double> ys_;
+  NearestIndex ys_index_;
+  // Lazily caught up with xs_ by forward(); logically const.
+  mutable NearestIndex xs_index_;
+};
+
+}  // namespace tooluse::learning

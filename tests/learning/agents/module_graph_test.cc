@@ -1,0 +1,191 @@
+#include "learning/agents/module_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "sim/profile.h"
+
+namespace tooluse::learning {
+namespace {
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/module_graph_test_" + name + ".toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of loading (and checking against the paper profile's layout).
+std::string error_of(const std::string& text) {
+  const std::string path = write("bad", text);
+  try {
+    auto g = load_module_graph(path);
+    auto profile = sim::load_profile("paper");
+    const sim::SensoryLayout layout(profile->environment);
+    check_against(*g, layout, 12);
+  } catch (const core::InputError& e) {
+    std::string m = e.what();
+    const std::string prefix = path + ":";
+    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : "(no file:line) " + m;
+  }
+  return "no error";
+}
+
+const char* kTwoModules = R"(description = "two"
+[[module]]
+name = "a"
+input = "motor"
+output = "hand"
+[[module]]
+name = "b"
+input = "hand"
+output = "stick1"
+)";
+
+TEST(ModuleGraph, TheStudysHierarchy) {
+  auto g = load_module_graph(sim::assets_dir() + "/architectures/hierarchy.toml");
+  ASSERT_EQ(g->modules.size(), 6u);
+  EXPECT_EQ(g->name, "hierarchy");
+  // mod4's input, S_Object, comes from mod3 or mod6: the tool choice.
+  EXPECT_EQ(g->producers[3], (std::vector<int>{2, 5}));
+  EXPECT_EQ(g->producers[0], std::vector<int>{});
+  EXPECT_EQ(g->producers[1], std::vector<int>{0});
+  EXPECT_EQ(g->producers[5], std::vector<int>{4});
+  EXPECT_EQ(g->choice_space(), "object");
+  EXPECT_EQ(g->choice, ProducerChoice::interest);
+  EXPECT_TRUE(g->modules[0].noise);
+  EXPECT_FALSE(g->modules[1].noise);
+}
+
+TEST(ModuleGraph, DeclaredSpacesAreAnySubsetOfColumns) {
+  const std::string path = write("declared", R"(description = "declared"
+[spaces]
+hand_stick1 = "1-15"
+ends = "1-2, 10-11, 20"
+[[module]]
+name = "a"
+input = "motor"
+output = "hand_stick1"
+[[module]]
+name = "b"
+input = "hand_stick1"
+output = "object"
+[[module]]
+name = "c"
+input = "ends"
+output = "boxes"
+[[module]]
+name = "d"
+input = "motor"
+output = "ends"
+)");
+  auto g = load_module_graph(path);
+  auto profile = sim::load_profile("cogsci2016");
+  const sim::SensoryLayout layout(profile->environment);
+  check_against(*g, layout, 12);
+  const SpaceDef run = resolve_space(*g, layout, 12, "hand_stick1", 1);
+  EXPECT_TRUE(run.contiguous());
+  EXPECT_EQ(run.offset, 0);
+  EXPECT_EQ(run.size, 15);
+  const SpaceDef ends = resolve_space(*g, layout, 12, "ends", 1);
+  EXPECT_FALSE(ends.contiguous());
+  EXPECT_EQ(ends.columns(), (std::vector<int>{0, 1, 9, 10, 19}));
+  std::vector<double> sensory(25), scratch;
+  for (int j = 0; j < 25; ++j) sensory[j] = j;
+  const auto v = ends.values({}, sensory, scratch);
+  EXPECT_EQ(std::vector<double>(v.begin(), v.end()), (std::vector<double>{0, 1, 9, 10, 19}));
+  EXPECT_EQ(ends.bounds[4].min, layout.bounds()[19].min);
+  const nlohmann::json j = to_json(*g, layout, 12);
+  EXPECT_EQ(j["modules"][2]["input_columns"], "1-2, 10-11, 20");
+  EXPECT_EQ(j["modules"][0]["output_columns"], "1-15");
+  EXPECT_EQ(j["modules"][0]["input_columns"], "motor");
+  EXPECT_TRUE(j["choice_space"].is_null());
+}
+
+TEST(ModuleGraph, MistakesAreFileLineKeyMessages) {
+  EXPECT_EQ(error_of("colour = 1\n" + std::string(kTwoModules)), "1: colour: unknown key");
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "colour = 1\n"),
+            "10: module[1].colour: unknown key");
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "[[module]]\nname = \"a\"\ninput = \"hand\"\n"
+                                                "output = \"stick2\"\n"),
+            "11: module[2].name: two modules are named 'a'");
+  EXPECT_EQ(error_of(R"(description = "x"
+[[module]]
+name = "a"
+input = "stick1"
+output = "object"
+)"),
+            "3: module[0].input: no module produces space 'stick1' (and it is not motor): this "
+            "module's goals cannot reach the motor space");
+  EXPECT_EQ(error_of(R"(description = "x"
+[[module]]
+name = "a"
+input = "object"
+output = "stick1"
+[[module]]
+name = "b"
+input = "stick1"
+output = "object"
+)"),
+            "7: module[1].input: a cycle: 'a' produces 'stick1' and depends on 'b'");
+  EXPECT_EQ(error_of(R"(description = "x"
+[[module]]
+name = "a"
+input = "motor"
+output = "tool"
+)"),
+            "3: space 'tool': unknown sensory space 'tool' (known: hand, stick1, stick2, object, "
+            "boxes); or declare it under [spaces]");
+  EXPECT_EQ(error_of(R"(description = "x"
+[spaces]
+wide = "20-26"
+[[module]]
+name = "a"
+input = "motor"
+output = "wide"
+)"),
+            "3: spaces.wide: column 26 is out of range: the sensory vector has 25 columns");
+  EXPECT_EQ(error_of(R"(description = "x"
+[spaces]
+some = "1-3, 2-5"
+)"),
+            "3: spaces.some: columns must be ascending and distinct ('1-3, 2-5' repeats or goes "
+            "back at 2)");
+  EXPECT_EQ(error_of("description = \"x\"\n[spaces]\nnone = \"\"\n"),
+            "3: spaces.none: '' is not a list of columns such as \"1-15\" or \"1-6, 10-12\"");
+  EXPECT_EQ(error_of("description = \"x\"\n[spaces]\nzero = \"0-3\"\n"),
+            "3: spaces.zero: columns count from 1, got 0");
+  EXPECT_EQ(error_of("description = \"x\"\n[spaces]\nhand = \"1-3\"\n[[module]]\nname = \"a\"\n"
+                     "input = \"motor\"\noutput = \"hand\"\n"),
+            "3: spaces.hand: 'hand' is the layout's own space");
+  EXPECT_EQ(error_of(R"(description = "x"
+[spaces]
+wide = "1-12"
+[[module]]
+name = "a"
+input = "motor"
+output = "wide"
+[[module]]
+name = "b"
+input = "wide"
+output = "hand"
+)"),
+            "9: module[1]: its input 'wide' and output 'hand' share column 1");
+  EXPECT_EQ(error_of("description = \"x\"\n[[module]]\nname = \"a\"\ninput = \"hand\"\n"
+                     "output = \"hand\"\n"),
+            "5: module[0].output: the input and the output are one space");
+  EXPECT_EQ(error_of("description = \"x\"\n[[module]]\nname = \"a\"\ninput = \"hand\"\n"
+                     "output = \"motor\"\n"),
+            "5: module[0].output: a module's output is a sensory space, not motor");
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "[choice]\nrule = \"tool\"\n"),
+            "11: choice.rule: unknown choice rule 'tool' (known: interest, competence, "
+            "global-interest, random)");
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "[choice]\nrule = \"random\"\nepsilon = 1.5\n"),
+            "12: choice.epsilon: must be in [0, 1]");
+  EXPECT_EQ(error_of("[[module]]\nname = \"a\"\ninput = \"motor\"\noutput = \"hand\"\n"),
+            "1: top level: missing key 'description'");
+}
+
+}  // namespace
+}  // namespace tooluse::learning

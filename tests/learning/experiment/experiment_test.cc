@@ -1,0 +1,281 @@
+#include "learning/experiment/experiment.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include "core/error.h"
+#include "core/folder_lock.h"
+#include "learning/experiment/checkpoint.h"
+#include "learning/agents/condition.h"
+
+namespace tooluse::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  fs::path p = fs::path(::testing::TempDir()) / ("experiment_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+RunOptions options(const fs::path& out, const std::string& condition = "H1",
+                   std::int64_t n = 3000) {
+  RunOptions o;
+  o.trial.condition = condition;
+  o.trial.iterations = n;
+  o.trial.seed = 42;
+  o.trial.measure_every = 1000;
+  o.checkpoint_every = 400;
+  o.out = out;
+  return o;
+}
+
+// Every file of the run but provenance.json (timings, host), by name.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename() == "provenance.json") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    m[e.path().filename().string()] = std::string((std::istreambuf_iterator<char>(in)), {});
+  }
+  return m;
+}
+
+std::string error_of(const RunOptions& o) {
+  try {
+    run_experiment(o);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Experiment, SameArgumentsSameFiles) {
+  for (const char* c : {"H1", "H0-TR"}) {
+    const fs::path a = fresh(std::string("det_a_") + c), b = fresh(std::string("det_b_") + c);
+    RunOptions oa = options(a, c, 1500), ob = options(b, c, 1500);
+    oa.log_samples = ob.log_samples = true;
+    ob.checkpoint_every = 0;  // snapshots do not change the results
+    run_experiment(oa);
+    run_experiment(ob);
+    const auto fa = contents(a);
+    EXPECT_EQ(fa, contents(b));
+    for (const char* f :
+         {"config.json", "exploration.csv", "behaviours.csv", "interests.csv", "babbling.csv",
+          "tool_choices.csv", "sphere_positions.csv", "samples.npy"}) {
+      EXPECT_TRUE(fa.count(f)) << f;
+    }
+    EXPECT_TRUE(fs::exists(a / "provenance.json"));
+    EXPECT_FALSE(fs::exists(Checkpoint::folder(a)));
+    EXPECT_EQ(fa.at("exploration.csv").substr(0, 37), "iteration,space,cells,total,fraction\n");
+  }
+}
+
+// The authors' conditions that equal ours give identical files but for the
+// configuration, which names the condition; under the published rules and
+// under the other rules of the profile.
+TEST(Experiment, TheAuthorsConditionsThatEqualOursGiveIdenticalCsvFiles) {
+  for (const char* ties : {"oldest", "rebuild"}) {
+    for (const Condition& c : conditions()) {
+      if (c.equals.empty()) continue;
+      SCOPED_TRACE(c.name + " = " + c.equals + ", ties " + ties);
+      const fs::path a = fresh("equal_a_" + c.name), b = fresh("equal_b_" + c.name);
+      RunOptions oa = options(a, c.name, 4000), ob = options(b, c.equals, 4000);
+      for (RunOptions* o : {&oa, &ob}) {
+        o->trial.profile = "cogsci2016";
+        o->trial.rules.neighbour_ties = ties;
+        o->trial.rules.choice_ties = "first";
+        o->log_samples = true;
+      }
+      run_experiment(oa);
+      run_experiment(ob);
+      auto fa = contents(a), fb = contents(b);
+      ASSERT_EQ(fa.size(), fb.size());
+      EXPECT_NE(fa.at("config.json"), fb.at("config.json"));
+      fa.erase("config.json");
+      fb.erase("config.json");
+      EXPECT_EQ(fa, fb);
+      EXPECT_GT(fa.at("sphere_positions.csv").size(), 0u);
+    }
+  }
+}
+
+// Under every rule: the `rebuild` ties and `all` learning rebuild the
+// models' copies from the dataset log, and the choice ties draw nothing.
+TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
+  std::mt19937 rng(7);
+  for (const bool authors_rules : {false, true}) {
+    auto with_rules = [&](RunOptions o) {
+      if (authors_rules) {
+        o.trial.condition = "H-RGB-GR-AMB";
+        o.trial.profile = "cogsci2016";
+        o.trial.rules.neighbour_ties = "rebuild";
+        o.trial.rules.learning_rule = "all";
+        o.trial.rules.choice_ties = "first";
+        o.trial.rules.competence_floor = 0.0;
+        o.trial.rules.motor_clip = "execution";
+      }
+      return o;
+    };
+    const fs::path ref = fresh("ref");
+    run_experiment(with_rules(options(ref)));
+    for (int k = 0; k < 3; ++k) {
+      const fs::path dir = fresh("stop" + std::to_string(k));
+      RunOptions o = with_rules(options(dir));
+      o.stop_after = std::uniform_int_distribution<int>(1, 3099)(rng);
+      run_experiment(o);  // returns as if killed: a log past the last snapshot
+      o.stop_after = 0;
+      o.resume = true;
+      run_experiment(o);
+      EXPECT_EQ(contents(dir), contents(ref)) << "stopped at " << o.stop_after;
+    }
+  }
+}
+
+// A user's condition file (a non-contiguous declared space, a module graph
+// of its own) resumes to the same files too.
+TEST(Experiment, AConditionFromAFileStopsAndResumesToTheSameFiles) {
+  const fs::path dir = fresh("file_condition");
+  fs::create_directories(dir);
+  std::ofstream(dir / "arch.toml") << R"(description = "three modules, one gathered space"
+[spaces]
+hand_first = "1, 4"
+[[module]]
+name = "m1"
+input = "motor"
+output = "hand_first"
+[[module]]
+name = "m2"
+input = "hand_first"
+output = "stick1"
+[[module]]
+name = "m3"
+input = "hand_first"
+output = "stick2"
+)";
+  std::ofstream(dir / "Mine.toml") << "description = \"mine\"\narchitecture = \"arch.toml\"\n"
+                                      "module_choice = \"epsilon-greedy\"\nepsilon = 0.3\n";
+  const std::string condition = (dir / "Mine.toml").string();
+  const fs::path ref = fresh("file_ref");
+  run_experiment(options(ref, condition));
+  const fs::path stopped = fresh("file_stopped");
+  RunOptions o = options(stopped, condition);
+  o.stop_after = 1777;
+  run_experiment(o);
+  o.stop_after = 0;
+  o.resume = true;
+  run_experiment(o);
+  EXPECT_EQ(contents(stopped), contents(ref));
+  const auto config = nlohmann::json::parse(contents(ref).at("config.json"));
+  EXPECT_EQ(config["architecture"]["modules"][1]["input_columns"], "1, 4");
+  EXPECT_EQ(config["module_epsilon"], 0.3);
+  EXPECT_TRUE(config["tool_choice"].is_null());
+  EXPECT_NE(contents(ref).at("babbling.csv").find(",m3\n"), std::string::npos);
+}
+
+TEST(Experiment, SigkillAtARandomMomentThenResume) {
+  const fs::path ref = fresh("kill_ref");
+  run_experiment(options(ref, "H1", 6000));
+  const fs::path dir = fresh("kill");
+  std::mt19937 rng(std::random_device{}());
+  const int delay_us = std::uniform_int_distribution<int>(20000, 250000)(rng);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      run_experiment(options(dir, "H1", 6000));
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(0);
+  }
+  usleep(delay_us);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  RunOptions o = options(dir, "H1", 6000);
+  o.resume = true;
+  run_experiment(o);
+  EXPECT_EQ(contents(dir), contents(ref)) << "killed after " << delay_us << " us";
+}
+
+TEST(Experiment, AFolderInUseByAnotherRunIsRefusedAndLeftAlone) {
+  const fs::path dir = fresh("in_use");
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 500;
+  run_experiment(o);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) before[e.path().string()] = std::to_string(fs::file_size(e.path()));
+  }
+  {
+    const core::FolderLock other(dir);  // as a second process resuming it would hold it
+    o.stop_after = 0;
+    o.resume = true;
+    EXPECT_NE(error_of(o).find("is in use by another tooluse process"), std::string::npos);
+  }
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) after[e.path().string()] = std::to_string(fs::file_size(e.path()));
+  }
+  EXPECT_EQ(before, after) << "nothing touched";
+  EXPECT_FALSE(run_experiment(o).already_complete);  // free again: it resumes and finishes
+  EXPECT_TRUE(run_finished(dir));
+}
+
+TEST(Experiment, BadInput) {
+  EXPECT_NE(error_of(options(fresh("bad1"), "H7")).find("known: H0-MB"), std::string::npos);
+  const fs::path bad2 = fresh("bad2");
+  EXPECT_NE(error_of(options(bad2, "H1", 0)).find("--iterations must be positive"),
+            std::string::npos);
+  EXPECT_NE(error_of(options(fresh("bad3"), "H1", -3)).find("positive"), std::string::npos);
+  EXPECT_FALSE(fs::exists(bad2));  // nothing written on bad arguments
+  EXPECT_NE(error_of(options("/proc/self/no/such")).find("cannot create output folder"),
+            std::string::npos);
+  // A non-empty folder without --resume.
+  const fs::path full = fresh("full");
+  fs::create_directories(full);
+  std::ofstream(full / "notes.txt") << "mine";
+  EXPECT_NE(error_of(options(full)).find("is not empty"), std::string::npos);
+  // Resume with other arguments.
+  const fs::path dir = fresh("mismatch");
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 700;
+  run_experiment(o);
+  RunOptions other = options(dir, "H1", 1000);
+  other.trial.seed = 43;
+  other.resume = true;
+  EXPECT_NE(error_of(other).find("differs from these arguments"), std::string::npos);
+  // A truncated snapshot is refused, never silently reused.
+  const fs::path state = Checkpoint::folder(dir) / "state.bin";
+  ASSERT_TRUE(fs::exists(state));
+  fs::resize_file(state, fs::file_size(state) - 5);
+  o.stop_after = 0;
+  o.resume = true;
+  EXPECT_NE(error_of(o).find("truncated"), std::string::npos);
+  // A corrupt byte too.
+  const fs::path dir2 = fresh("corrupt");
+  RunOptions o2 = options(dir2, "H1", 1000);
+  o2.stop_after = 500;
+  run_experiment(o2);
+  {
+    std::fstream f(Checkpoint::folder(dir2) / "state.bin",
+                   std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(60);
+    f.put('\x7f');
+  }
+  o2.stop_after = 0;
+  o2.resume = true;
+  EXPECT_NE(error_of(o2).find("corrupt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tooluse::learning

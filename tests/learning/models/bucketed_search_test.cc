@@ -1,0 +1,323 @@
+// The bucketed exact search against brute force, on data shaped like the
+// real spaces (SPEC §2.6): rest positions, gripper dims at exactly -1 or +1,
+// integer box ids, values clipped to a bound, exact duplicates, and pairs of
+// distinct points queried at their midpoint, an exact tie.
+#include "learning/models/bucketed_search.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "learning/models/nearest_index.h"
+#include "learning/models/space.h"
+#include "learning/models/tight_kd_tree.h"
+
+namespace tooluse::learning {
+namespace {
+
+using Rng = std::mt19937_64;
+
+// A continuous coordinate, on a grid of step 1/1024 so that midpoints and
+// their distances are exact, yet fine enough that no value is frequent.
+double grid(Rng& rng, double lo, double hi) {
+  const int steps = static_cast<int>((hi - lo) * 1024);
+  return lo + std::uniform_int_distribution<int>(0, steps)(rng) / 1024.0;
+}
+
+double clip(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
+
+// Three samples of a moving stick end, clipped to the stick bounds (the y
+// dims often hit 0), or the rest position.
+void stick(Rng& rng, bool moved, double rest_x, double rest_y, double* out) {
+  for (int t = 0; t < 3; ++t) {
+    out[t] = moved ? grid(rng, -1.5, 1.5) : rest_x;
+    out[3 + t] = moved ? clip(grid(rng, -0.5, 1.5), 0, 1.5) : rest_y;
+  }
+}
+
+void hand(Rng& rng, double* out) {
+  for (int j = 0; j < 6; ++j) out[j] = grid(rng, -1, 1);
+}
+
+void gripper(Rng& rng, double* out) {
+  for (int j = 0; j < 3; ++j) out[j] = rng() % 2 ? 1.0 : -1.0;
+}
+
+void object(Rng& rng, bool moved, double* out) {
+  out[0] = moved ? grid(rng, -2, 2) : 0.0;
+  out[1] = moved ? grid(rng, -2, 2) : 1.2;
+}
+
+void boxes(Rng& rng, bool moved, double* out) {
+  out[0] = moved ? static_cast<double>(rng() % 11) : 0.0;
+  out[1] = moved ? clip(grid(rng, 0, 0.5), 0, 0.3) : 0.2;
+}
+
+using Shape = std::function<void(Rng&, double*)>;
+
+struct Case {
+  const char* name;
+  int dims;
+  Shape point;      // one stored point
+  Shape query;      // one goal
+  bool structured;  // the data have dims worth keying
+  int twin_dim;     // a continuous dim, to make near twins in
+};
+
+bool chance(Rng& rng, double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; }
+
+std::vector<Case> cases() {
+  return {
+      {"object_2d", 2, [](Rng& r, double* p) { object(r, chance(r, 0.3), p); },
+       [](Rng& r, double* g) { object(r, true, g); }, false, 0},
+      {"boxes_2d", 2, [](Rng& r, double* p) { boxes(r, chance(r, 0.6), p); },
+       [](Rng& r, double* g) {
+         g[0] = grid(r, 0, 10);
+         g[1] = grid(r, 0, 0.3);
+       },
+       true, 1},
+      {"stick_6d", 6, [](Rng& r, double* p) { stick(r, chance(r, 0.4), -1.174264, 0.674264, p); },
+       [](Rng& r, double* g) { stick(r, true, 0, 0, g); }, true, 0},
+      {"hand_9d", 9,
+       [](Rng& r, double* p) {
+         hand(r, p);
+         gripper(r, p + 6);
+       },
+       [](Rng& r, double* g) {
+         hand(r, g);
+         for (int j = 6; j < 9; ++j) g[j] = grid(r, -1, 1);
+       },
+       true, 0},
+      // Motor commands after noise: each dim clipped to +-1 a fifth of the
+      // time, so the keys would explode without the bucket cap.
+      {"motor_12d", 12,
+       [](Rng& r, double* p) {
+         for (int j = 0; j < 12; ++j) p[j] = clip(grid(r, -1.25, 1.25), -1, 1);
+       },
+       [](Rng& r, double* g) {
+         for (int j = 0; j < 12; ++j) g[j] = grid(r, -1, 1);
+       },
+       true, 0},
+      {"sensory_25d", 25,
+       [](Rng& r, double* p) {
+         hand(r, p);
+         gripper(r, p + 6);
+         const bool s1 = chance(r, 0.1), s2 = !s1 && chance(r, 0.1);
+         stick(r, s1, -1.174264, 0.674264, p + 9);
+         stick(r, s2, 0.962132, 0.462132, p + 15);
+         const bool moved = (s1 || s2) && chance(r, 0.5);
+         object(r, moved, p + 21);
+         boxes(r, moved, p + 23);
+       },
+       [](Rng& r, double* g) {
+         hand(r, g);
+         for (int j = 6; j < 9; ++j) g[j] = grid(r, -1, 1);
+         stick(r, true, 0, 0, g + 9);
+         stick(r, true, 0, 0, g + 15);
+         object(r, true, g + 21);
+         g[23] = grid(r, 0, 10);
+         g[24] = grid(r, 0, 0.3);
+       },
+       true, 0},
+  };
+}
+
+bool less(const Neighbour& a, const Neighbour& b) {
+  return a.squared_distance < b.squared_distance ||
+         (a.squared_distance == b.squared_distance && a.id < b.id);
+}
+
+// Every stored point in insertion order; with `dedup`, later copies of a
+// point are skipped (they can never win).
+std::vector<Neighbour> brute_knn(const std::vector<double>& pts, int dims,
+                                 const std::vector<double>& q, int k, bool dedup) {
+  const std::size_t n = pts.size() / dims;
+  std::vector<Neighbour> all;
+  std::set<std::vector<double>> seen;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> p(pts.begin() + i * dims, pts.begin() + (i + 1) * dims);
+    if (dedup && !seen.insert(p).second) continue;
+    all.push_back({squared_distance(q, p), static_cast<std::uint32_t>(i)});
+  }
+  std::sort(all.begin(), all.end(), less);
+  if (static_cast<int>(all.size()) > k) all.resize(k);
+  return all;
+}
+
+class BucketedVsBruteForce : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(BucketedVsBruteForce, NearestAndKnnMatchTiesAndDuplicatesIncluded) {
+  const Case c = cases()[std::get<0>(GetParam())];
+  const bool dedup = std::get<1>(GetParam());
+  Rng rng(99 + c.dims + 1000 * dedup);
+  NearestIndex index(c.dims, dedup);
+  std::vector<double> pts, p(c.dims), q(c.dims);
+  std::vector<Neighbour> got;
+  std::vector<std::pair<std::size_t, std::size_t>> twins;
+  int ties = 0, queries = 0;
+  const int n = 6000;
+  for (int i = 0; i < n; ++i) {
+    // One point in ten repeats an earlier one exactly (beyond the repeats
+    // that rest positions make anyway); one in ten is a near twin of an
+    // earlier one, remembered for a tie query.
+    const int kind = i > 0 ? static_cast<int>(rng() % 10) : 9;
+    if (kind < 2) {
+      const std::size_t j = rng() % i;
+      std::copy_n(pts.begin() + j * c.dims, c.dims, p.begin());
+      if (kind == 1) {
+        p[c.twin_dim] += rng() % 2 ? 1 / 512.0 : -1 / 512.0;
+        twins.emplace_back(j, i);
+      }
+    } else {
+      c.point(rng, p.data());
+    }
+    pts.insert(pts.end(), p.begin(), p.end());
+    index.add(p);
+    // Dense queries early (before and across the first examinations and
+    // trees), then sparser.
+    if (i < 300 || i % 29 == 0) {
+      c.query(rng, q.data());
+      const int how = static_cast<int>(rng() % 8);
+      if (how == 0) {
+        // A stored point itself: distance 0, and its copies.
+        std::copy_n(pts.begin() + (rng() % (i + 1)) * c.dims, c.dims, q.begin());
+      } else if (how < 4 && !twins.empty()) {
+        // Midway between twins: two distinct points at exactly the same
+        // distance, usually the nearest.
+        const auto [a, b] = twins[rng() % twins.size()];
+        for (int j = 0; j < c.dims; ++j) q[j] = (pts[a * c.dims + j] + pts[b * c.dims + j]) / 2;
+      }
+      const int k = i % 3 == 0 ? 20 : 1;
+      const auto want = brute_knn(pts, c.dims, q, k, dedup);
+      const Neighbour nn = index.nearest(q);
+      ASSERT_EQ(nn.id, want[0].id) << c.name << " at size " << i + 1;
+      ASSERT_EQ(nn.squared_distance, want[0].squared_distance);
+      index.knn(q, k, got);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t r = 0; r < got.size(); ++r) {
+        ASSERT_EQ(got[r].id, want[r].id) << c.name << " rank " << r << " at size " << i + 1;
+        ASSERT_EQ(got[r].squared_distance, want[r].squared_distance);
+      }
+      ++queries;
+      if (want.size() > 1 && want[0].squared_distance == want[1].squared_distance) ++ties;
+    }
+  }
+  EXPECT_GT(ties, queries / 20) << "the data must exercise the tie rule";
+  const BucketedSearch::Stats s = index.stats();
+  if (c.structured) {
+    // The structure was found and used: several buckets, some of which
+    // search fewer dims than the space has.
+    EXPECT_GT(s.buckets, 1u) << c.name;
+    EXPECT_GT(s.keyed_values, 0u) << c.name;
+    EXPECT_LT(s.fewest_varying_dims, c.dims) << c.name;
+  }
+  if (dedup) {
+    EXPECT_LT(index.distinct(), index.size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Spaces, BucketedVsBruteForce,
+                         ::testing::Combine(::testing::Range(0, static_cast<int>(cases().size())),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                           return std::string(cases()[std::get<0>(info.param)].name) +
+                                  (std::get<1>(info.param) ? "_dedup" : "_copies");
+                         });
+
+TEST(BucketedSearch, FindsTheGripperStructureOfTheHandSpace) {
+  // Eight gripper patterns, the hand continuous: eight buckets of 6 dims.
+  Rng rng(5);
+  std::vector<double> pts;
+  BucketedSearch search(pts, 9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 2000; ++i) {
+    for (int j = 0; j < 6; ++j) pts.push_back(u(rng));
+    for (int j = 0; j < 3; ++j) pts.push_back(rng() % 2 ? 1.0 : -1.0);
+    search.grew();
+  }
+  const BucketedSearch::Stats s = search.stats();
+  EXPECT_EQ(s.buckets, 8u);
+  EXPECT_EQ(s.keyed_values, 6u);
+  EXPECT_EQ(s.fewest_varying_dims, 6);
+}
+
+TEST(BucketedSearch, ContinuousDataMakeOneBucket) {
+  Rng rng(6);
+  std::vector<double> pts;
+  BucketedSearch search(pts, 6);
+  std::normal_distribution<double> g(0, 1);
+  for (int i = 0; i < 3000; ++i) {
+    for (int j = 0; j < 6; ++j) pts.push_back(g(rng));
+    search.grew();
+  }
+  EXPECT_EQ(search.stats().buckets, 1u);
+  EXPECT_EQ(search.stats().keyed_values, 0u);
+}
+
+TEST(BucketedSearch, TooManyKeysAreCapped) {
+  // Every dim takes one of two values: 2^14 patterns, far more than a
+  // bucket per pattern can pay for.
+  Rng rng(8);
+  std::vector<double> pts;
+  BucketedSearch search(pts, 16);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 8192; ++i) {
+    for (int j = 0; j < 14; ++j) pts.push_back(rng() % 2 ? 0.5 : -0.5);
+    pts.push_back(u(rng));
+    pts.push_back(u(rng));
+    search.grew();
+  }
+  // Examined last at 8192 points: the sample's keys fit in the cap.
+  EXPECT_LE(search.stats().buckets, BucketedSearch::kMaxBuckets);
+  EXPECT_GT(search.stats().buckets, 1u);
+}
+
+// A visitor with a fixed limit: a radius search.
+struct Radius {
+  double r2;
+  std::vector<std::uint32_t> rows;
+  double limit() const { return r2; }
+  void offer(std::uint32_t row, double) { rows.push_back(row); }
+};
+
+TEST(TightKdTree, OffersEveryRowWithinTheLimitAndCopiesRowsBack) {
+  Rng rng(3);
+  const std::size_t n = 5000, dims = 5;
+  std::vector<double> coords(n * dims);
+  // Clustered rows with repeated values, some rows identical.
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t d = 0; d < dims; ++d) {
+      coords[i * dims + d] = i % 7 == 0 ? 0.25 : grid(rng, -1, 1) * (d + 1);
+    }
+  }
+  const TightKdTree tree(coords.data(), n, dims);
+  ASSERT_EQ(tree.size(), n);
+  std::vector<double> back(n * dims);
+  tree.copy_rows(back.data());
+  EXPECT_EQ(back, coords);
+  for (int t = 0; t < 200; ++t) {
+    std::vector<double> q(dims);
+    for (double& v : q) v = grid(rng, -3, 3);
+    Radius visitor{grid(rng, 0, 4), {}};
+    tree.search(q.data(), visitor);
+    std::set<std::uint32_t> offered(visitor.rows.begin(), visitor.rows.end());
+    EXPECT_EQ(offered.size(), visitor.rows.size()) << "a row offered twice";
+    for (std::size_t i = 0; i < n; ++i) {
+      double s = 0;
+      for (std::size_t d = 0; d < dims; ++d) {
+        const double diff = q[d] - coords[i * dims + d];
+        s += diff * diff;
+      }
+      if (s < visitor.r2) {
+        EXPECT_TRUE(offered.count(static_cast<std::uint32_t>(i))) << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tooluse::learning

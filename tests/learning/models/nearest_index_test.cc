@@ -1,0 +1,143 @@
+#include "learning/models/nearest_index.h"
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "learning/models/space.h"
+
+namespace tooluse::learning {
+namespace {
+
+// Brute force over every insertion in order: strictly nearer replaces, so
+// the oldest of equally near points wins.
+std::vector<Neighbour> brute_knn(const std::vector<std::vector<double>>& pts,
+                                 const std::vector<double>& q, int k, bool dedup) {
+  std::vector<Neighbour> all;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (dedup) {
+      bool seen = false;
+      for (std::size_t j = 0; j < i && !seen; ++j) seen = pts[j] == pts[i];
+      if (seen) continue;
+    }
+    all.push_back({squared_distance(q, pts[i]), static_cast<std::uint32_t>(i)});
+  }
+  std::sort(all.begin(), all.end(), [](const Neighbour& a, const Neighbour& b) {
+    return a.squared_distance < b.squared_distance ||
+           (a.squared_distance == b.squared_distance && a.id < b.id);
+  });
+  if (static_cast<int>(all.size()) > k) all.resize(k);
+  return all;
+}
+
+// Integer-grid coordinates make exact ties between distinct points common
+// (the distances are exact), and a small grid makes duplicates common.
+struct Case {
+  int dims;
+  int points;
+  int grid;
+  bool dedup;
+};
+
+class NearestIndexVsBruteForce : public ::testing::TestWithParam<Case> {};
+
+TEST_P(NearestIndexVsBruteForce, NearestAndKnnMatchTiesIncluded) {
+  const Case c = GetParam();
+  std::mt19937_64 rng(1234 + c.dims * 7 + c.points);
+  std::uniform_int_distribution<int> coord(0, c.grid);
+  NearestIndex index(c.dims, c.dedup);
+  std::vector<std::vector<double>> pts;
+  std::vector<Neighbour> got;
+  int ties_seen = 0;
+  for (int i = 0; i < c.points; ++i) {
+    std::vector<double> p(c.dims);
+    // Half of the points at one "rest" value, as in S_Object.
+    if (i % 2 == 0) {
+      std::fill(p.begin(), p.end(), 1.0);
+    } else {
+      for (double& v : p) v = coord(rng);
+    }
+    pts.push_back(p);
+    EXPECT_EQ(index.add(p), static_cast<std::uint32_t>(i));
+    // Query often early (the tail and the first trees), less often later.
+    if (i < 200 || i % 97 == 0) {
+      std::vector<double> q(c.dims);
+      for (double& v : q) v = coord(rng) + (i % 3 == 0 ? 0.5 : 0.0);
+      const auto want = brute_knn(pts, q, 12, c.dedup);
+      const Neighbour n = index.nearest(q);
+      EXPECT_EQ(n.id, want[0].id) << "query at size " << i + 1;
+      EXPECT_EQ(n.squared_distance, want[0].squared_distance);
+      index.knn(q, 12, got);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t j = 0; j < got.size(); ++j) {
+        EXPECT_EQ(got[j].id, want[j].id) << "rank " << j << " at size " << i + 1;
+      }
+      if (want.size() > 1 && want[0].squared_distance == want[1].squared_distance) ++ties_seen;
+    }
+  }
+  EXPECT_GT(ties_seen, 0) << "the data must exercise the tie rule";
+  if (c.dedup) {
+    EXPECT_LT(index.distinct(), index.size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, NearestIndexVsBruteForce,
+                         ::testing::Values(Case{2, 3000, 6, true}, Case{2, 2000, 6, false},
+                                           Case{3, 2500, 4, true}, Case{6, 9000, 3, true},
+                                           Case{6, 2000, 3, false}, Case{9, 6000, 2, true},
+                                           Case{12, 3000, 2, true}, Case{25, 2500, 1, true}));
+
+TEST(NearestIndex, ContinuousDataManyRebuilds) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  NearestIndex index(6, true);
+  std::vector<std::vector<double>> pts;
+  for (int i = 0; i < 20000; ++i) {
+    std::vector<double> p(6);
+    for (double& v : p) v = g(rng);
+    pts.push_back(p);
+    index.add(p);
+  }
+  for (int t = 0; t < 50; ++t) {
+    std::vector<double> q(6);
+    for (double& v : q) v = 2 * g(rng);
+    EXPECT_EQ(index.nearest(q).id, brute_knn(pts, q, 1, false)[0].id);
+  }
+}
+
+TEST(NearestIndex, SurvivesMove) {
+  NearestIndex a(2, true);
+  a.add(std::vector<double>{0, 0});
+  a.add(std::vector<double>{1, 1});
+  NearestIndex b = std::move(a);
+  b.add(std::vector<double>{2, 2});
+  EXPECT_EQ(b.nearest(std::vector<double>{1.9, 1.9}).id, 2u);
+  EXPECT_EQ(b.nearest(std::vector<double>{0.5, 0.5}).id, 0u);  // a tie: the oldest
+}
+
+TEST(NearestIndex, KeepsTheIdOfEveryCopyOnRequest) {
+  NearestIndex kept(2, true, true), plain(2, true);
+  const std::vector<std::vector<double>> pts = {{0, 1.2}, {1, 1}, {0, 1.2}, {0, 1.2}, {1, 1}, {-0.0, 1.2}};
+  for (const auto& p : pts) {
+    kept.add(p);
+    plain.add(p);
+  }
+  EXPECT_EQ(kept.distinct(), 2u);
+  const Neighbour n = kept.nearest_distinct(std::vector<double>{0.1, 1.2});
+  EXPECT_EQ(n.id, 0u);  // the distinct index of (0, 1.2)
+  const auto copies = kept.copies(n.id);
+  EXPECT_EQ(std::vector<std::uint32_t>(copies.begin(), copies.end()),
+            (std::vector<std::uint32_t>{0, 2, 3, 5}));  // -0.0 is the same point
+  const auto other = kept.copies(1);
+  EXPECT_EQ(std::vector<std::uint32_t>(other.begin(), other.end()),
+            (std::vector<std::uint32_t>{1, 4}));
+  // Without keep_copies: only the first id, and the same answers otherwise.
+  const auto first = plain.copies(0);
+  EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(plain.nearest(std::vector<double>{0.9, 1}).id, kept.nearest(std::vector<double>{0.9, 1}).id);
+}
+
+}  // namespace
+}  // namespace tooluse::learning
