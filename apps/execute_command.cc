@@ -45,26 +45,32 @@ void run_execute(const ExecuteOptions& o) {
     rows = read_motor_rows(in, o.input, env.motor_dims());
   }
   // Everything is computed before anything is written, so a failure leaves no output file.
-  std::ostringstream text;
-  if (o.header) write_header(text, env, o.final_state);
+  std::ostringstream header;
+  if (o.header) write_header(header, env, o.final_state);
+  std::string text = header.str();
+  text.reserve(text.size() + rows.size() * (o.final_state ? 36 : 25) * 20);
   sim::Outcome outcome;
   for (const MotorRow& row : rows) {
     env.execute(row.values, false, outcome);
     bool first = true;
     for (double v : outcome.sensory) {
-      text << (first ? "" : ",") << format_number(v);
+      if (!first) text += ',';
+      append_number(text, v);
       first = false;
     }
     if (o.final_state) {
-      for (double v : sim::final_state_columns(outcome.final)) text << "," << format_number(v);
+      for (double v : sim::final_state_columns(outcome.final)) {
+        text += ',';
+        append_number(text, v);
+      }
     }
-    text << "\n";
+    text += '\n';
   }
   if (o.output.empty()) {
-    std::cout << text.str();
+    std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
     std::cout.flush();
   } else {
-    core::write_file_atomically(o.output, text.str());
+    core::write_file_atomically(o.output, text);
   }
 }
 

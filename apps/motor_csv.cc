@@ -2,8 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <sstream>
+#include <string_view>
 
 #include "core/error.h"
 
@@ -13,16 +12,15 @@ using core::InputError;
 
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  std::size_t e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+std::string_view trim(std::string_view s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
 // The two messages parse_motor_line and check_motor_values share.
-InputError not_finite(const std::string& where, int index, const std::string& text) {
-  return InputError(where + "value " + std::to_string(index) + " '" + text +
+InputError not_finite(const std::string& where, int index, std::string_view text) {
+  return InputError(where + "value " + std::to_string(index) + " '" + std::string(text) +
                     "' is not finite (NaN and infinity are not motor values)");
 }
 
@@ -31,18 +29,19 @@ InputError wrong_count(const std::string& where, int dims, std::size_t found) {
                     std::to_string(found));
 }
 
-}  // namespace
-
-std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
-                                     int dims) {
-  std::vector<double> values;
-  std::string where = source + ":" + std::to_string(line) + ": ";
+// Parses into `values` (cleared first); the location is only built for a
+// message, so a good line costs no string work.
+void parse_into(std::string_view text, const std::string& source, int line, int dims,
+                std::vector<double>& values) {
+  values.clear();
+  auto where = [&] { return source + ":" + std::to_string(line) + ": "; };
   std::size_t start = 0;
   int index = 0;
   while (true) {
-    std::size_t comma = text.find(',', start);
-    std::string field =
-        trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    const std::size_t comma = text.find(',', start);
+    const std::string_view field =
+        trim(text.substr(start, comma == std::string_view::npos ? std::string_view::npos
+                                                                 : comma - start));
     ++index;
     double v = 0;
     const char* first = field.data();
@@ -50,19 +49,27 @@ std::vector<double> parse_motor_line(const std::string& text, const std::string&
     if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
     auto [ptr, ec] = std::from_chars(first, last, v);
     if (ec == std::errc::result_out_of_range) {
-      throw InputError(where + "value " + std::to_string(index) + " '" + field +
+      throw InputError(where() + "value " + std::to_string(index) + " '" + std::string(field) +
                        "' is out of range");
     }
     if (field.empty() || ec != std::errc() || ptr != last) {
-      throw InputError(where + "value " + std::to_string(index) + " '" + field +
+      throw InputError(where() + "value " + std::to_string(index) + " '" + std::string(field) +
                        "' is not a number");
     }
-    if (!std::isfinite(v)) throw not_finite(where, index, field);
+    if (!std::isfinite(v)) throw not_finite(where(), index, field);
     values.push_back(v);
-    if (comma == std::string::npos) break;
+    if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  if (static_cast<int>(values.size()) != dims) throw wrong_count(where, dims, values.size());
+  if (static_cast<int>(values.size()) != dims) throw wrong_count(where(), dims, values.size());
+}
+
+}  // namespace
+
+std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
+                                     int dims) {
+  std::vector<double> values;
+  parse_into(text, source, line, dims, values);
   return values;
 }
 
@@ -77,23 +84,44 @@ void check_motor_values(std::span<const double> values, const std::string& where
 }
 
 std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& source, int dims) {
-  std::vector<MotorRow> rows;
-  std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    if (std::size_t hash = text.find('#'); hash != std::string::npos) text.resize(hash);
-    if (trim(text).empty()) continue;
-    rows.push_back({line, parse_motor_line(text, source, line, dims)});
+  // The whole input at once, then lines as views: no copy per line.
+  std::string all;
+  {
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) all.append(buf, in.gcount());
   }
   if (in.bad()) throw InputError(source + ": read error");
+  std::vector<MotorRow> rows;
+  int line = 0;
+  for (std::size_t at = 0; at < all.size();) {
+    std::size_t end = all.find('\n', at);
+    if (end == std::string::npos) end = all.size();
+    std::string_view text(all.data() + at, end - at);
+    at = end + 1;
+    ++line;
+    if (const std::size_t hash = text.find('#'); hash != std::string_view::npos) {
+      text = text.substr(0, hash);
+    }
+    if (trim(text).empty()) continue;
+    MotorRow row{line, {}};
+    row.values.reserve(static_cast<std::size_t>(dims));
+    parse_into(text, source, line, dims, row.values);
+    rows.push_back(std::move(row));
+  }
   return rows;
 }
 
-std::string format_number(double v) {
+void append_number(std::string& out, double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  // As printf's %.17g, which it is specified to equal, without its cost.
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  out.append(buf, r.ptr);
+}
+
+std::string format_number(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
 }
 
 }  // namespace tooluse::apps

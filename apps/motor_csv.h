@@ -28,7 +28,9 @@ std::vector<double> parse_motor_line(const std::string& text, const std::string&
 // "<where>: value 3 'nan' is not finite (NaN and infinity are not motor values)".
 void check_motor_values(std::span<const double> values, const std::string& where, int dims);
 
-// Formats a double with 17 significant digits (round-trips exactly).
+// Formats a double with 17 significant digits (round-trips exactly), as
+// printf's "%.17g".
 std::string format_number(double v);
+void append_number(std::string& out, double v);
 
 }  // namespace tooluse::apps

@@ -1,6 +1,10 @@
 #include "apps/motor_csv.h"
 
 #include <gtest/gtest.h>
+#include <random>
+#include <cstring>
+#include <cstdio>
+#include <cmath>
 
 #include <limits>
 #include <sstream>
@@ -56,6 +60,39 @@ TEST(MotorCsv, SeventeenDigitsRoundTrip) {
     EXPECT_EQ(std::stod(format_number(v)), v);
   }
   EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+}
+
+// The fast formatter writes what printf's "%.17g" wrote (the output of
+// `tooluse execute` is unchanged byte for byte), on every kind of double.
+TEST(MotorCsv, FormattingIsPrintfs17g) {
+  std::mt19937_64 rng(3);
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.3, 1.2, 25.0, 1e17, 1e-5, 1e-320,
+                                5e-324, 1.7976931348623157e308, 123456789012345678.0};
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int i = 0; i < 20000; ++i) values.push_back(u(rng));
+  for (int i = 0; i < 20000; ++i) {
+    double d;
+    const std::uint64_t bits = rng();
+    std::memcpy(&d, &bits, sizeof d);
+    if (std::isfinite(d)) values.push_back(d);
+  }
+  for (double v : values) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    ASSERT_EQ(format_number(v), buf);
+  }
+  std::string appended = "x";
+  append_number(appended, 0.5);
+  EXPECT_EQ(appended, "x0.5");
+}
+
+TEST(MotorCsv, LinesWithoutAFinalNewlineAndWithCarriageReturns) {
+  std::istringstream in("1,2,3\r\n# c\n\n4,5,6");
+  auto rows = read_motor_rows(in, "m.csv", 3);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].line, 4);
+  EXPECT_EQ(rows[1].values, (std::vector<double>{4, 5, 6}));
+  EXPECT_EQ(rows[0].values, (std::vector<double>{1, 2, 3}));
 }
 
 }  // namespace
