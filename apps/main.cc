@@ -39,10 +39,31 @@ int main(int argc, char** argv) {
   tooluse::apps::add_sweep_command(app);
   tooluse::apps::add_report_command(app);
   tooluse::apps::add_conditions_command(app);
+  app.set_version_flag("--version", std::string("tooluse ") + TOOLUSE_VERSION);
+  if (argc > 1 && argv[1][0] != '-') {
+    // CLI11 would say "A subcommand is required" of a misspelt one.
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::cerr << "tooluse: error: unknown command '" << argv[1] << "' (known: " << known
+                << ")\n";
+      return 1;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version: printed, exit 0
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // One convention for every mistake (README): one line, exit 1.
+    std::string where = "tooluse";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::cerr << "tooluse: error: " << e.what() << " (" << where << " --help lists the options)\n";
+    return 1;
   } catch (const tooluse::core::InputError& e) {
     std::cerr << "tooluse: error: " << e.what() << "\n";
     return 1;

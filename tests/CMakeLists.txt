@@ -33,6 +33,7 @@ tooluse_test(apps_tests
   apps/execute_command_test.cc
   apps/sweep_command_test.cc
   apps/conditions_command_test.cc
+  apps/main_test.cc
   apps/shell_words_test.cc
   apps/trial_sizing_test.cc
   apps/slurm_scripts_test.cc
