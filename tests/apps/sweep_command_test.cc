@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <thread>
 
 #include "cli_runner.h"
@@ -88,6 +89,63 @@ TEST(SweepCommand, KilledThenRerunCompletesWithoutRedoingFinishedTrials) {
   EXPECT_NE(r.err.find("3 trials run, 1 already finished, 0 failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("resumed from iteration"), std::string::npos) << r.err;
   EXPECT_EQ(result_files(out), result_files(reference)) << "same files as an uninterrupted sweep";
+}
+
+// Fault injection: SIGKILL at 20 random moments, each time the same command
+// again; the final folder holds what an uninterrupted sweep writes.
+TEST(SweepCommand, KilledAtTwentyRandomMomentsEndsWithTheUninterruptedFiles) {
+  const std::string args =
+      "sweep --conditions H0-GB,H1 --trials 2 --iterations 5000 --jobs 2 --measure-every 1000 "
+      "--checkpoint-every 300 --out ";
+  const fs::path reference = fresh("twenty_reference");
+  ASSERT_EQ(run_tooluse(args + reference.string()).exit_code, 0);
+  const fs::path out = fresh("twenty");
+  const std::string log = (fs::path(::testing::TempDir()) / "sweep_twenty.log").string();
+  std::mt19937 rng(std::random_device{}());
+  std::string delays;
+  for (int k = 0; k < 20; ++k) {
+    const int ms = std::uniform_int_distribution<int>(30, 600)(rng);
+    delays += std::to_string(ms) + " ";
+    pid_t pid = testing::spawn_tooluse(args + out.string(), log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+  auto r = run_tooluse(args + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << "\nkilled after (ms): " << delays;
+  EXPECT_EQ(result_files(out), result_files(reference)) << "killed after (ms): " << delays;
+}
+
+// SIGINT (Ctrl-C) and SIGTERM (what Slurm sends at the time limit) stop a
+// sweep at once, as the signal's default (the shell reports 130 and 143);
+// the same command resumes it to the same files.
+TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
+  const std::string args =
+      "sweep --conditions H1 --trials 2 --iterations 8000 --jobs 2 --measure-every 2000 "
+      "--checkpoint-every 500 --out ";
+  const fs::path reference = fresh("signal_reference");
+  ASSERT_EQ(run_tooluse(args + reference.string()).exit_code, 0);
+  for (int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const fs::path out = fresh("signal_" + std::to_string(sig));
+    const std::string log = (fs::path(::testing::TempDir()) / "sweep_signal.log").string();
+    pid_t pid = testing::spawn_tooluse(args + out.string(), log);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(out / "H1/trial-00/.checkpoint/state.bin") &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    kill(-pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_FALSE(fs::exists(out / "H1/trial-01/provenance.json")) << "stopped mid-sweep";
+    auto r = run_tooluse(args + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(result_files(out), result_files(reference));
+  }
 }
 
 // The learning-rule options reach every trial, the manifest and the
