@@ -20,6 +20,7 @@ add_compile_options(-ffp-contract=off)
 
 option(TOOLUSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TOOLUSE_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(TOOLUSE_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz configures it)" OFF)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -59,6 +60,13 @@ endif()
 if(TOOLUSE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(TOOLUSE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TOOLUSE_FUZZ needs clang (libFuzzer): use scripts/fuzz")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The Python module (docs/python.md), when pybind11 and python3-dev are found.

@@ -5,6 +5,7 @@ add_library(cli STATIC
   rule_options.cc
   execute_command.cc
   run_command.cc
+  render_values.cc
   render_command.cc
   shell_words.cc
   sweep_plan.cc

@@ -52,6 +52,17 @@ std::shared_ptr<const toml::table> TableReader::parse_file(const std::string& pa
   }
 }
 
+std::shared_ptr<const toml::table> TableReader::parse_text(std::string_view text,
+                                                           const std::string& file) {
+  try {
+    return std::make_shared<const toml::table>(toml::parse(text, file));
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << file << ":" << e.source().begin.line << ": " << e.description();
+    throw InputError(msg.str());
+  }
+}
+
 std::string TableReader::dotted(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }

@@ -20,6 +20,9 @@ class TableReader {
   // Parses `path` (throws InputError with file:line on a syntax error) and
   // returns the document; the reader of its root refers into it.
   static std::shared_ptr<const toml::table> parse_file(const std::string& path);
+  // The same for text already read; `file` names it in messages.
+  static std::shared_ptr<const toml::table> parse_text(std::string_view text,
+                                                       const std::string& file);
 
   bool has(std::string_view key) const;
   // Required values. Integers are accepted where a float is asked.

@@ -35,7 +35,7 @@ void get_doubles(const char*& at, const char* end, std::vector<double>& v, std::
   if (end - at < static_cast<std::ptrdiff_t>(n * sizeof(double))) {
     throw core::InputError("checkpoint: the dataset log is truncated");
   }
-  std::memcpy(v.data(), at, n * sizeof(double));
+  if (n > 0) std::memcpy(v.data(), at, n * sizeof(double));  // an empty vector's data() may be null
   at += n * sizeof(double);
 }
 

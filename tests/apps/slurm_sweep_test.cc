@@ -97,6 +97,10 @@ TEST(SlurmSweep, ScriptsAreTheDocumentedOnes) {
 }
 
 TEST(SlurmSweep, ResourcesAreSizedFromAMeasuredTrialUnlessGiven) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan replaces malloc: glibc's mallinfo2, which sizes the heap, reads 0 (and "
+                  "the sanitized trial is 2-5 times slower than the one being sized)";
+#endif
   const fs::path dir = fresh("sized");
   auto r = run_in(dir, "sweep --conditions H0-GB,H1 --trials 1 --iterations 40000 --out s "
                        "--slurm");

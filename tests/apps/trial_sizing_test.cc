@@ -26,6 +26,10 @@ TEST(TaskResources, TakesTheLargestEstimateWithTheMargin) {
 }
 
 TEST(SizeTrial, AWholeShortTrialIsMeasuredNotExtrapolated) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan replaces malloc: glibc's mallinfo2, which sizes the heap, reads 0 (and "
+                  "the sanitized trial is 2-5 times slower than the one being sized)";
+#endif
   learning::TrialConfig c;
   c.condition = "H1";
   c.iterations = 300;

@@ -123,7 +123,8 @@ TEST_F(SceneBuilderTest, GripperOpenOrClosedAroundTheHand) {
   const sim::ArmPose pose = sim::arm_pose(env_.arm, s.joints);
   auto gap = [&](double gripper) {
     s.gripper = gripper;
-    const auto& g = shape<Polyline>(builder_.frame(s, view_), "gripper");
+    const DrawList d = builder_.frame(s, view_);  // kept: shape() refers into it
+    const auto& g = shape<Polyline>(d, "gripper");
     EXPECT_EQ(g.points.size(), 4u);
     // The palm (points 1 and 2) is centred on the hand, across the last link.
     expect_near(0.5 * (g.points[1] + g.points[2]), pose.hand());

@@ -279,3 +279,33 @@ TEST(Experiment, BadInput) {
 
 }  // namespace
 }  // namespace tooluse::learning
+
+namespace tooluse::learning {
+namespace {
+
+// A record with empty vectors (a bootstrap iteration: no goal, no choice
+// point) round-trips; the sanitizer build caught a memcpy from the null
+// data() of an empty vector here (docs/reliability.md).
+TEST(Checkpoint, RecordsWithEmptyVectorsRoundTrip) {
+  IterationRecord r;
+  r.bootstrap = true;
+  r.iteration = 7;
+  r.production.motor = {0.5, -0.25};
+  r.sensory = {1.0};
+  std::string bytes;
+  encode_record(r, bytes);
+  const char* at = bytes.data();
+  IterationRecord back;
+  ASSERT_TRUE(decode_record(at, bytes.data() + bytes.size(), back));
+  EXPECT_EQ(at, bytes.data() + bytes.size());
+  EXPECT_EQ(back.iteration, 7);
+  EXPECT_TRUE(back.production.goal.empty());
+  EXPECT_TRUE(back.production.choice_point.empty());
+  EXPECT_EQ(back.production.motor, r.production.motor);
+  EXPECT_FALSE(decode_record(at, bytes.data() + bytes.size(), back));  // a clean end
+  const char* cut = bytes.data();
+  EXPECT_THROW(decode_record(cut, bytes.data() + bytes.size() - 1, back), core::InputError);
+}
+
+}  // namespace
+}  // namespace tooluse::learning
