@@ -69,14 +69,20 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
       throw core::InputError("'" + manifest.string() + "' is not a readable sweep manifest: " +
                              e.what());
     }
+    if (!old.is_object()) {
+      throw core::InputError("'" + manifest.string() + "' is not a sweep manifest (expected a " +
+                             "JSON object, found " + old.type_name() + ")");
+    }
     const nlohmann::json now = sweep_settings_json(s);
     for (const auto& [key, value] : now.items()) {
       if (!old.contains(key) || old[key] != value) {
-        throw core::InputError("'" + s.out.string() + "' holds a sweep made with other settings (" +
-                               key + " was " + (old.contains(key) ? old[key].dump() : "absent") +
-                               ", now " + value.dump() + "); its command was: " +
-                               old.value("command", std::string("?")) +
-                               "\nuse another --out, or that command to resume it");
+        const auto command = old.find("command");
+        throw core::InputError(
+            "'" + s.out.string() + "' holds a sweep made with other settings (" + key + " was " +
+            (old.contains(key) ? old[key].dump() : "absent") + ", now " + value.dump() +
+            "); its command was: " +
+            (command != old.end() && command->is_string() ? command->get<std::string>() : "?") +
+            "\nuse another --out, or that command to resume it");
       }
     }
   } else if (fs::exists(s.out) && !fs::is_empty(s.out)) {

@@ -91,6 +91,25 @@ TEST(SweepCommand, KilledThenRerunCompletesWithoutRedoingFinishedTrials) {
   EXPECT_EQ(result_files(out), result_files(reference)) << "same files as an uninterrupted sweep";
 }
 
+// Found by the sweep_json fuzz target: a manifest that is JSON but not an
+// object (here the number 9) escaped as an internal error (exit 3).
+TEST(SweepCommand, AManifestThatIsNotAnObjectIsRefusedByName) {
+  const fs::path out = fresh("not_an_object");
+  fs::create_directories(out);
+  for (const std::string text : {"9", "[1, 2]", "{\"command\": 5}"}) {
+    std::ofstream(out / "sweep.json") << text;
+    auto r = run_tooluse("sweep --conditions H0-MB --trials 1 --iterations 10 --out " +
+                         out.string());
+    EXPECT_EQ(r.exit_code, 1) << text << ": " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(text[0] == '{' ? "its command was: ?" : "sweep.json' is not a sweep "
+                                                                   "manifest (expected a JSON "
+                                                                   "object"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
 // Fault injection: SIGKILL at 20 random moments, each time the same command
 // again; the final folder holds what an uninterrupted sweep writes.
 TEST(SweepCommand, KilledAtTwentyRandomMomentsEndsWithTheUninterruptedFiles) {
