@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "file_errors.h"
 #include "sim/profile.h"
 
 namespace tooluse::learning {
@@ -74,23 +75,10 @@ TEST(Condition, UnknownNameListsTheKnownOnes) {
 }
 
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/condition_test_" + name + ".toml";
-  std::ofstream(path) << text;
-  return path;
-}
-
 // The message of loading a condition file, without its path prefix.
 std::string error_of(const std::string& text) {
-  const std::string path = write("bad", text);
-  try {
-    load_condition(path);
-  } catch (const core::InputError& e) {
-    std::string m = e.what();
-    const std::string prefix = path + ":";
-    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : "(no file:line) " + m;
-  }
-  return "no error";
+  return testing::error_of("condition_test_bad", text,
+                           [](const std::string& path) { load_condition(path); });
 }
 
 TEST(Condition, FilesAreCheckedAsStrictlyAsProfiles) {

@@ -5,31 +5,24 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "file_errors.h"
 #include "sim/profile.h"
 
 namespace tooluse::learning {
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/module_graph_test_" + name + ".toml";
-  std::ofstream(path) << text;
-  return path;
+  return testing::write_file("module_graph_test_" + name, text);
 }
 
 // The message of loading (and checking against the paper profile's layout).
 std::string error_of(const std::string& text) {
-  const std::string path = write("bad", text);
-  try {
+  return testing::error_of("module_graph_test_bad", text, [](const std::string& path) {
     auto g = load_module_graph(path);
     auto profile = sim::load_profile("paper");
     const sim::SensoryLayout layout(profile->environment);
     check_against(*g, layout, 12);
-  } catch (const core::InputError& e) {
-    std::string m = e.what();
-    const std::string prefix = path + ":";
-    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : "(no file:line) " + m;
-  }
-  return "no error";
+  });
 }
 
 const char* kTwoModules = R"(description = "two"
