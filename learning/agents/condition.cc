@@ -39,10 +39,13 @@ std::string architecture_path(const std::string& condition_file, const std::stri
   return sim::assets_dir() + "/architectures/" + value + ".toml";
 }
 
+// The string is read first: a wrong type is the reader's own message; only
+// the parse's message is put at the key.
 template <class F>
 auto read_or_fail(core::TableReader& t, std::string_view key, F parse) {
+  const std::string value = t.string(key);
   try {
-    return parse(t.string(key));
+    return parse(value);
   } catch (const core::InputError& e) {
     t.fail(key, e.what());
   }
@@ -99,7 +102,8 @@ Builtins read_builtins(const std::string& dir) {
   const auto& authors = b.sets["authors"];
   for (const std::string& name : order) {
     const std::string path = dir + "/" + name + ".toml";
-    if (!fs::is_regular_file(path)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
       throw core::InputError(sets_file + ": condition '" + name + "' has no file " + path);
     }
     Condition c = load_condition(path);
@@ -123,7 +127,8 @@ const Builtins& builtins() {
 }  // namespace
 
 Condition load_condition(const std::string& path) {
-  if (!fs::is_regular_file(path)) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
     throw core::InputError("condition file '" + path + "' does not exist or is not a file");
   }
   auto doc = core::TableReader::parse_file(path);
@@ -134,7 +139,7 @@ Condition load_condition(const std::string& path) {
   c.description = t.string("description");
   const std::string arch = t.string("architecture");
   const std::string arch_path = architecture_path(path, arch);
-  if (!fs::is_regular_file(arch_path)) {
+  if (!fs::is_regular_file(arch_path, ec)) {
     t.fail("architecture", "no architecture file '" + arch_path + "'");
   }
   c.graph = load_module_graph(arch_path);

@@ -1,5 +1,7 @@
 #include "learning/agents/flat_agent.h"
 
+#include "core/error.h"
+
 #include "learning/interest/random_interest.h"
 #include "learning/interest/sagg_riac.h"
 
@@ -52,6 +54,13 @@ void FlatAgent::perceive(const Production& p, std::span<const double> sensory, b
 }
 
 void FlatAgent::replay(const Production& p, std::span<const double> sensory, bool bootstrap) {
+  // A log record is outside input: it must fit this module before it is used.
+  const SpaceDef& out = module_.output();
+  const std::vector<int> columns = out.columns();
+  const bool fits = p.motor.size() == motor_.bounds.size() && p.babbling >= -1 &&
+                    p.babbling <= 0 && sensory.size() > static_cast<std::size_t>(columns.back()) &&
+                    (p.babbling < 0 || p.goal.size() == static_cast<std::size_t>(out.size));
+  if (!fits) throw core::InputError("checkpoint: a dataset log record does not fit this condition");
   learn(p, sensory);
   if (!bootstrap && p.babbling == 0) {
     module_.interest->replay(p.goal, module_.output().values(p.motor, sensory, scratch_));

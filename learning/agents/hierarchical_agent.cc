@@ -1,5 +1,6 @@
 #include "learning/agents/hierarchical_agent.h"
 
+#include <cassert>
 #include <istream>
 #include <ostream>
 
@@ -18,10 +19,7 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
       motor_(motor_space(motor_dims)),
       rest_(std::move(rest_sensory)) {
   const ModuleGraph& g = *condition_.graph;
-  if (g.modules.empty() || g.modules.size() > kMaxModules) {
-    throw core::InputError(g.file + ": an architecture has 1 to " + std::to_string(kMaxModules) +
-                           " modules, this one " + std::to_string(g.modules.size()));
-  }
+  assert(!g.modules.empty() && g.modules.size() <= kMaxModules);  // load_module_graph checks
   check_against(g, layout, motor_dims);
   modules_.reserve(g.modules.size());
   for (std::size_t k = 0; k < g.modules.size(); ++k) {
@@ -149,6 +147,22 @@ void HierarchicalAgent::perceive(const Production& p, std::span<const double> se
 
 void HierarchicalAgent::replay(const Production& p, std::span<const double> sensory,
                                bool bootstrap) {
+  // A log record is outside input: it must fit this graph before it is used.
+  const int n = modules();
+  bool fits = p.babbling >= -1 && p.babbling < n && p.motor.size() == motor_.bounds.size() &&
+              sensory.size() == rest_.size();
+  for (int m = p.babbling; fits && m >= 0;) {
+    const std::vector<int>& from = producers(m);
+    if (from.empty()) break;
+    fits = from.size() == 1 || (p.choice >= 0 && p.choice < static_cast<int>(from.size()));
+    if (fits) m = below(m, p);
+  }
+  if (fits && p.babbling >= 0) {
+    fits = p.goal.size() == static_cast<std::size_t>(modules_[p.babbling].output().size);
+  }
+  if (!fits) {
+    throw core::InputError("checkpoint: a dataset log record does not fit this architecture");
+  }
   learn(p, sensory, bootstrap);
   if (bootstrap || p.babbling < 0) return;
   Module& b = modules_[p.babbling];

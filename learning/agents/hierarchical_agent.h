@@ -18,8 +18,6 @@ namespace tooluse::learning {
 
 class HierarchicalAgent final : public Agent {
  public:
-  static constexpr int kMaxModules = 32;  // learner masks are 32-bit
-
   // `rest_sensory`: the sensory vector of the zero motor command (the rest
   // values of SPEC §4.6). `seed`: the trial's, from which each module's
   // tie rule derives its own (no draw from the trial's random stream).

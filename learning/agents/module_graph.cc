@@ -132,7 +132,13 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
     spaces.finish();
   }
   std::set<std::string> names;
-  for (core::TableReader& m : root.tables("module")) {
+  std::vector<core::TableReader> module_tables = root.tables("module");
+  if (module_tables.empty() || module_tables.size() > kMaxModules) {
+    root.fail("module", "an architecture has 1 to " + std::to_string(kMaxModules) +
+                            " modules ([[module]] tables), this one " +
+                            std::to_string(module_tables.size()));
+  }
+  for (core::TableReader& m : module_tables) {
     ModuleSpec s;
     s.line = m.line("name");
     s.name = m.string("name");
@@ -149,8 +155,9 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
   g->choice_line = root.line("choice");
   if (root.has("choice")) {
     core::TableReader c = root.table("choice");
+    const std::string rule = c.string("rule");
     try {
-      g->choice = parse_producer_choice(c.string("rule"));
+      g->choice = parse_producer_choice(rule);
     } catch (const core::InputError& e) {
       c.fail("rule", e.what());
     }

@@ -39,6 +39,8 @@ struct ModuleSpec {
   int line = 0;
 };
 
+inline constexpr std::size_t kMaxModules = 32;  // learner masks are 32-bit
+
 struct ModuleGraph {
   std::string name;  // the file's stem
   std::string file;  // where it was read (for messages)

@@ -152,7 +152,7 @@ RunResult run_experiment(const RunOptions& options) {
   write_tables(trial, out);
   if (options.log_samples) {
     write_sample_log(out, out / "samples.npy", trial.environment().motor_dims(),
-                     trial.environment().layout().dims());
+                     trial.environment().layout().dims(), trial.choice_dims());
   }
   nlohmann::json prov;
   prov["version"] = TOOLUSE_VERSION;
@@ -170,7 +170,7 @@ RunResult run_experiment(const RunOptions& options) {
 }
 
 void write_sample_log(const fs::path& run_dir, const fs::path& path, int motor_dims,
-                      int sensory_dims) {
+                      int sensory_dims, int choice_dims) {
   Checkpoint checkpoint(run_dir);
   // Count the records first: the .npy header states the shape.
   const fs::path log_path = Checkpoint::folder(run_dir) / "datasets.log";
@@ -182,7 +182,7 @@ void write_sample_log(const fs::path& run_dir, const fs::path& path, int motor_d
     in.seekg(n, std::ios::cur);
     ++rows;
   }
-  const int cols = 4 + motor_dims + sensory_dims + sensory_dims + 2;
+  const int cols = 4 + motor_dims + sensory_dims + sensory_dims + choice_dims;
   std::ostringstream dict;
   dict << "{'descr': '<f8', 'fortran_order': False, 'shape': (" << rows << ", " << cols
        << "), }";
@@ -219,6 +219,11 @@ void write_sample_log(const fs::path& run_dir, const fs::path& path, int motor_d
     c += sensory_dims;
     for (std::size_t j = 0; j < r.production.goal.size(); ++j) row[c + j] = r.production.goal[j];
     c += sensory_dims;
+    if (r.production.choice_point.size() > static_cast<std::size_t>(choice_dims) ||
+        r.production.goal.size() > static_cast<std::size_t>(sensory_dims)) {
+      throw core::InputError("the dataset log '" + log_path.string() +
+                             "' holds a record wider than this run's spaces");
+    }
     for (std::size_t j = 0; j < r.production.choice_point.size(); ++j) {
       row[c + j] = r.production.choice_point[j];
     }

@@ -44,7 +44,9 @@ RunResult run_experiment(const RunOptions& options);
 bool run_finished(const std::filesystem::path& out);
 
 // samples.npy: one float64 row per iteration (columns in docs/run-outputs.md).
+// `choice_dims`: the columns of the choice point (2 for the study's S_Object;
+// a condition file's shared space may have more).
 void write_sample_log(const std::filesystem::path& run_dir, const std::filesystem::path& path,
-                      int motor_dims, int sensory_dims);
+                      int motor_dims, int sensory_dims, int choice_dims = 2);
 
 }  // namespace tooluse::learning

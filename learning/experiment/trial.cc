@@ -81,6 +81,8 @@ Trial::Trial(const TrialConfig& config)
     for (std::size_t k = 0; k < g.modules.size(); ++k) {
       if (g.producers[k].size() < 2) continue;
       for (int j : g.producers[k]) tables_.choice_names.push_back(g.modules[j].input);
+      const auto& agent = static_cast<const HierarchicalAgent&>(*agent_);
+      choice_dims_ = std::max(choice_dims_, agent.module(static_cast<int>(k)).input().size);
       break;
     }
   }
@@ -118,6 +120,9 @@ nlohmann::json Trial::resolved_json() const {
     // folder alone says it (the built-ins' names say it, and their
     // config.json keeps the keys it always had).
     j["condition_file"] = condition_.file;
+    static const char* goals[] = {"motor-babbling", "random", "sagg-riac"};
+    j["goals"] = hierarchical ? nlohmann::json()
+                              : nlohmann::json(goals[static_cast<int>(condition_.flat_goals)]);
     j["architecture"] = to_json(*condition_.graph, env_.layout(), env_.motor_dims());
     j["module_epsilon"] = hierarchical ? nlohmann::json(condition_.module_epsilon) : nlohmann::json();
     j["choice_epsilon"] = chooses ? nlohmann::json(condition_.choice_epsilon) : nlohmann::json();

@@ -114,6 +114,9 @@ class Trial {
   const Agent& agent() const { return *agent_; }
   const sim::Environment& environment() const { return env_; }
   std::vector<std::string> module_names() const { return agent_->module_names(); }
+  // The columns samples.npy gives a choice point: 2 (the study's S_Object),
+  // or the dimensions of a condition file's shared space if more.
+  int choice_dims() const { return choice_dims_; }
 
  private:
   void measure(const IterationRecord& r, bool replaying);
@@ -132,6 +135,7 @@ class Trial {
   IterationRecord record_;
   sim::Outcome outcome_;
   std::vector<double> scratch_;
+  int choice_dims_ = 2;
 };
 
 }  // namespace tooluse::learning

@@ -89,10 +89,14 @@ TEST(ConditionsCommand, ASweepNamesAFilesFolderAfterIt) {
   auto again = run_tooluse("sweep --conditions H0-MB," + examples() + "H1-one-tool.toml " +
                            "--trials 1 --iterations 300 --out " + out.string());
   EXPECT_EQ(again.exit_code, 0) << again.err;
-  auto twice = run_tooluse("sweep --conditions H1-one-tool," + examples() + "H1-one-tool.toml " +
-                           "--trials 1 --iterations 300 --out " + fresh("twice").string());
+  EXPECT_NE(again.err.find("0 trials run, 2 already finished"), std::string::npos) << again.err;
+  const std::string builtin_file = sim::assets_dir() + "/conditions/H1.toml";
+  auto twice = run_tooluse("sweep --conditions H1," + builtin_file + " --trials 1 --iterations " +
+                           "300 --out " + fresh("twice").string());
   EXPECT_EQ(twice.exit_code, 1);
-  EXPECT_NE(twice.err.find("unknown condition 'H1-one-tool'"), std::string::npos) << twice.err;
+  EXPECT_EQ(twice.err, "tooluse: error: --conditions: 'H1' is listed twice (as " + builtin_file +
+                           ")\n");
+  EXPECT_FALSE(fs::exists(fresh("twice")));
 }
 
 }  // namespace

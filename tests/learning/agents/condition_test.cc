@@ -112,6 +112,9 @@ TEST(Condition, FilesAreCheckedAsStrictlyAsProfiles) {
   EXPECT_EQ(missing.substr(0, missing.find('\'')), "2: architecture: no architecture file ");
   EXPECT_NE(missing.find("no/such.toml'"), std::string::npos) << missing;
   EXPECT_THROW(condition("no/such/condition.toml"), core::InputError);
+  // A wrong type is the reader's own message, said once.
+  EXPECT_EQ(error_of("description = \"x\"\narchitecture = \"flat\"\ngoals = 1\n"),
+            "3: goals: expected a string, found an integer");
 }
 
 TEST(Condition, APathToABuiltinsFileIsThatBuiltin) {

@@ -4,6 +4,7 @@
 // ("12: module[2].name: two modules are named 'a'"), so that a test states
 // the line, the key and the words.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <functional>
@@ -14,7 +15,9 @@
 namespace tooluse::learning::testing {
 
 inline std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".toml";
+  // Per process: CTest runs a file's tests in parallel processes.
+  const std::string path =
+      ::testing::TempDir() + "/" + name + "_" + std::to_string(::getpid()) + ".toml";
   std::ofstream(path) << text;
   return path;
 }

@@ -1,6 +1,7 @@
 #include "learning/agents/learning_params.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <limits>
@@ -37,7 +38,9 @@ std::string error_for(const std::string& replace, const std::string& by) {
   std::ifstream in(sim::assets_dir() + "/profiles/paper.toml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text.replace(text.find(replace), replace.size(), by);
-  const std::string path = ::testing::TempDir() + "/learning_params_test.toml";
+  // Per process: CTest runs this file's tests in parallel processes.
+  const std::string path =
+      ::testing::TempDir() + "/learning_params_test_" + std::to_string(::getpid()) + ".toml";
   std::ofstream(path) << text;
   try {
     read_learning_params(*sim::load_profile(path));

@@ -176,6 +176,10 @@ output = "hand"
             "global-interest, random)");
   EXPECT_EQ(error_of(std::string(kTwoModules) + "[choice]\nrule = \"random\"\nepsilon = 1.5\n"),
             "12: choice.epsilon: must be in [0, 1]");
+  EXPECT_EQ(error_of("description = \"x\"\nmodule = []\n"),
+            "2: module: an architecture has 1 to 32 modules ([[module]] tables), this one 0");
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "[choice]\nepsilon = 0.2\n"),
+            "10: [choice]: missing key 'rule'");
   EXPECT_EQ(error_of("[[module]]\nname = \"a\"\ninput = \"motor\"\noutput = \"hand\"\n"),
             "1: top level: missing key 'description'");
 }

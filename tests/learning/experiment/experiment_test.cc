@@ -181,6 +181,47 @@ output = "stick2"
   EXPECT_NE(contents(ref).at("babbling.csv").find(",m3\n"), std::string::npos);
 }
 
+// A choice among producers of a 6-D space (stick 1): samples.npy gives the
+// choice point all its columns (the study's is 2-D).
+TEST(Experiment, SamplesOfAWideChoiceSpace) {
+  const fs::path dir = fresh("wide_choice");
+  fs::create_directories(dir);
+  std::ofstream(dir / "arch.toml") << R"(description = "two producers of stick1"
+[[module]]
+name = "a"
+input = "motor"
+output = "hand"
+[[module]]
+name = "b"
+input = "hand"
+output = "stick1"
+[[module]]
+name = "c"
+input = "motor"
+output = "stick1"
+[[module]]
+name = "d"
+input = "stick1"
+output = "object"
+[choice]
+rule = "random"
+)";
+  std::ofstream(dir / "Wide.toml") << "description = \"wide\"\narchitecture = \"arch.toml\"\n"
+                                      "module_choice = \"random\"\n";
+  const fs::path out = fresh("wide_choice_run");
+  RunOptions o = options(out, (dir / "Wide.toml").string(), 800);
+  o.log_samples = true;
+  run_experiment(o);
+  const std::string npy = contents(out).at("samples.npy");
+  EXPECT_NE(npy.find("'shape': (900, " + std::to_string(4 + 12 + 25 + 25 + 6) + ")"),
+            std::string::npos);
+  const std::string choices = contents(out).at("tool_choices.csv");
+  EXPECT_EQ(choices.substr(0, choices.find('\n')),
+            "iteration,tool,goal_1,goal_2,goal_3,goal_4,goal_5,goal_6");
+  EXPECT_NE(choices.find(",hand,"), std::string::npos);   // module b: its input, hand
+  EXPECT_NE(choices.find(",motor,"), std::string::npos);  // module c
+}
+
 TEST(Experiment, SigkillAtARandomMomentThenResume) {
   const fs::path ref = fresh("kill_ref");
   run_experiment(options(ref, "H1", 6000));
