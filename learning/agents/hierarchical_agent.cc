@@ -32,6 +32,12 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
                           params_.motor_clip == MotorClip::inverse, d.noise);
   }
+  // The modules a choice picks among, per module whose input several produce
+  // (modules_ is complete: the pointers stay valid).
+  candidates_.resize(modules_.size());
+  for (std::size_t k = 0; k < modules_.size(); ++k) {
+    for (int j : g.producers[k]) candidates_[k].push_back(&modules_[j]);
+  }
 }
 
 std::vector<std::string> HierarchicalAgent::module_names() const {
@@ -74,10 +80,8 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
     const std::vector<int>& from = producers(m);
     if (from.empty()) break;  // m's input is the motor space: next_ is the command
     if (from.size() > 1) {
-      std::vector<const Module*> candidates;
-      for (int j : from) candidates.push_back(&modules_[j]);
       out.choice = choose_producer(condition_.choice, condition_.choice_epsilon,
-                                   params_.choice_ties, candidates, next_, random);
+                                   params_.choice_ties, candidates_[m], next_, random);
       out.choice_point = next_;
     }
     m = below(m, out);

@@ -52,6 +52,10 @@ class HierarchicalAgent final : public Agent {
   LearningParams params_;
   SpaceDef motor_;
   std::vector<Module> modules_;
+  std::vector<std::vector<const Module*>> candidates_;  // per module: its input's producers
+  // Pointers into modules_: not copyable or movable.
+  HierarchicalAgent(const HierarchicalAgent&) = delete;
+  HierarchicalAgent& operator=(const HierarchicalAgent&) = delete;
   std::vector<double> rest_;
   std::uint32_t learners_ = 0;
   std::vector<double> interests_scratch_;
