@@ -20,6 +20,7 @@
 #include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
 #include "core/atomic_file.h"
+#include "core/folder_lock.h"
 #include "core/error.h"
 #include "core/host.h"
 #include "learning/agents/condition.h"
@@ -197,6 +198,15 @@ void run_sweep(SweepCommandOptions& o) {
   std::error_code ec;
   fs::create_directories(s.out, ec);
   if (ec) throw core::InputError("cannot create '" + s.out.string() + "': " + ec.message());
+  // One local sweep at a time on a folder: a second would run the trials the
+  // first has not started yet, fail on the one it runs, and both would
+  // rewrite the manifest. (Cluster tasks do not take it: they run at once,
+  // each trial under its own folder's lock, and leave the manifest alone.)
+  core::FolderLock lock(s.out, "a sweep into this folder already running?");
+  struct RemoveLockAtEnd {
+    core::FolderLock& lock;
+    ~RemoveLockAtEnd() { lock.remove(); }
+  } remove_lock_at_end{lock};
   write_manifest(o, plan, states, started, "", 0);
 
   std::atomic<std::size_t> next{0};

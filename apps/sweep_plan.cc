@@ -7,6 +7,7 @@
 #include "apps/rule_options.h"
 #include "apps/shell_words.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
 #include "core/host.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/trial.h"
@@ -14,6 +15,19 @@
 namespace tooluse::apps {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Empty, but for the lock file a sweep killed before its first manifest
+// leaves behind.
+bool holds_only_a_lock_file(const fs::path& folder) {
+  for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().filename() != core::FolderLock::kFileName) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   s.conditions.clear();
@@ -85,7 +99,7 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
             "\nuse another --out, or that command to resume it");
       }
     }
-  } else if (fs::exists(s.out) && !fs::is_empty(s.out)) {
+  } else if (fs::exists(s.out) && !holds_only_a_lock_file(s.out)) {
     throw core::InputError("'" + s.out.string() +
                            "' is not empty and holds no sweep manifest (sweep.json); choose a new "
                            "folder");

@@ -5,6 +5,7 @@ add_library(core STATIC
   folder_lock.cc
   host.cc
   subprocess.cc
+  toml_canonical.cc
   toml_reader.cc
 )
 target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})

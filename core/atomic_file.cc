@@ -10,12 +10,17 @@
 
 namespace tooluse::core {
 
+namespace {
+std::string reason() { return errno ? std::strerror(errno) : "write error"; }
+}  // namespace
+
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), tmp_(path_.string() + ".tmp-" + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     throw InputError("cannot write '" + path_.string() + "': " + std::strerror(errno));
   }
+  errno = 0;
 }
 
 AtomicFile::~AtomicFile() {
@@ -27,10 +32,13 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+  // errno is the failed write's (a full disk: "No space left on device"):
+  // a failed stream does no more system calls, and the writers between the
+  // constructor (which clears it) and here only format text.
   out_.flush();
-  if (!out_) throw InputError("error while writing '" + path_.string() + "'");
+  if (!out_) throw InputError("cannot write '" + path_.string() + "': " + reason());
   out_.close();
-  if (!out_) throw InputError("error while closing '" + path_.string() + "'");
+  if (!out_) throw InputError("cannot write '" + path_.string() + "': " + reason());
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw InputError("cannot rename onto '" + path_.string() + "': " + ec.message());

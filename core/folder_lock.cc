@@ -11,7 +11,8 @@
 
 namespace tooluse::core {
 
-FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / kFileName) {
+FolderLock::FolderLock(const std::filesystem::path& folder, const std::string& guess)
+    : path_(folder / kFileName) {
   fd_ = open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw InputError("cannot open the lock file '" + path_.string() + "': " +
@@ -28,9 +29,8 @@ FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / kFi
   if (error == EAGAIN || error == EACCES) {
     close(fd_);
     fd_ = -1;
-    throw InputError("'" + folder.string() +
-                     "' is in use by another tooluse process (the same trial started twice?); "
-                     "wait until it ends, then run this again to resume");
+    throw InputError("'" + folder.string() + "' is in use by another tooluse process (" + guess +
+                     "); wait until it ends, then run this again to resume");
   }
   std::fprintf(stderr,
                "tooluse: warning: cannot lock '%s' (%s): this file system has no locks; make "

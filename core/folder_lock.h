@@ -18,9 +18,11 @@ class FolderLock {
   static constexpr const char* kFileName = ".lock";
 
   // Locks `folder` (which must exist) or throws InputError if another
-  // process holds it. Where the file system has no locks at all, it goes on
+  // process holds it; `guess` says in that message what the other process
+  // probably is. Where the file system has no locks at all, it goes on
   // unlocked and says so on stderr: locking is a safeguard, not a condition.
-  explicit FolderLock(const std::filesystem::path& folder);
+  explicit FolderLock(const std::filesystem::path& folder,
+                      const std::string& guess = "the same trial started twice?");
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
   ~FolderLock();

@@ -12,6 +12,7 @@ endfunction()
 tooluse_test(core_tests
   core/atomic_file_test.cc
   core/toml_reader_test.cc
+  core/toml_canonical_test.cc
   core/subprocess_test.cc
   core/folder_lock_test.cc
 )
@@ -32,6 +33,7 @@ tooluse_test(apps_tests
   apps/motor_csv_test.cc
   apps/execute_command_test.cc
   apps/sweep_command_test.cc
+  apps/fault_injection_test.cc
   apps/conditions_command_test.cc
   apps/main_test.cc
   apps/shell_words_test.cc

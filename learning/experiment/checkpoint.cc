@@ -1,11 +1,13 @@
 #include "learning/experiment/checkpoint.h"
 
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/toml_canonical.h"
 
 namespace tooluse::learning {
 
@@ -13,7 +15,31 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[] = "tooluse-checkpoint-1";
+// Format 2 added the profile's values (format 1 named the profile only, so
+// an edited profile resumed silently).
+constexpr char kMagic[] = "tooluse-checkpoint-2";
+constexpr char kMagicFormat1[] = "tooluse-checkpoint-1";
+
+// Every value of the profile file the run reads, in a canonical text: the
+// configuration names the profile, this says what it held.
+std::string profile_values(const Trial& trial) {
+  return core::canonical_toml(*trial.environment().profile().document);
+}
+
+void put_text(std::ostream& out, const std::string& text) {
+  const std::uint64_t size = text.size();
+  out.write(reinterpret_cast<const char*>(&size), sizeof size);
+  out << text;
+}
+std::string get_text(std::istream& in, std::uint64_t limit, const std::string& where) {
+  std::uint64_t size = 0;
+  in.read(reinterpret_cast<char*>(&size), sizeof size);
+  if (!in || size > limit) throw core::InputError(where + " is corrupt");
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (!in) throw core::InputError(where + " is corrupt");
+  return text;
+}
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -127,7 +153,10 @@ void Checkpoint::start() {
   if (log_) std::fclose(log_);
   fs::remove(dir_ / "state.bin");
   log_ = std::fopen((dir_ / "datasets.log").c_str(), "wb");
-  if (!log_) throw core::InputError("cannot write '" + (dir_ / "datasets.log").string() + "'");
+  if (!log_) {
+    throw core::InputError("cannot write '" + (dir_ / "datasets.log").string() +
+                           "': " + std::strerror(errno));
+  }
   log_bytes_ = 0;
   log_hash_ = fnv1a(nullptr, 0);
 }
@@ -138,7 +167,8 @@ void Checkpoint::append(const IterationRecord& r) {
   // A length prefix lets the reader step over records without decoding.
   if (std::fwrite(&n, sizeof n, 1, log_) != 1 ||
       std::fwrite(buffer_.data(), 1, buffer_.size(), log_) != buffer_.size()) {
-    throw core::InputError("cannot append to the dataset log (disk full?)");
+    throw core::InputError("cannot append to the dataset log '" +
+                           (dir_ / "datasets.log").string() + "': " + std::strerror(errno));
   }
   log_hash_ = fnv1a(&n, sizeof n, log_hash_);
   log_hash_ = fnv1a(buffer_.data(), buffer_.size(), log_hash_);
@@ -148,12 +178,13 @@ void Checkpoint::append(const IterationRecord& r) {
 void Checkpoint::snapshot(const Trial& trial) {
   // The log reaches the kernel before the snapshot that counts on it: a
   // killed process loses neither (the page cache outlives it).
-  if (std::fflush(log_) != 0) throw core::InputError("cannot flush the dataset log");
+  if (std::fflush(log_) != 0) {
+    throw core::InputError("cannot write the dataset log '" + (dir_ / "datasets.log").string() +
+                           "': " + std::strerror(errno));
+  }
   std::ostringstream body;
-  const std::string config = trial.resolved_json().dump();
-  const std::uint64_t config_size = config.size();
-  body.write(reinterpret_cast<const char*>(&config_size), sizeof config_size);
-  body << config;
+  put_text(body, trial.resolved_json().dump());
+  put_text(body, profile_values(trial));
   body.write(reinterpret_cast<const char*>(&log_bytes_), sizeof log_bytes_);
   body.write(reinterpret_cast<const char*>(&log_hash_), sizeof log_hash_);
   trial.save_state(body);
@@ -172,6 +203,13 @@ void Checkpoint::resume(Trial& trial) {
   const std::string file = read_whole(state);
   const std::string where = "checkpoint '" + state.string() + "'";
   const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
+  if (file.size() >= sizeof kMagicFormat1 &&
+      std::memcmp(file.data(), kMagicFormat1, sizeof kMagicFormat1) == 0) {
+    throw core::InputError(where + " was written by an earlier tooluse (checkpoint format 1, "
+                           "which does not record the profile's values, so this version "
+                           "cannot check them); finish the run with the version that started "
+                           "it, or remove the folder to start over");
+  }
   if (file.size() < head || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0) {
     throw core::InputError(where + " is not a tooluse checkpoint (or is truncated); "
                            "remove the folder to start over");
@@ -189,14 +227,24 @@ void Checkpoint::resume(Trial& trial) {
                            "over");
   }
   std::istringstream body(std::string(payload, size));
-  std::uint64_t config_size = 0;
-  body.read(reinterpret_cast<char*>(&config_size), sizeof config_size);
-  if (!body || config_size > size) throw core::InputError(where + " is corrupt");
-  std::string config(config_size, '\0');
-  body.read(config.data(), static_cast<std::streamsize>(config_size));
+  const std::string config = get_text(body, size, where);
   if (config != trial.resolved_json().dump()) {
     throw core::InputError(where + " belongs to another configuration: " + config +
                            "; this run is " + trial.resolved_json().dump());
+  }
+  const std::string values = get_text(body, size, where);
+  const std::string now = profile_values(trial);
+  if (values != now) {
+    std::vector<std::string> changed = core::canonical_differences(values, now);
+    if (changed.empty()) changed.push_back("its values");
+    const sim::Profile& profile = trial.environment().profile();
+    std::string list;
+    for (std::size_t k = 0; k < changed.size() && k < 8; ++k) list += (k ? "; " : "") + changed[k];
+    if (changed.size() > 8) list += "; and " + std::to_string(changed.size() - 8) + " more";
+    throw core::InputError("cannot resume from " + where + ": the profile '" + profile.name +
+                           "' (" + profile.source + ") differs from the one the run started "
+                           "with: " + list + "; restore it, or start the run over in a new "
+                           "folder");
   }
   std::uint64_t log_bytes = 0, log_hash = 0;
   body.read(reinterpret_cast<char*>(&log_bytes), sizeof log_bytes);
@@ -239,7 +287,10 @@ void Checkpoint::resume(Trial& trial) {
   in.close();
   fs::resize_file(log_path, log_bytes);
   log_ = std::fopen(log_path.c_str(), "ab");
-  if (!log_) throw core::InputError("cannot append to '" + log_path.string() + "'");
+  if (!log_) {
+    throw core::InputError("cannot append to '" + log_path.string() + "': " +
+                           std::strerror(errno));
+  }
   log_bytes_ = log_bytes;
   log_hash_ = log_hash;
 }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "core/host.h"
+#include "core/toml_canonical.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_writer.h"
 
@@ -42,6 +44,17 @@ bool empty_folder(const fs::path& p) {
     if (e.path().filename() != core::FolderLock::kFileName) return false;
   }
   return true;
+}
+
+// FNV-1a of the profile's canonical values (core/toml_canonical.h), in hex:
+// a finished run records it, so that a sweep resumed after the profile was
+// edited does not mix trials of two profiles under one name.
+std::string profile_fingerprint(const Trial& trial) {
+  const std::string values = core::canonical_toml(*trial.environment().profile().document);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(fnv1a(values.data(), values.size())));
+  return std::string("fnv1a64:") + hex;
 }
 
 }  // namespace
@@ -114,7 +127,19 @@ RunResult run_experiment(const RunOptions& options) {
     checkpoint.resume(trial);
     result.resumed_from = trial.completed();
   } else if (existing && run_finished(out)) {
-    result.already_complete = true;  // a finished run: its files are final
+    // A finished run's files are final, if they were made from this
+    // profile's values (runs finished before provenance.json recorded
+    // profile_fingerprint have none to compare).
+    const nlohmann::json prov = read_json(out / "provenance.json");
+    const std::string now = profile_fingerprint(trial);
+    if (prov.contains("profile_fingerprint") && prov["profile_fingerprint"] != now) {
+      const sim::Profile& profile = trial.environment().profile();
+      throw core::InputError("the run in '" + out.string() + "' finished with other values of "
+                             "the profile '" + profile.name + "' (" + profile.source +
+                             ": fingerprint " + prov["profile_fingerprint"].dump() + ", now \"" +
+                             now + "\"); it was edited since: restore it, or use a new folder");
+    }
+    result.already_complete = true;
     return result;
   } else {
     checkpoint.start();
@@ -160,6 +185,7 @@ RunResult run_experiment(const RunOptions& options) {
   prov["compiler"] = __VERSION__;
   prov["started"] = started;
   prov["finished"] = core::utc_now_iso();
+  prov["profile_fingerprint"] = profile_fingerprint(trial);
   prov["resumed_from_iteration"] = result.resumed_from;
   prov["iterations_stepped"] = stepped;
   prov["seconds"] = result.seconds;

@@ -14,6 +14,7 @@
 #include "core/folder_lock.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/agents/condition.h"
+#include "sim/profile.h"
 
 namespace tooluse::learning {
 namespace {
@@ -316,6 +317,79 @@ TEST(Experiment, BadInput) {
   o2.stop_after = 0;
   o2.resume = true;
   EXPECT_NE(error_of(o2).find("corrupt"), std::string::npos);
+}
+
+// A profile edited between a run and its resume: config.json names the
+// profile only, so the snapshot records its values and refuses other ones,
+// naming the keys; the run resumes once the file says the same again
+// (spelling and comments aside). A finished run records a fingerprint, so a
+// sweep resumed after an edit does not mix two profiles under one name.
+TEST(Experiment, AProfileEditedBetweenARunAndItsResumeIsRefused) {
+  const fs::path home = fresh("edited_profile");
+  fs::create_directories(home);
+  std::ifstream in(fs::path(sim::assets_dir()) / "profiles" / "paper.toml");
+  const std::string original((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_NE(original.find("\ntau = 1.0\n"), std::string::npos);
+  const fs::path profile = home / "mine.toml";
+  auto write_profile = [&](const std::string& text) { std::ofstream(profile) << text; };
+  write_profile(original);
+  auto with_profile = [&](const fs::path& out) {
+    RunOptions o = options(out, "H1", 1000);
+    o.trial.profile = profile.string();
+    return o;
+  };
+  const fs::path ref = home / "ref";
+  run_experiment(with_profile(ref));
+
+  const fs::path dir = home / "run";
+  RunOptions o = with_profile(dir);
+  o.stop_after = 700;
+  run_experiment(o);
+  const fs::path state = Checkpoint::folder(dir) / "state.bin";
+  const auto before = fs::last_write_time(state);
+  std::string edited = original;
+  edited.replace(edited.find("\ntau = 1.0\n"), 11, "\ntau = 0.9\n");
+  write_profile(edited);
+  o.stop_after = 0;
+  o.resume = true;
+  const std::string e = error_of(o);
+  EXPECT_NE(e.find("environment.dmp.tau: was 1, now 0.9"), std::string::npos) << e;
+  EXPECT_NE(e.find(profile.string()), std::string::npos) << e;
+  EXPECT_TRUE(fs::exists(state));  // nothing lost
+  EXPECT_EQ(fs::last_write_time(state), before);
+
+  // The same values, spelt otherwise, resume to the uninterrupted files.
+  std::string respelt = original;
+  respelt.replace(respelt.find("\ntau = 1.0\n"), 11, "\ntau = 1   # respelt\n");
+  write_profile(respelt);
+  run_experiment(o);
+  EXPECT_EQ(contents(dir), contents(ref));
+
+  // Finished, then edited: refused, the files left as they were.
+  write_profile(edited);
+  const std::string finished = error_of(o);
+  EXPECT_NE(finished.find("finished with other values of the profile 'mine'"), std::string::npos)
+      << finished;
+  EXPECT_EQ(contents(dir), contents(ref));
+  write_profile(original);
+  EXPECT_TRUE(run_experiment(o).already_complete);
+}
+
+// A snapshot of format 1 (which named the profile only) is refused by name.
+TEST(Experiment, AFormatOneSnapshotIsRefusedByName) {
+  const fs::path dir = fresh("format1");
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 500;
+  run_experiment(o);
+  {
+    std::fstream f(Checkpoint::folder(dir) / "state.bin",
+                   std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(0);
+    f.write("tooluse-checkpoint-1", 21);
+  }
+  o.stop_after = 0;
+  o.resume = true;
+  EXPECT_NE(error_of(o).find("checkpoint format 1"), std::string::npos) << error_of(o);
 }
 
 }  // namespace
