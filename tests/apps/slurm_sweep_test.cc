@@ -106,7 +106,9 @@ TEST(SlurmSweep, ResourcesAreSizedFromAMeasuredTrialUnlessGiven) {
                        "--slurm");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("slurm: sizing H0-GB: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("slurm: sizing H1: 20000 iterations measured in"), std::string::npos)
+  // 20 000 iterations, or fewer when the 2 s measuring budget ran out first
+  // (a loaded machine).
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("slurm: sizing H1: \\d+ iterations measured in")))
       << r.err;
   const std::string script = slurp((dir / "s/slurm/trials.sbatch").string());
   std::smatch time, mem;
