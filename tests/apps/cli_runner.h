@@ -57,11 +57,15 @@ inline CliResult run_tooluse(const std::string& args, const std::string& stdin_t
 }
 
 // Starts `tooluse args` in the background in its own process group, output
-// to `log`; returns its pid (kill it with kill(-pid, SIGKILL)).
-inline pid_t spawn_tooluse(const std::string& args, const std::string& log) {
+// to `log`, as the user `uid` if >= 0 (a root test dropping its rights);
+// returns its pid (kill it with kill(-pid, SIGKILL)).
+inline pid_t spawn_tooluse(const std::string& args, const std::string& log, int uid = -1) {
   pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
+    if (uid >= 0 && (setgid(static_cast<gid_t>(uid)) != 0 || setuid(static_cast<uid_t>(uid)) != 0)) {
+      _exit(126);
+    }
     const std::string cmd = "exec " + std::string(TOOLUSE_BIN) + " " + args + " >" + log + " 2>&1";
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);

@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 using testing::result_files;
 using testing::run_tooluse;
 using testing::slurp;
+using testing::spawn_tooluse;
 
 constexpr uid_t kNobody = 65534;
 
@@ -48,22 +49,6 @@ bool wait_for(const fs::path& p) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return true;
-}
-
-// `tooluse args` in the background, output to `log`, as user `uid` if >= 0.
-pid_t spawn(const std::string& args, const std::string& log, int uid = -1) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    setpgid(0, 0);
-    if (uid >= 0 && (setgid(static_cast<gid_t>(uid)) != 0 || setuid(static_cast<uid_t>(uid)) != 0)) {
-      _exit(126);
-    }
-    const std::string cmd = "exec " + std::string(TOOLUSE_BIN) + " " + args + " >" + log + " 2>&1";
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  setpgid(pid, pid);
-  return pid;
 }
 
 int exit_code_of(pid_t pid) {
@@ -203,11 +188,11 @@ TEST(FaultInjection, AFolderMadeReadOnlyMidRunStopsTheRunThatResumesOnceWritable
   const int uid = geteuid() == 0 ? static_cast<int>(kNobody) : -1;
   if (uid >= 0) ASSERT_EQ(chown(home.c_str(), kNobody, kNobody), 0);
   const std::string log = (home.parent_path() / "fault_readonly.log").string();
-  if (uid >= 0 && exit_code_of(spawn("conditions", log, uid)) != 0) {
+  if (uid >= 0 && exit_code_of(spawn_tooluse("conditions", log, uid)) != 0) {
     GTEST_SKIP() << "the user nobody cannot run " << TOOLUSE_BIN
                  << " from here (a folder on the way is not theirs to enter?): " << slurp(log);
   }
-  pid_t pid = spawn(args + out.string(), log, uid);
+  pid_t pid = spawn_tooluse(args + out.string(), log, uid);
   if (!wait_for(out / ".checkpoint" / "state.bin")) {
     kill(-pid, SIGKILL);
     exit_code_of(pid);
@@ -229,7 +214,7 @@ TEST(FaultInjection, AFolderMadeReadOnlyMidRunStopsTheRunThatResumesOnceWritable
   EXPECT_FALSE(fs::exists(out / "provenance.json"));
   set_writable(true);
   EXPECT_EQ(temporaries(out), std::vector<std::string>{});
-  pid = spawn(args + out.string() + " --resume", log, uid);
+  pid = spawn_tooluse(args + out.string() + " --resume", log, uid);
   ASSERT_EQ(exit_code_of(pid), 0) << slurp(log);
   EXPECT_EQ(result_files(out), result_files(reference));
 }
@@ -245,7 +230,7 @@ TEST(FaultInjection, AFolderRemovedMidRunStopsTheRunAndIsNotRecreated) {
   ASSERT_EQ(run_tooluse(args + reference.string()).exit_code, 0);
   const fs::path out = fresh("vanished");
   const std::string log = (fs::path(::testing::TempDir()) / "fault_vanished.log").string();
-  pid_t pid = spawn(args + out.string(), log);
+  pid_t pid = spawn_tooluse(args + out.string(), log);
   ASSERT_TRUE(wait_for(out / ".checkpoint" / "state.bin")) << slurp(log);
   // The run may be creating a file in it meanwhile: remove until gone.
   for (int k = 0; k < 100 && fs::exists(out); ++k) {
@@ -274,7 +259,7 @@ TEST(FaultInjection, ASecondSweepOnAFolderInUseIsRefusedAndChangesNothing) {
   ASSERT_EQ(run_tooluse(args + reference.string()).exit_code, 0);
   const fs::path out = fresh("two_sweeps");
   const std::string log = (fs::path(::testing::TempDir()) / "fault_two_sweeps.log").string();
-  pid_t first = spawn(args + out.string(), log);
+  pid_t first = spawn_tooluse(args + out.string(), log);
   ASSERT_TRUE(wait_for(out / "H1" / "trial-00" / ".checkpoint" / "state.bin")) << slurp(log);
   auto second = run_tooluse(args + out.string());
   EXPECT_EQ(second.exit_code, 1) << second.err;
