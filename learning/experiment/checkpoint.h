@@ -7,8 +7,11 @@
 // that it stays small. Layout under the run folder:
 //   .checkpoint/datasets.log   records, appended and flushed before a snapshot
 //   .checkpoint/state.bin      the snapshot, written to a temporary and renamed
-// A snapshot whose checksum, configuration or log prefix does not match is
-// refused with a message naming what is wrong.
+// The snapshot also holds the profile file's values (core/toml_canonical.h):
+// the configuration names the profile, and an edited profile must not
+// resume silently. A snapshot whose checksum, configuration, profile values
+// or log prefix does not match is refused with a message naming what is
+// wrong.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
