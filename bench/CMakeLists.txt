@@ -6,3 +6,7 @@ add_executable(tooluse_bench
   learning_bench.cc
 )
 target_link_libraries(tooluse_bench PRIVATE sim render learning benchmark::benchmark_main)
+
+# The numerical soak (docs/reliability.md): a plain program, not a benchmark.
+add_executable(numerical_soak numerical_soak.cc)
+target_link_libraries(numerical_soak PRIVATE sim CLI11::CLI11)
