@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import tokenize
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Optional, Union
@@ -23,7 +24,21 @@ PathLike = Union[str, "os.PathLike[str]"]
 TABLES = ("exploration", "behaviours", "interests", "babbling", "tool_choices",
           "sphere_positions")
 
-_EXPLORATION_COLUMNS = ["iteration", "space", "cells", "total", "fraction"]
+# Each table's columns (docs/run-outputs.md) and what they hold: "int"
+# (integers), "real" (finite numbers) or "text". tool_choices.csv then holds
+# the goal point: goal_x, goal_y, or goal_1..goal_n when the space is not 2-D.
+_COLUMNS = {
+    "exploration": {"iteration": "int", "space": "text", "cells": "int", "total": "int",
+                    "fraction": "real"},
+    "behaviours": {"phase": "text", "iteration": "int", "hand": "int", "stick": "int",
+                   "object": "int"},
+    "interests": {"iteration": "int", "module": "text", "interest": "real"},
+    "babbling": {"iteration": "int", "module": "text"},
+    "tool_choices": {"iteration": "int", "tool": "text"},
+    "sphere_positions": {"phase": "text", "iteration": "int", "x": "real", "y": "real",
+                         "box": "int"},
+}
+_SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
 
 
 @dataclass
@@ -79,9 +94,13 @@ class Run:
 def load_run(dir: PathLike) -> Run:
     """Read the run folder ``dir`` (written by :func:`run` or ``tooluse run``).
 
-    Raises :class:`tooluse.InputError` if it is not a folder, holds no
-    ``config.json``, is unfinished (a ``.checkpoint`` folder is left: resume
-    it) or a table is missing or unreadable.
+    Raises :class:`tooluse.InputError`, naming the file, if it is not a folder,
+    holds no ``config.json``, is unfinished (a ``.checkpoint`` folder is left:
+    resume it), ``config.json`` lacks its condition (text) or seed (an
+    integer), a table is missing or unreadable or does not hold the columns of
+    :class:`Run` (their names; integers or finite numbers; each measured
+    iteration of ``exploration`` with the five spaces once each), or
+    ``samples.npy`` is not a whole 2-D float64 array.
     """
     path = Path(dir)
     if not path.is_dir():
@@ -94,6 +113,11 @@ def load_run(dir: PathLike) -> Run:
             f"'{path}' holds an unfinished run (its .checkpoint folder is still there): "
             "continue it with run(..., resume=True) or `tooluse run ... --resume`")
     config = _read_json(config_path)
+    for key, kind, expected in (("condition", str, "text"), ("seed", int, "an integer")):
+        value = config.get(key)
+        if not isinstance(value, kind) or isinstance(value, bool):
+            raise _tooluse.InputError(f"'{config_path}': '{key}' is {json.dumps(value)}, "
+                                      f"expected {expected}")
     provenance_path = path / "provenance.json"
     provenance = _read_json(provenance_path) if provenance_path.exists() else {}
     tables = {}
@@ -106,16 +130,10 @@ def load_run(dir: PathLike) -> Run:
         except (OSError, UnicodeDecodeError, pd.errors.ParserError,
                 pd.errors.EmptyDataError) as e:
             raise _tooluse.InputError(f"'{table}': cannot read the table: {e}") from None
-    columns = list(tables["exploration"].columns)
-    if columns != _EXPLORATION_COLUMNS:
-        raise _tooluse.InputError(f"'{path / 'exploration.csv'}': unexpected header {columns}")
+        _check_table(table, tables[name], _COLUMNS[name])
+    _check_exploration(path / "exploration.csv", tables["exploration"])
     samples_path = path / "samples.npy"
-    samples = None
-    if samples_path.exists():
-        try:
-            samples = np.load(samples_path)
-        except (OSError, ValueError, EOFError) as e:
-            raise _tooluse.InputError(f"'{samples_path}': not a readable samples.npy: {e}") from None
+    samples = _read_samples(samples_path) if samples_path.exists() else None
     return Run(path=path, config=config, provenance=provenance, samples=samples, **tables)
 
 
@@ -178,3 +196,75 @@ def _read_json(path: Path) -> dict[str, Any]:
     if not isinstance(value, dict):
         raise _tooluse.InputError(f"'{path}': expected a JSON object, got {type(value).__name__}")
     return value
+
+
+def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
+    """The header is `columns` (and the goal columns of tool_choices.csv); the
+    integer and real columns hold integers and finite numbers."""
+    names = list(df.columns)
+    kinds = dict(columns)
+    if path.name == "tool_choices.csv":
+        goals = names[len(columns):]
+        if not goals or goals != [f"goal_{j + 1}" for j in range(len(goals))]:
+            goals = ["goal_x", "goal_y"]
+        kinds.update({goal: "real" for goal in goals})
+    if names != list(kinds):
+        raise _tooluse.InputError(f"'{path}': unexpected header {names} (expected {list(kinds)})")
+    for name, kind in kinds.items():
+        column = df[name]
+        if df.empty or kind == "text":
+            continue
+        if kind == "int" and column.dtype.kind not in "iu":
+            raise _tooluse.InputError(f"'{path}': column '{name}' holds a value that is not an "
+                                      f"integer ({_odd_value(column, integer=True)!r})")
+        if kind == "real" and (column.dtype.kind not in "iuf" or
+                               not np.isfinite(column.to_numpy(float)).all()):
+            raise _tooluse.InputError(f"'{path}': column '{name}' holds a value that is not a "
+                                      f"finite number ({_odd_value(column)!r})")
+
+
+def _odd_value(column: pd.Series, integer: bool = False) -> Any:
+    """The first value of the column that is not a finite number (or an integer)."""
+    for v in column:
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            return v
+        if not np.isfinite(x) or (integer and x != int(x)):
+            return v
+    return column.iloc[0]
+
+
+def _check_exploration(path: Path, df: pd.DataFrame) -> None:
+    """At least one measurement (iteration 0), each with the five spaces once."""
+    if df.empty:
+        raise _tooluse.InputError(f"'{path}': no rows (a run measures at least iteration 0)")
+    for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
+        if sorted(map(str, spaces)) != sorted(_SPACES):
+            raise _tooluse.InputError(f"'{path}': iteration {iteration} has the spaces "
+                                      f"{list(spaces)} (expected {', '.join(_SPACES)} once each)")
+
+
+def _read_samples(path: Path) -> np.ndarray:
+    """samples.npy, its header checked against the file's size before the array
+    is read (a damaged shape could ask for petabytes)."""
+    unreadable = (OSError, ValueError, EOFError, SyntaxError, tokenize.TokenError)
+    try:
+        with open(path, "rb") as f:
+            version = np.lib.format.read_magic(f)
+            if version != (1, 0):
+                raise ValueError(f"format version {version}, expected (1, 0)")
+            shape, _, dtype = np.lib.format.read_array_header_1_0(f)
+            data_bytes = path.stat().st_size - f.tell()
+    except unreadable as e:
+        raise _tooluse.InputError(f"'{path}': not a readable samples.npy: {e}") from None
+    if dtype != np.float64 or len(shape) != 2:
+        raise _tooluse.InputError(f"'{path}': expected a 2-D float64 array, found {dtype} of "
+                                  f"shape {shape}")
+    if data_bytes != shape[0] * shape[1] * 8:
+        raise _tooluse.InputError(f"'{path}': holds {data_bytes} bytes of data, a {shape} float64 "
+                                  f"array takes {shape[0] * shape[1] * 8}")
+    try:
+        return np.load(path)
+    except unreadable as e:
+        raise _tooluse.InputError(f"'{path}': not a readable samples.npy: {e}") from None
