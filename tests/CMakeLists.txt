@@ -46,12 +46,13 @@ add_dependencies(apps_tests tooluse)
 add_subdirectory(learning)
 add_subdirectory(render)
 
-# The report (Python): pytest on a tiny generated sweep, with Debian's interpreter.
+# The report (Python): pytest on a tiny generated sweep, with Debian's interpreter;
+# the property tests of its readers damage a real sweep of this build's binary.
 add_test(NAME report_pytest
          COMMAND ${TOOLUSE_PYTHON} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/report)
 set_tests_properties(report_pytest PROPERTIES
-                     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/apps/report;MPLBACKEND=Agg")
+                     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/apps/report;MPLBACKEND=Agg;TOOLUSE_BIN=$<TARGET_FILE:tooluse>")
 
 # A real single-node Slurm (root only: it installs slurm-wlm and munge and runs
 # their daemons; exit 77 = skipped, with the reason in the output).

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import json
 import os
 import shutil
 import subprocess
@@ -17,8 +16,8 @@ import numpy as np
 import pandas as pd
 
 from . import authors, claims, figures, tables
-from .runs import (SETTING_KEYS, SPACES, ReportError, Run, find_runs, group_by_setting,
-                   median_trial, setting_label)
+from .runs import (SETTING_KEYS, SPACES, ReportError, Run, check_number, find_runs,
+                   group_by_setting, median_trial, read_json, setting_label)
 
 def _slug(label: str) -> str:
     return "".join(ch if ch.isalnum() else "-" for ch in label).strip("-").lower()
@@ -41,7 +40,8 @@ def _render_scene(tooluse: str | None, profile: str, path: Path) -> str | None:
 def _provenance(runs: list[Run], root: Path) -> list[str]:
     lines = []
     for manifest in sorted(root.rglob("sweep.json")):
-        m = json.loads(manifest.read_text())
+        m = read_json(manifest, "the sweep's manifest")
+        check_number(manifest, m, "wall_seconds", nullable=False)
         where = manifest.parent.relative_to(root)
         lines.append(f"- sweep `{where}`: `{m.get('command', '?')}`")
         facts = [f"{k.replace('_', ' ')} {m[k]}" for k in ("version", "host", "jobs", "started",

@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
@@ -18,6 +19,25 @@ SETTING_KEYS = ["profile", "engine", "contact", "learning_rule", "interest", "it
 # where they had the first specified values.
 RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor", "motor_clip"]
 REQUIRED_KEYS = ["condition", "seed"] + SETTING_KEYS
+# What each key of config.json the report reads holds (None: may be null).
+CONFIG_TYPES = {"condition": (str,), "seed": (int,), "profile": (str,), "engine": (str,),
+                "contact": (str, None), "learning_rule": (str,), "interest": (str,),
+                "iterations": (int,), "neighbour_ties": (str, None), "choice_ties": (str, None),
+                "competence_floor": (int, float, None), "motor_clip": (str, None)}
+# Each table's columns (docs/run-outputs.md) and what they hold: "int"
+# (integers), "real" (finite numbers) or "text". tool_choices.csv then holds
+# the goal point: goal_x, goal_y, or goal_1..goal_n when the space is not 2-D.
+COLUMNS = {
+    "exploration": {"iteration": "int", "space": "text", "cells": "int", "total": "int",
+                    "fraction": "real"},
+    "behaviours": {"phase": "text", "iteration": "int", "hand": "int", "stick": "int",
+                   "object": "int"},
+    "interests": {"iteration": "int", "module": "text", "interest": "real"},
+    "babbling": {"iteration": "int", "module": "text"},
+    "tool_choices": {"iteration": "int", "tool": "text"},
+    "sphere_positions": {"phase": "text", "iteration": "int", "x": "real", "y": "real",
+                         "box": "int"},
+}
 
 
 class ReportError(Exception):
@@ -38,10 +58,65 @@ class Tables(dict):
         table = self.path / f"{name}.csv"
         try:
             df = pd.read_csv(table)
-        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+        except (OSError, UnicodeDecodeError, pd.errors.ParserError,
+                pd.errors.EmptyDataError) as e:
             raise ReportError(f"{table}: cannot read the table: {e}")
+        _check_table(table, df, COLUMNS[name])
         self[name] = df
         return df
+
+
+def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
+    """The header is `columns` (and the goal columns of tool_choices.csv); the
+    integer and real columns hold integers and finite numbers; each
+    exploration row's iteration holds the five spaces, once each."""
+    names = list(df.columns)
+    kinds = dict(columns)
+    if path.name == "tool_choices.csv":
+        goals = names[len(columns):]
+        if not goals or goals != [f"goal_{j + 1}" for j in range(len(goals))]:
+            goals = ["goal_x", "goal_y"]
+        kinds.update({goal: "real" for goal in goals})
+    if names != list(kinds):
+        raise ReportError(f"{path}: unexpected header {names} (expected {list(kinds)})")
+    for name, kind in kinds.items():
+        column = df[name]
+        if df.empty or kind == "text":
+            continue
+        if kind == "int" and column.dtype.kind not in "iu":
+            raise ReportError(f"{path}: column '{name}' holds a value that is not an integer")
+        if kind == "real" and (column.dtype.kind not in "iuf" or
+                               not np.isfinite(column.to_numpy(float)).all()):
+            raise ReportError(f"{path}: column '{name}' holds a value that is not a finite "
+                              "number")
+    if path.name == "exploration.csv":
+        if df.empty:
+            raise ReportError(f"{path}: no rows (a run measures at least iteration 0)")
+        for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
+            if sorted(map(str, spaces)) != sorted(SPACES):
+                raise ReportError(f"{path}: iteration {iteration} has the spaces {list(spaces)} "
+                                  f"(expected {', '.join(SPACES)} once each)")
+
+
+def read_json(path: Path, what: str) -> dict:
+    """A JSON object from path (`what` it is, for the message)."""
+    try:
+        value = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise ReportError(f"{path}: cannot read {what}: {e}")
+    if not isinstance(value, dict):
+        raise ReportError(f"{path}: cannot read {what}: expected a JSON object, found "
+                          f"{type(value).__name__}")
+    return value
+
+
+def check_number(path: Path, doc: dict, key: str, nullable: bool = True) -> None:
+    """doc[key], when present (and not null if nullable), is a number."""
+    if key not in doc or (nullable and doc[key] is None):
+        return
+    value = doc[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ReportError(f"{path}: '{key}' is {json.dumps(value)}, expected a number")
 
 
 @dataclass
@@ -92,28 +167,32 @@ def setting_label(setting: tuple) -> str:
 
 
 def _read_run(path: Path) -> Run:
-    try:
-        config = json.loads((path / "config.json").read_text())
-    except (OSError, json.JSONDecodeError) as e:
-        raise ReportError(f"{path / 'config.json'}: cannot read the run's configuration: {e}")
+    config = read_json(path / "config.json", "the run's configuration")
     for key in REQUIRED_KEYS:
         if key not in config:
             raise ReportError(f"{path / 'config.json'}: missing key '{key}' (not a tooluse run?)")
+    for key, types in CONFIG_TYPES.items():
+        value = config.get(key)
+        if value is None and None in types:
+            continue
+        if isinstance(value, bool) or not isinstance(value, tuple(t for t in types if t)):
+            raise ReportError(f"{path / 'config.json'}: '{key}' is {json.dumps(value)}, expected "
+                              + " or ".join("null" if t is None else t.__name__ for t in types))
     prov_path = path / "provenance.json"
-    provenance = json.loads(prov_path.read_text()) if prov_path.exists() else {}
+    provenance = read_json(prov_path, "the run's provenance") if prov_path.exists() else {}
+    check_number(prov_path, provenance, "seconds")
     run = Run(path=path, config=config, provenance=provenance, tables=Tables(path))
     for name in TABLES:
         if not (path / f"{name}.csv").is_file():
             raise ReportError(f"{path / (name + '.csv')}: cannot read the table: no such file")
-    columns = list(run.tables["exploration"].columns)
-    if columns != ["iteration", "space", "cells", "total", "fraction"]:
-        raise ReportError(f"{path / 'exploration.csv'}: unexpected header {columns}")
+    run.tables["exploration"]  # read now: a run without a readable exploration is refused
     return run
 
 
 def find_runs(root: Path) -> tuple[list[Run], list[str]]:
     """Every finished run under root (a folder holding config.json and
-    exploration.csv). Returns the runs and warnings about unfinished ones."""
+    exploration.csv). Returns the runs and warnings about unfinished ones and
+    about folders with tables but no config.json."""
     root = Path(root)
     if not root.is_dir():
         raise ReportError(f"{root}: not a folder")
@@ -126,6 +205,10 @@ def find_runs(root: Path) -> tuple[list[Run], list[str]]:
             warnings.append(f"{folder}: unfinished run, left out")
             continue
         runs.append(_read_run(folder))
+    for table in sorted(root.rglob("exploration.csv")):
+        folder = table.parent
+        if not folder.name.startswith(".") and not (folder / "config.json").is_file():
+            warnings.append(f"{folder}: holds exploration.csv but no config.json, left out")
     if not runs:
         raise ReportError(f"{root}: no finished tooluse runs found (a run folder holds "
                           "config.json and exploration.csv; run `tooluse sweep` first)")
