@@ -309,6 +309,48 @@ TEST(ReportCommand, ReportsARealSweep) {
 // A cogsci2016 sweep of the authors' conditions is compared with their runs:
 // the object cells the report rebuilds from sphere_positions.csv at their
 // checkpoints must equal exploration.csv's rows (else it refuses the run).
+// A condition whose choice is among producers of a 6-D space (stick 1): its
+// tool_choices.csv has goal_1..goal_6, and Fig. 5 (goals in the plane) is
+// left out rather than failing the report (it ended with a KeyError).
+TEST(ReportCommand, AChoiceInASpaceThatIsNotAPlaneHasNoFigFive) {
+  const fs::path dir = fresh("wide_choice_conditions");
+  fs::create_directories(dir);
+  std::ofstream(dir / "arch.toml") << R"(description = "two producers of stick1"
+[[module]]
+name = "a"
+input = "motor"
+output = "hand"
+[[module]]
+name = "b"
+input = "hand"
+output = "stick1"
+[[module]]
+name = "c"
+input = "motor"
+output = "stick1"
+[[module]]
+name = "d"
+input = "stick1"
+output = "object"
+[choice]
+rule = "random"
+)";
+  std::ofstream(dir / "Wide.toml") << "description = \"wide\"\narchitecture = \"arch.toml\"\n"
+                                      "module_choice = \"random\"\n";
+  const fs::path out = fresh("wide_choice_sweep");
+  ASSERT_EQ(run_tooluse("sweep --conditions " + (dir / "Wide.toml").string() +
+                        " --trials 1 --iterations 800 --out " + out.string())
+                .exit_code,
+            0);
+  auto r = run_tooluse("report " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp((out / "report/report.md").string());
+  EXPECT_EQ(md.find("### Fig. 5"), std::string::npos) << md;
+  EXPECT_NE(md.find("Fig. 5 is drawn for choices in a plane; Wide chooses in a 6-D space"),
+            std::string::npos)
+      << md;
+}
+
 TEST(ReportCommand, ComparesTheAuthorsConditionsWithTheirRuns) {
   fs::path out = fresh("authors_report");
   ASSERT_EQ(run_tooluse("sweep --conditions F-RGB,H-RGB-P-AMB,H-RGB-RMB --trials 2 --iterations "

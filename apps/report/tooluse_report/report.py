@@ -227,8 +227,20 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
         md += [f"### Fig. 4: one {fig4_condition} trial", "",
                f"Trial: seed {medians[fig4_condition].seed}, {rule}.", "",
                f"![Fig. 4]({fig4.relative_to(out)})", ""]
+    # Fig. 5 draws each choice at its goal in the plane: a condition of a
+    # user's choosing among producers of a wider space is named instead.
+    def in_plane(c: str) -> bool:
+        return "goal_x" in by_condition[c][0].tables["tool_choices"].columns
+
+    choosing = [c for c in hierarchies if not by_condition[c][0].tables["tool_choices"].empty]
     fig5_conditions = [c for c in ("H1", "H1-CL") if c in medians] or [
-        c for c in hierarchies if not by_condition[c][0].tables["tool_choices"].empty][:4]
+        c for c in choosing if in_plane(c)][:4]
+    wider = [c for c in choosing if not in_plane(c)]
+    if wider:
+        md += ["Fig. 5 is drawn for choices in a plane; " + "; ".join(
+            f"{c} chooses in a "
+            f"{sum(col.startswith('goal_') for col in by_condition[c][0].tables['tool_choices'].columns)}"
+            "-D space" for c in wider) + ": no Fig. 5 for it.", ""]
     if fig5_conditions:
         fig5 = fig_dir / f"fig5-{slug}.png"
         figures.fig5_tools({c: medians[c] for c in fig5_conditions}, fig5)
