@@ -22,12 +22,37 @@ SaggRiac::SaggRiac(SpaceDef space, SaggRiacParams params)
     root.hi.push_back(b.max);
   }
   nodes_.push_back(std::move(root));
+  index_leaves();
+}
+
+void SaggRiac::index_leaves() {
+  leaves_.clear();
+  leaf_volume_.clear();
+  leaf_value_.clear();
+  position_.assign(nodes_.size(), -1);
+  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) {
+    if (nodes_[i].split_dim >= 0) continue;
+    position_[i] = static_cast<int>(leaves_.size());
+    leaves_.push_back(i);
+    leaf_volume_.push_back(volume(nodes_[i]));
+    leaf_value_.push_back(nodes_[i].progress * leaf_volume_.back());
+  }
+  leaf_weight_.assign(leaves_.size(), 0);
+  weight_divisor_ = 0;  // every weight is computed at the next draw
+  prefix_from_ = 0;
+  stale_.clear();
+}
+
+void SaggRiac::leaf_changed(int node) {
+  const int p = position_[node];
+  leaf_value_[p] = nodes_[node].progress * leaf_volume_[p];
+  stale_.push_back(node);
 }
 
 double SaggRiac::progress(const std::vector<std::uint32_t>& ids) const {
   const std::size_t n = std::min<std::size_t>(ids.size(), params_.progress_goals);
-  std::vector<double> c;
-  c.reserve(n);
+  std::vector<double>& c = progress_scratch_;
+  c.clear();
   for (std::size_t i = ids.size() - n; i < ids.size(); ++i) c.push_back(competences_[ids[i]]);
   return half_progress(c);
 }
@@ -48,30 +73,45 @@ int SaggRiac::leaf_of(std::span<const double> goal) const {
 }
 
 void SaggRiac::sample_goal(Random& random, std::vector<double>& goal) {
-  std::vector<int> leaves;
-  std::vector<double> v;
+  // Each leaf's weight is exp(progress * volume / (temperature * max)), the
+  // leaves taken in node order. Values, weights and their running sums are
+  // cached (index_leaves, leaf_changed, split) and recomputed only where
+  // they changed, by the same expressions in the same order: the total and
+  // the pick are those of computing everything anew at every draw.
   double max_v = 0;
-  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) {
-    if (nodes_[i].split_dim >= 0) continue;
-    leaves.push_back(i);
-    v.push_back(nodes_[i].progress * volume(nodes_[i]));
-    max_v = std::max(max_v, v.back());
-  }
+  for (double x : leaf_value_) max_v = std::max(max_v, x);
   if (max_v == 0) {
     // Nothing learnt yet anywhere: uniform in the whole box (departure from
     // the library's greedy descent, which favours the upper child on ties).
     random.uniform_in(space_.bounds, goal);
     return;
   }
-  double total = 0;
-  for (double& x : v) {
-    x = std::exp(x / (params_.temperature * max_v));
-    total += x;
+  const std::size_t count = leaves_.size();
+  const double divisor = params_.temperature * max_v;
+  if (divisor != weight_divisor_) {
+    for (std::size_t i = 0; i < count; ++i) leaf_weight_[i] = std::exp(leaf_value_[i] / divisor);
+    weight_divisor_ = divisor;
+    prefix_from_ = 0;
+  } else {
+    for (int node : stale_) {
+      const int p = position_[node];
+      if (p < 0) continue;  // split since
+      leaf_weight_[p] = std::exp(leaf_value_[p] / divisor);
+      prefix_from_ = std::min(prefix_from_, static_cast<std::size_t>(p));
+    }
   }
+  stale_.clear();
+  prefix_.resize(count);
+  double total = prefix_from_ == 0 ? 0 : prefix_[prefix_from_ - 1];
+  for (std::size_t i = prefix_from_; i < count; ++i) {
+    total += leaf_weight_[i];
+    prefix_[i] = total;
+  }
+  prefix_from_ = count;
   double u = random.uniform01() * total;
   std::size_t pick = 0;
-  while (pick + 1 < v.size() && u >= v[pick]) u -= v[pick++];
-  const Node& leaf = nodes_[leaves[pick]];
+  while (pick + 1 < count && u >= leaf_weight_[pick]) u -= leaf_weight_[pick++];
+  const Node& leaf = nodes_[leaves_[pick]];
   goal.resize(leaf.lo.size());
   for (std::size_t j = 0; j < leaf.lo.size(); ++j) goal[j] = random.uniform(leaf.lo[j], leaf.hi[j]);
 }
@@ -88,6 +128,7 @@ void SaggRiac::update(std::span<const double> goal, std::span<const double> reac
   Node& n = nodes_[leaf];
   n.goals.push_back(static_cast<std::uint32_t>(competences_.size() - 1));
   n.progress = progress(n.goals);
+  leaf_changed(leaf);
   if (static_cast<int>(n.goals.size()) > params_.max_goals_per_leaf &&
       n.depth < params_.max_depth && n.depth < space_.size) {
     split(leaf, random);
@@ -149,6 +190,26 @@ void SaggRiac::split(int leaf, Random& random) {
   parent.greater = parent.lower + 1;
   nodes_.push_back(std::move(low));
   nodes_.push_back(std::move(high));
+  // The leaf cache: the parent leaves it, the children join at its end
+  // (their indices are the largest, so node order is kept).
+  const auto p = static_cast<std::size_t>(position_[leaf]);
+  leaves_.erase(leaves_.begin() + p);
+  leaf_volume_.erase(leaf_volume_.begin() + p);
+  leaf_value_.erase(leaf_value_.begin() + p);
+  leaf_weight_.erase(leaf_weight_.begin() + p);
+  prefix_from_ = std::min(prefix_from_, p);
+  position_[leaf] = -1;
+  for (std::size_t q = p; q < leaves_.size(); ++q) position_[leaves_[q]] = static_cast<int>(q);
+  position_.resize(nodes_.size(), -1);
+  for (int child = static_cast<int>(nodes_.size()) - 2; child < static_cast<int>(nodes_.size());
+       ++child) {
+    position_[child] = static_cast<int>(leaves_.size());
+    leaves_.push_back(child);
+    leaf_volume_.push_back(volume(nodes_[child]));
+    leaf_value_.push_back(nodes_[child].progress * leaf_volume_.back());
+    leaf_weight_.push_back(0);
+    stale_.push_back(child);
+  }
 }
 
 void SaggRiac::replay(std::span<const double> goal, std::span<const double> reached) {
@@ -177,6 +238,7 @@ void SaggRiac::load(std::istream& in) {
     }
   }
   nodes_ = std::move(nodes);
+  index_leaves();
 }
 
 }  // namespace tooluse::learning

@@ -51,6 +51,10 @@ class SaggRiac final : public InterestModel {
  private:
   void append(std::span<const double> goal, std::span<const double> reached);
   void split(int leaf, Random& random);
+  // The leaf cache below, rebuilt from nodes_ (construction, load).
+  void index_leaves();
+  // Leaf `node`'s progress changed: its value and weight are stale.
+  void leaf_changed(int node);
   double coordinate(std::uint32_t id, int dim) const { return goals_[id * space_.size + dim]; }
 
   SpaceDef space_;
@@ -58,6 +62,21 @@ class SaggRiac final : public InterestModel {
   std::vector<Node> nodes_;
   std::vector<double> goals_;        // flat, time order
   std::vector<double> competences_;  // exp(-10 |g - r|)
+
+  // What sample_goal() needs per leaf, in node order (the order it sums
+  // and picks in), kept current so that a draw does not recompute every
+  // leaf's volume and exponential: each value is computed by the same
+  // expression as before, so the sums and the pick are bit-identical.
+  std::vector<int> leaves_;           // node indices of the leaves, ascending
+  std::vector<int> position_;         // node -> its position in leaves_, -1 if none
+  std::vector<double> leaf_volume_;   // volume(node), fixed for a leaf
+  std::vector<double> leaf_value_;    // progress * volume
+  std::vector<double> leaf_weight_;   // exp(value / weight_divisor_)
+  std::vector<double> prefix_;        // running sums of leaf_weight_, in order
+  double weight_divisor_ = 0;         // temperature * max value of the weights; 0: none yet
+  std::size_t prefix_from_ = 0;       // prefix_ is valid below this position
+  std::vector<int> stale_;            // leaves (node indices) whose weight is stale
+  mutable std::vector<double> progress_scratch_;
 };
 
 }  // namespace tooluse::learning
