@@ -22,14 +22,12 @@ constexpr std::size_t kTail = 256;
 constexpr std::size_t kMergeFactor = 8;
 
 // The k best (squared distance, point index) pairs, compared exactly:
-// distances are recomputed over all dims by squared_distance(), whatever
-// proposed the point, so that results do not depend on the path taken.
+// whatever proposed a point, its distance is recomputed over all dims in
+// dim order (Bucket::exact_distance), so that results do not depend on the
+// path taken.
 class Collector {
  public:
-  Collector(const std::vector<double>& points, int dims, const double* query, std::size_t k)
-      : points_(points), dims_(dims), query_(query), k_(k) {
-    best_.reserve(k + 1);
-  }
+  Collector(std::vector<Neighbour>& best, std::size_t k) : best_(best), k_(k) { best_.clear(); }
 
   bool full() const { return best_.size() >= k_; }
 
@@ -47,10 +45,9 @@ class Collector {
     return worst + worst * 1e-10 + std::numeric_limits<double>::min();
   }
 
-  void offer(std::uint32_t index) {
-    const double d = squared_distance(
-        std::span<const double>(query_, dims_),
-        std::span<const double>(points_.data() + std::size_t(index) * dims_, dims_));
+  // `d`: the point's exact squared distance (squared_distance() of the
+  // query and the point).
+  void offer(std::uint32_t index, double d) {
     const Neighbour n{d, index};
     auto less = [](const Neighbour& a, const Neighbour& b) {
       return a.squared_distance < b.squared_distance ||
@@ -63,29 +60,9 @@ class Collector {
     if (best_.size() > k_) best_.pop_back();
   }
 
-  const std::vector<Neighbour>& best() const { return best_; }
-
  private:
-  const std::vector<double>& points_;
-  int dims_;
-  const double* query_;
+  std::vector<Neighbour>& best_;
   std::size_t k_;
-  std::vector<Neighbour> best_;
-};
-
-// A bucket's tree proposes rows by their distance over the varying dims
-// only, so the admission limit is lowered by the bucket's constant part.
-class BucketVisitor {
- public:
-  BucketVisitor(Collector& result, const std::uint32_t* members, double constant)
-      : result_(result), members_(members), constant_(constant) {}
-  double limit() const { return result_.bound() - constant_; }
-  void offer(std::uint32_t row, double /*partial_distance*/) { result_.offer(members_[row]); }
-
- private:
-  Collector& result_;
-  const std::uint32_t* members_;
-  double constant_;
 };
 
 }  // namespace
@@ -94,6 +71,11 @@ struct BucketedSearch::Bucket {
   std::vector<int> varying;            // the dims that vary in this bucket
   std::vector<int> keyed;              // the dims at a frequent value ...
   std::vector<double> keyed_values;    // ... and that value
+  // A member's point is `pattern` with its varying values put in: every
+  // keyed dim holds its value (a point there may hold -0.0 for a keyed 0.0:
+  // q - (-0.0) and q - 0.0 differ at most in the sign of a zero, so their
+  // squares, and every distance, are the same).
+  std::vector<double> pattern;
   std::vector<std::uint32_t> members;  // point indices, ascending
   std::vector<double> lo, hi;          // bounding box of the varying dims
   // Trees over consecutive runs of members, oldest and largest first, each
@@ -169,21 +151,58 @@ struct BucketedSearch::Bucket {
     return s;
   }
 
+  // The exact squared distance from `query` to the member whose varying
+  // values are `values`: squared_distance() of the query and its point,
+  // summed over all dims in dim order. `point` holds `pattern`.
+  double exact_distance(const double* query, const double* values, double* point) const {
+    for (std::size_t d = 0; d < varying.size(); ++d) point[varying[d]] = values[d];
+    double s = 0;  // as squared_distance(), inlined
+    for (std::size_t j = 0; j < pattern.size(); ++j) {
+      const double diff = query[j] - point[j];
+      s += diff * diff;
+    }
+    return s;
+  }
+
+  // A tree proposes rows by their distance over the varying dims only, so
+  // the admission limit is lowered by the bucket's constant part.
+  class Visitor {
+   public:
+    Visitor(const Bucket& bucket, Collector& result, const double* query, double* point,
+            const std::uint32_t* members, double constant)
+        : bucket_(bucket), result_(result), query_(query), point_(point), members_(members),
+          constant_(constant) {}
+    double limit() const { return result_.bound() - constant_; }
+    void offer(std::uint32_t row, const double* values) {
+      result_.offer(members_[row], bucket_.exact_distance(query_, values, point_));
+    }
+
+   private:
+    const Bucket& bucket_;
+    Collector& result_;
+    const double* query_;
+    double* point_;
+    const std::uint32_t* members_;
+    double constant_;
+  };
+
   // Offers the members that may be among the k nearest. `scratch` holds
-  // room for the query's varying dims.
+  // room for the query's varying dims, `point` for a point.
   void search(const double* query, double constant, std::size_t k, double* scratch,
-              Collector& result) const {
+              double* point, Collector& result) const {
+    std::copy(pattern.begin(), pattern.end(), point);
     if (varying.empty()) {
       // Copies of one point (a store without deduplication): equal
       // distances, so only the k oldest can enter.
       const std::size_t n = std::min(k, members.size());
-      for (std::size_t i = 0; i < n; ++i) result.offer(members[i]);
+      const double d = exact_distance(query, nullptr, point);
+      for (std::size_t i = 0; i < n; ++i) result.offer(members[i], d);
       return;
     }
     const std::size_t nv = varying.size();
     for (std::size_t d = 0; d < nv; ++d) scratch[d] = query[varying[d]];
     for (const Run& run : runs) {
-      BucketVisitor visitor(result, members.data() + run.start, constant);
+      Visitor visitor(*this, result, query, point, members.data() + run.start, constant);
       run.tree.search(scratch, visitor);
     }
     double limit = result.bound() - constant;
@@ -195,7 +214,7 @@ struct BucketedSearch::Bucket {
         s += diff * diff;
       }
       if (s < limit) {
-        result.offer(members[i]);
+        result.offer(members[i], exact_distance(query, c, point));
         limit = result.bound() - constant;
       }
     }
@@ -240,6 +259,10 @@ BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index) {
     }
     nb->lo.resize(nb->varying.size());
     nb->hi.resize(nb->varying.size());
+    nb->pattern.assign(std::size_t(dims_), 0.0);
+    for (std::size_t i = 0; i < nb->keyed.size(); ++i) {
+      nb->pattern[nb->keyed[i]] = nb->keyed_values[i];
+    }
     buckets_.push_back(std::move(nb));
   }
   Bucket& b = *buckets_[it->second];
@@ -323,20 +346,19 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
   out.clear();
   if (count_ == 0 || k == 0) return;
   // (lower bound, constant part, bucket), visited nearest bound first.
-  std::vector<std::tuple<double, double, std::uint32_t>> order;
-  order.reserve(buckets_.size());
+  auto& order = order_;
+  order.clear();
   for (std::size_t b = 0; b < buckets_.size(); ++b) {
     const double c = buckets_[b]->constant(query);
     order.emplace_back(c + buckets_[b]->box_distance(query), c, static_cast<std::uint32_t>(b));
   }
   std::sort(order.begin(), order.end());
-  Collector result(points_, dims_, query, k);
-  std::vector<double> scratch(static_cast<std::size_t>(dims_));
+  Collector result(out, k);
+  scratch_.resize(2 * static_cast<std::size_t>(dims_));
   for (const auto& [bound, constant, b] : order) {
     if (bound > result.bound()) break;
-    buckets_[b]->search(query, constant, k, scratch.data(), result);
+    buckets_[b]->search(query, constant, k, scratch_.data(), scratch_.data() + dims_, result);
   }
-  out = result.best();
 }
 
 BucketedSearch::Stats BucketedSearch::stats() const {

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -89,6 +90,9 @@ class BucketedSearch {
   std::vector<std::vector<double>> values_;
   std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
   std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
+  // Per-query room, kept to save allocations (an index serves one query at a time).
+  mutable std::vector<std::tuple<double, double, std::uint32_t>> order_;
+  mutable std::vector<double> scratch_;
 };
 
 }  // namespace tooluse::learning

@@ -2,21 +2,57 @@
 
 #include <algorithm>
 #include <cassert>
+#include <bit>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace tooluse::learning {
 
-TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims) : dims_(dims) {
+namespace {
+
+// The float nearest to v on the side away from the box's inside.
+float round_down(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+float round_up(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+}  // namespace
+
+TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims)
+    : dims_(dims), stride_(kRecordHeader + 2 * dims) {
   assert(dims > 0);
   if (n == 0) return;
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   // A binary tree with leaves of at most kLeafSize rows has fewer than
   // 2n / (kLeafSize / 2) nodes; reserve so that building never reallocates.
-  nodes_.reserve(2 * (n / (kLeafSize / 2) + 1));
-  nodes_.emplace_back();
-  boxes_.resize(2 * dims);
-  build(0, 0, static_cast<std::uint32_t>(n), order, coords);
+  const std::size_t most = 2 * (n / (kLeafSize / 2) + 1);
+  std::vector<double> boxes;  // exact, per node: lo[dims], hi[dims]
+  std::vector<std::uint32_t> links;  // per node: begin, end, left
+  boxes.reserve(most * 2 * dims);
+  links.reserve(most * 3);
+  boxes.resize(2 * dims);
+  links.resize(3);
+  build(0, 0, static_cast<std::uint32_t>(n), order, coords, boxes, links);
+  const std::size_t nodes = links.size() / 3;
+  records_.assign(nodes * stride_, 0);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    std::uint32_t* r = records_.data() + i * stride_;
+    std::copy_n(links.data() + 3 * i, 3, r);
+    const double* lo = boxes.data() + i * 2 * dims;
+    const double* hi = lo + dims;
+    for (std::size_t d = 0; d < dims; ++d) {
+      r[kRecordHeader + d] = std::bit_cast<std::uint32_t>(round_down(lo[d]));
+      r[kRecordHeader + dims + d] = std::bit_cast<std::uint32_t>(round_up(hi[d]));
+    }
+  }
   points_.resize(n * dims);
   rows_ = std::move(order);
   for (std::size_t i = 0; i < n; ++i) {
@@ -25,9 +61,12 @@ TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims) 
 }
 
 void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-                        std::vector<std::uint32_t>& order, const double* coords) {
-  nodes_[node].begin = begin;
-  nodes_[node].end = end;
+                        std::vector<std::uint32_t>& order, const double* coords,
+                        std::vector<double>& boxes, std::vector<std::uint32_t>& links) {
+  links[3 * node] = begin;
+  links[3 * node + 1] = end;
+  auto box_lo = [&](std::uint32_t i) { return boxes.data() + std::size_t(i) * 2 * dims_; };
+  auto box_hi = [&](std::uint32_t i) { return box_lo(i) + dims_; };
   auto row = [&](std::uint32_t i) { return coords + std::size_t(order[i]) * dims_; };
   // The tight box of rows [begin, end) of `order` into lo, hi.
   auto bound_rows = [&](double* lo, double* hi) {
@@ -82,13 +121,12 @@ void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
                      return coords[std::size_t(a) * dims_ + split] <
                             coords[std::size_t(b) * dims_ + split];
                    });
-  const auto left = static_cast<std::uint32_t>(nodes_.size());
-  nodes_[node].left = left;
-  nodes_.emplace_back();
-  nodes_.emplace_back();
-  boxes_.resize(nodes_.size() * 2 * dims_);
-  build(left, begin, mid, order, coords);
-  build(left + 1, mid, end, order, coords);
+  const auto left = static_cast<std::uint32_t>(links.size() / 3);
+  links[3 * node + 2] = left;
+  links.resize(links.size() + 6);
+  boxes.resize(links.size() / 3 * 2 * dims_);
+  build(left, begin, mid, order, coords, boxes, links);
+  build(left + 1, mid, end, order, coords, boxes, links);
   // The union of the children's boxes.
   for (std::size_t d = 0; d < dims_; ++d) {
     box_lo(node)[d] = std::min(box_lo(left)[d], box_lo(left + 1)[d]);

@@ -13,6 +13,18 @@
 // 300 000 inverse queries of an H0-GB run on the same buckets: 50.9 s with
 // nanoflann 1.4 (static trees plus tail), 15.8 s with this tree; leaf sizes
 // 8 to 32 made little difference.
+//
+// A search is bound by memory latency (the trees of a 300 000-iteration
+// trial are far larger than the caches), so a node is one record: its row
+// range, its children and its box, the box in single precision rounded
+// outwards (lo down, hi up). A float box contains the exact box, so the
+// distance to it is never larger than the distance to the exact box (the
+// same differences, each no larger, squared and summed in the same order,
+// and rounding is monotone): it prunes a node only when the exact box would
+// have, the search offers every row the exact boxes would have offered (and
+// maybe a few more), and the caller decides on exact distances. Results are
+// unchanged; half the bytes are read per node.
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -32,46 +44,54 @@ class TightKdTree {
   // tree is their only copy, so that merging trees needs no other.
   void copy_rows(double* out) const;
 
-  // Calls visitor.offer(row, squared_distance) for every row whose squared
-  // distance to `query` is below visitor.limit(), and maybe for others.
-  // limit() may shrink as rows are offered; it is re-read. The distances
-  // passed are summed in dim order over the tree's dims.
+  // Calls visitor.offer(row, coords) for every row whose squared distance to
+  // `query` (summed in dim order over the tree's dims) is below
+  // visitor.limit(), and maybe for others; `coords` are the row's values,
+  // the tree's copy. limit() may shrink as rows are offered; it is re-read.
   template <class Visitor>
   void search(const double* query, Visitor& visitor) const {
-    if (nodes_.empty()) return;
-    if (box_distance(0, query) < visitor.limit()) search(0, query, visitor);
+    if (records_.empty()) return;
+    const double limit = visitor.limit();
+    if (box_distance(0, query, limit) < limit) visit(0, query, visitor);
   }
 
  private:
-  struct Node {
-    std::uint32_t begin = 0, end = 0;  // slots
-    std::uint32_t left = 0;            // children: left and left + 1; 0 for a leaf
-  };
+  // A node's record, kRecordHeader words then lo[dims], hi[dims] as float bits.
+  static constexpr std::size_t kRecordHeader = 4;  // begin, end, left (0: a leaf), unused
+  const std::uint32_t* record(std::uint32_t node) const {
+    return records_.data() + std::size_t(node) * stride_;
+  }
 
-  // Fills node `node` with slots [begin, end) of `order` and its subtree.
+  // Fills node `node` with slots [begin, end) of `order` and its subtree;
+  // its exact box goes to boxes[node].
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-             std::vector<std::uint32_t>& order, const double* coords);
+             std::vector<std::uint32_t>& order, const double* coords, std::vector<double>& boxes,
+             std::vector<std::uint32_t>& links);
 
-  double* box_lo(std::uint32_t node) { return boxes_.data() + std::size_t(node) * 2 * dims_; }
-  double* box_hi(std::uint32_t node) { return box_lo(node) + dims_; }
-
-  double box_distance(std::uint32_t node, const double* q) const {
-    const double* lo = boxes_.data() + std::size_t(node) * 2 * dims_;
-    const double* hi = lo + dims_;
+  // The squared distance from q to the node's box, or a partial sum of it
+  // that already reaches `limit` (the terms are non-negative: the full sum
+  // would too, and the node is pruned either way).
+  double box_distance(std::uint32_t node, const double* q, double limit) const {
+    const std::uint32_t* lo = record(node) + kRecordHeader;
+    const std::uint32_t* hi = lo + dims_;
     double s = 0;
     for (std::size_t d = 0; d < dims_; ++d) {
-      const double out = q[d] < lo[d] ? lo[d] - q[d] : (q[d] > hi[d] ? q[d] - hi[d] : 0.0);
+      const double l = std::bit_cast<float>(lo[d]);
+      const double h = std::bit_cast<float>(hi[d]);
+      const double out = q[d] < l ? l - q[d] : (q[d] > h ? q[d] - h : 0.0);
       s += out * out;
+      if (s >= limit) return s;
     }
     return s;
   }
 
   template <class Visitor>
-  void search(std::uint32_t node, const double* q, Visitor& visitor) const {
-    const Node& n = nodes_[node];
-    if (n.left == 0) {
+  void visit(std::uint32_t node, const double* q, Visitor& visitor) const {
+    const std::uint32_t* r = record(node);
+    const std::uint32_t left = r[2];
+    if (left == 0) {
       double limit = visitor.limit();
-      for (std::uint32_t i = n.begin; i < n.end; ++i) {
+      for (std::uint32_t i = r[0]; i < r[1]; ++i) {
         const double* p = points_.data() + std::size_t(i) * dims_;
         double s = 0;
         for (std::size_t d = 0; d < dims_; ++d) {
@@ -79,27 +99,28 @@ class TightKdTree {
           s += diff * diff;
         }
         if (s < limit) {
-          visitor.offer(rows_[i], s);
+          visitor.offer(rows_[i], p);
           limit = visitor.limit();
         }
       }
       return;
     }
     // The nearer box first: it lowers the limit that prunes the other.
-    const double a = box_distance(n.left, q);
-    const double b = box_distance(n.left + 1, q);
+    const double limit = visitor.limit();
+    const double a = box_distance(left, q, limit);
+    const double b = box_distance(left + 1, q, limit);
     const bool left_first = a <= b;
-    const std::uint32_t first = left_first ? n.left : n.left + 1;
-    const std::uint32_t second = left_first ? n.left + 1 : n.left;
-    if ((left_first ? a : b) < visitor.limit()) search(first, q, visitor);
-    if ((left_first ? b : a) < visitor.limit()) search(second, q, visitor);
+    const std::uint32_t first = left_first ? left : left + 1;
+    const std::uint32_t second = left_first ? left + 1 : left;
+    if ((left_first ? a : b) < limit) visit(first, q, visitor);
+    if ((left_first ? b : a) < visitor.limit()) visit(second, q, visitor);
   }
 
   std::size_t dims_ = 0;
-  std::vector<Node> nodes_;
-  std::vector<double> boxes_;        // per node: lo[dims], hi[dims]
-  std::vector<double> points_;       // rows in slot order
-  std::vector<std::uint32_t> rows_;  // slot -> row given to the constructor
+  std::size_t stride_ = 0;               // words per record
+  std::vector<std::uint32_t> records_;   // per node, see record()
+  std::vector<double> points_;           // rows in slot order
+  std::vector<std::uint32_t> rows_;      // slot -> row given to the constructor
 };
 
 }  // namespace tooluse::learning

@@ -281,7 +281,7 @@ struct Radius {
   double r2;
   std::vector<std::uint32_t> rows;
   double limit() const { return r2; }
-  void offer(std::uint32_t row, double) { rows.push_back(row); }
+  void offer(std::uint32_t row, const double*) { rows.push_back(row); }
 };
 
 TEST(TightKdTree, OffersEveryRowWithinTheLimitAndCopiesRowsBack) {
