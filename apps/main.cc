@@ -1,5 +1,7 @@
 // tooluse: the command line of the laboratory. Thin: every subcommand parses
 // its options and calls the libraries; errors print one line and exit 1.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +30,13 @@ void use_installed_assets() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every block of 128 KiB or more is mapped on its own and unmapped when
+  // freed. glibc's default raises this threshold to the size of each large
+  // block freed (up to 32 MiB), after which a trial's large vectors (its
+  // models' data, the nearest-neighbour trees rebuilt as they merge) come
+  // from the heap, and the space they free stays resident, fragmented: 63 MB
+  // of a 300 000-iteration H1 trial's 340 MB peak (docs/benchmarks.md).
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   use_installed_assets();
   CLI::App app{
       "tooluse — curiosity-driven development of tool use (Forestier & Oudeyer 2016):\n"

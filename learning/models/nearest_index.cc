@@ -37,20 +37,29 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
   assert(static_cast<int>(point.size()) == dims_);
   const std::uint32_t id = count_++;
   if (deduplicate_) {
-    const std::uint64_t h = hash_point(point);
-    auto [lo, hi] = by_hash_.equal_range(h);
-    for (auto it = lo; it != hi; ++it) {
-      const double* p = points_->data() + std::size_t(it->second) * dims_;
+    if (2 * (first_id_.size() + 1) > slots_.size()) grow_slots();
+    const auto h = static_cast<std::uint32_t>(hash_point(point));
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t at = h & mask;
+    for (; slots_[at] != 0; at = (at + 1) & mask) {
+      if (slots_[at] >> 32 != h) continue;
+      const auto d = static_cast<std::uint32_t>(slots_[at] & 0xffffffffu) - 1;
+      const double* p = points_->data() + std::size_t(d) * dims_;
+      // Equal values (0.0 and -0.0 alike) are one point; at most one stored
+      // point equals this one, since equal points are stored once.
       if (std::equal(point.begin(), point.end(), p)) {  // a copy: reachable by a tie rule only
+        distinct_of_.push_back(d);
         if (keep_copies_) {
-          std::vector<std::uint32_t>& ids = copies_[it->second];
-          if (ids.empty()) ids.push_back(first_id_[it->second]);
+          std::vector<std::uint32_t>& ids = copies_[d];
+          if (ids.empty()) ids.push_back(first_id_[d]);
           ids.push_back(id);
         }
         return id;
       }
     }
-    by_hash_.emplace(h, static_cast<std::uint32_t>(first_id_.size()));
+    const auto d = static_cast<std::uint32_t>(first_id_.size());
+    slots_[at] = std::uint64_t(h) << 32 | (std::uint64_t(d) + 1);
+    distinct_of_.push_back(d);
   }
   points_->insert(points_->end(), point.begin(), point.end());
   first_id_.push_back(id);
@@ -66,15 +75,32 @@ Neighbour NearestIndex::nearest(std::span<const double> query) const {
 
 Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
   assert(count_ > 0);
-  std::vector<Neighbour> best;
-  search_->knn(query.data(), 1, best);
-  return best.front();
+  search_->knn(query.data(), 1, best_);
+  return best_.front();
 }
 
 std::span<const std::uint32_t> NearestIndex::copies(std::uint32_t d) const {
   assert(d < first_id_.size());
   if (auto it = copies_.find(d); it != copies_.end()) return it->second;
   return {&first_id_[d], 1};
+}
+
+void NearestIndex::grow_slots() {
+  std::vector<std::uint64_t> old(std::max<std::size_t>(64, 2 * slots_.size()), 0);
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (std::uint64_t s : old) {
+    if (s == 0) continue;
+    std::size_t at = (s >> 32) & mask;
+    while (slots_[at] != 0) at = (at + 1) & mask;
+    slots_[at] = s;
+  }
+}
+
+std::span<const double> NearestIndex::point(std::uint32_t id) const {
+  assert(id < count_);
+  const std::uint32_t d = deduplicate_ ? distinct_of_[id] : id;
+  return {points_->data() + std::size_t(d) * dims_, std::size_t(dims_)};
 }
 
 void NearestIndex::knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const {

@@ -43,6 +43,8 @@ class NearestIndex {
   // The ids of every copy of distinct point `d`, ascending. Without
   // keep_copies, only the first.
   std::span<const std::uint32_t> copies(std::uint32_t d) const;
+  // The point added as `id` (a view into the index's copy of its value).
+  std::span<const double> point(std::uint32_t id) const;
   // The k nearest, ordered by (distance, id); fewer if fewer are indexed.
   // With deduplication a distinct point appears once, under its first id.
   void knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const;
@@ -59,11 +61,17 @@ class NearestIndex {
   // the search's reference survives moving the index.
   std::unique_ptr<std::vector<double>> points_;
   std::vector<std::uint32_t> first_id_;  // insertion id of each distinct point
-  std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash_;  // hash -> distinct index
+  std::vector<std::uint32_t> distinct_of_;  // deduplicate: insertion id -> distinct index
+  // deduplicate: the distinct points by hash, open addressing, linear
+  // probing; a slot holds (32 bits of the hash) << 32 | (distinct index + 1),
+  // 0 when empty; at most half full.
+  std::vector<std::uint64_t> slots_;
+  void grow_slots();
   // keep_copies: distinct index -> ids of all its copies, for the points
   // seen more than once (most are seen once: no entry, no allocation).
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
   std::unique_ptr<BucketedSearch> search_;
+  mutable std::vector<Neighbour> best_;  // nearest()'s room
 };
 
 }  // namespace tooluse::learning

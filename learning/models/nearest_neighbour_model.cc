@@ -18,7 +18,6 @@ NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bo
 void NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y) {
   assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
   xs_.insert(xs_.end(), x.begin(), x.end());
-  ys_.insert(ys_.end(), y.begin(), y.end());
   ys_index_.add(y);
 }
 

@@ -44,7 +44,7 @@ class NearestNeighbourModel {
     return {xs_.data() + i * input_.size, std::size_t(input_.size)};
   }
   std::span<const double> y(std::size_t i) const {
-    return {ys_.data() + i * output_.size, std::size_t(output_.size)};
+    return ys_index_.point(static_cast<std::uint32_t>(i));
   }
 
   static constexpr double kNoiseFraction = 0.01;  // of each input dim's range
@@ -56,7 +56,8 @@ class NearestNeighbourModel {
   TieBreaker ties_;
   bool clip_noise_;
   std::vector<double> xs_;  // flat, insertion order
-  std::vector<double> ys_;
+  // The outputs: the index keeps each distinct value once (and which one
+  // each pair has), so the model keeps no copy of its own.
   NearestIndex ys_index_;
   // Lazily caught up with xs_ by forward(); logically const.
   mutable NearestIndex xs_index_;
