@@ -2,7 +2,15 @@
 // engine). Figures in docs/benchmarks.md, section "Learning".
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "learning/experiment/trial.h"
+#include "learning/models/nearest_index.h"
+#include "learning/models/random.h"
+#include "learning/models/space.h"
 
 namespace {
 
@@ -24,5 +32,84 @@ BENCHMARK_CAPTURE(BM_Trial, H0_GB, "H0-GB")->Arg(20000)->Unit(benchmark::kMillis
 BENCHMARK_CAPTURE(BM_Trial, H0_TR, "H0-TR")->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Trial, H1, "H1")->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Trial, H1_CL, "H1-CL")->Arg(20000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+// The nearest-neighbour index alone (learning/models/nearest_index.h): the
+// outcomes of a real trial's first 100 000 iterations in one space, indexed
+// as a model indexes its outputs (deduplicated), then queried at uniform
+// goals of that space, as an inverse is. Figures in docs/benchmarks.md,
+// section "Learning: the nearest-neighbour index".
+namespace {
+
+struct SpaceData {
+  tooluse::learning::SpaceDef space;
+  std::vector<double> points;  // flat, iteration order
+  std::size_t count = 0;
+};
+
+// condition x space -> the trial's outcomes in that space (computed once).
+const SpaceData& space_data(const char* condition, const char* space) {
+  static std::map<std::pair<std::string, std::string>, SpaceData> cache;
+  auto [it, fresh] = cache.try_emplace({condition, space});
+  if (!fresh) return it->second;
+  tooluse::learning::TrialConfig c;
+  c.condition = condition;
+  c.iterations = 100000;
+  c.seed = 1;
+  tooluse::learning::Trial t(c);
+  SpaceData& d = it->second;
+  d.space = tooluse::learning::sensory_space(t.environment().layout(), space);
+  const std::vector<int> columns = d.space.columns();
+  while (!t.finished()) {
+    t.step();
+    for (int j : columns) d.points.push_back(t.last().sensory[j]);
+    ++d.count;
+  }
+  return d;
+}
+
+tooluse::learning::NearestIndex build_index(const SpaceData& d) {
+  tooluse::learning::NearestIndex index(d.space.size, /*deduplicate=*/true);
+  for (std::size_t i = 0; i < d.count; ++i) {
+    index.add({d.points.data() + i * d.space.size, std::size_t(d.space.size)});
+  }
+  return index;
+}
+
+// Adding every outcome: hashing, bucketing, tree merges.
+void BM_NearestIndexAdd(benchmark::State& state, const char* condition, const char* space) {
+  const SpaceData& d = space_data(condition, space);
+  for (auto _ : state) {
+    tooluse::learning::NearestIndex index = build_index(d);
+    benchmark::DoNotOptimize(index.distinct());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.count));
+}
+
+// nearest_distinct() at 4096 uniform goals of the space, cycled.
+void BM_NearestIndexQuery(benchmark::State& state, const char* condition, const char* space) {
+  const SpaceData& d = space_data(condition, space);
+  const tooluse::learning::NearestIndex index = build_index(d);
+  tooluse::learning::Random random(7);
+  std::vector<std::vector<double>> goals(4096);
+  for (auto& g : goals) random.uniform_in(d.space.bounds, g);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(index.nearest_distinct(goals[i++ % goals.size()]));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["distinct"] = static_cast<double>(index.distinct());
+}
+
+BENCHMARK_CAPTURE(BM_NearestIndexAdd, H1_hand, "H1", "hand")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NearestIndexAdd, H1_stick1, "H1", "stick1")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NearestIndexAdd, H0_GB_sensory, "H0-GB", "sensory")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NearestIndexQuery, H1_hand, "H1", "hand")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NearestIndexQuery, H1_stick1, "H1", "stick1")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NearestIndexQuery, H0_GB_sensory, "H0-GB", "sensory")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
