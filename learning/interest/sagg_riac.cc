@@ -78,15 +78,23 @@ void SaggRiac::sample_goal(Random& random, std::vector<double>& goal) {
   // cached (index_leaves, leaf_changed, split) and recomputed only where
   // they changed, by the same expressions in the same order: the total and
   // the pick are those of computing everything anew at every draw.
-  double max_v = 0;
-  for (double x : leaf_value_) max_v = std::max(max_v, x);
+  // The maximum in four independent running maxima (a chain of dependent
+  // maxsd was half of a draw's time): the largest value is the same in any
+  // order, and a NaN never enters (std::max(m, NaN) is m), as before.
+  const std::size_t count = leaves_.size();
+  double m[4] = {0, 0, 0, 0};
+  std::size_t at = 0;
+  for (; at + 4 <= count; at += 4) {
+    for (std::size_t j = 0; j < 4; ++j) m[j] = std::max(m[j], leaf_value_[at + j]);
+  }
+  for (; at < count; ++at) m[0] = std::max(m[0], leaf_value_[at]);
+  const double max_v = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
   if (max_v == 0) {
     // Nothing learnt yet anywhere: uniform in the whole box (departure from
     // the library's greedy descent, which favours the upper child on ties).
     random.uniform_in(space_.bounds, goal);
     return;
   }
-  const std::size_t count = leaves_.size();
   const double divisor = params_.temperature * max_v;
   if (divisor != weight_divisor_) {
     for (std::size_t i = 0; i < count; ++i) leaf_weight_[i] = std::exp(leaf_value_[i] / divisor);
