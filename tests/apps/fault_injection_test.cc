@@ -141,7 +141,9 @@ TEST(FaultInjection, ADiskFullAtAnyMomentLosesNothingAndResumes) {
       }
       for (const auto& [name, text] : result_files(out)) {
         EXPECT_TRUE(expected.count(name)) << name;
-        if (expected.count(name)) EXPECT_EQ(text, expected.at(name)) << name << " is half-written";
+        if (expected.count(name)) {
+          EXPECT_EQ(text, expected.at(name)) << name << " is half-written";
+        }
       }
       EXPECT_EQ(temporaries(out), std::vector<std::string>{});
       // Space back: the same command with --resume finishes the run.
@@ -186,7 +188,9 @@ TEST(FaultInjection, AFolderMadeReadOnlyMidRunStopsTheRunThatResumesOnceWritable
   const fs::path out = home / "run";
   fs::create_directories(home);
   const int uid = geteuid() == 0 ? static_cast<int>(kNobody) : -1;
-  if (uid >= 0) ASSERT_EQ(chown(home.c_str(), kNobody, kNobody), 0);
+  if (uid >= 0) {
+    ASSERT_EQ(chown(home.c_str(), kNobody, kNobody), 0);
+  }
   const std::string log = (home.parent_path() / "fault_readonly.log").string();
   if (uid >= 0 && exit_code_of(spawn_tooluse("conditions", log, uid)) != 0) {
     GTEST_SKIP() << "the user nobody cannot run " << TOOLUSE_BIN

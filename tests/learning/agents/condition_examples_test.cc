@@ -73,7 +73,9 @@ TEST(ConditionExamples, FlatOnDeclaredColumnsIsTheAuthorsFRGB) {
   while (!mine.finished()) {
     mine.step();
     theirs.step();
-    if (!mine.last().bootstrap) EXPECT_EQ(mine.last().production.goal.size(), 15u);
+    if (!mine.last().bootstrap) {
+      EXPECT_EQ(mine.last().production.goal.size(), 15u);
+    }
     ASSERT_EQ(mine.last().production.motor, theirs.last().production.motor);
   }
   EXPECT_EQ(mine.tables().exploration.back().cells, theirs.tables().exploration.back().cells);
