@@ -233,3 +233,19 @@ def test_a_damaged_samples_header_is_refused(copy):
     # Truncated data: as before, refused.
     samples.write_bytes(pristine[:-8])
     refused(copy, rf"samples.npy': holds {data_bytes - 8} bytes of data")
+
+
+def test_the_report_reads_the_tables_by_the_same_columns():
+    """The report (apps/report, which runs without this module) keeps its own
+    copy of the tables' columns and spaces: the two must not drift apart."""
+    import importlib.util
+    import sys
+    from conftest import SOURCE_DIR
+    path = SOURCE_DIR / "apps" / "report" / "tooluse_report" / "runs.py"
+    spec = importlib.util.spec_from_file_location("report_runs", path)
+    report_runs = importlib.util.module_from_spec(spec)
+    sys.modules["report_runs"] = report_runs  # dataclasses look their module up
+    spec.loader.exec_module(report_runs)
+    from tooluse import runs
+    assert report_runs.COLUMNS == runs._COLUMNS
+    assert report_runs.SPACES == runs._SPACES
