@@ -313,32 +313,10 @@ TEST(ReportCommand, ReportsARealSweep) {
 // tool_choices.csv has goal_1..goal_6, and Fig. 5 (goals in the plane) is
 // left out rather than failing the report (it ended with a KeyError).
 TEST(ReportCommand, AChoiceInASpaceThatIsNotAPlaneHasNoFigFive) {
-  const fs::path dir = fresh("wide_choice_conditions");
-  fs::create_directories(dir);
-  std::ofstream(dir / "arch.toml") << R"(description = "two producers of stick1"
-[[module]]
-name = "a"
-input = "motor"
-output = "hand"
-[[module]]
-name = "b"
-input = "hand"
-output = "stick1"
-[[module]]
-name = "c"
-input = "motor"
-output = "stick1"
-[[module]]
-name = "d"
-input = "stick1"
-output = "object"
-[choice]
-rule = "random"
-)";
-  std::ofstream(dir / "Wide.toml") << "description = \"wide\"\narchitecture = \"arch.toml\"\n"
-                                      "module_choice = \"random\"\n";
+  const std::string condition =
+      std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/wide-choice/Wide.toml";
   const fs::path out = fresh("wide_choice_sweep");
-  ASSERT_EQ(run_tooluse("sweep --conditions " + (dir / "Wide.toml").string() +
+  ASSERT_EQ(run_tooluse("sweep --conditions " + condition +
                         " --trials 1 --iterations 800 --out " + out.string())
                 .exit_code,
             0);

@@ -185,32 +185,10 @@ output = "stick2"
 // A choice among producers of a 6-D space (stick 1): samples.npy gives the
 // choice point all its columns (the study's is 2-D).
 TEST(Experiment, SamplesOfAWideChoiceSpace) {
-  const fs::path dir = fresh("wide_choice");
-  fs::create_directories(dir);
-  std::ofstream(dir / "arch.toml") << R"(description = "two producers of stick1"
-[[module]]
-name = "a"
-input = "motor"
-output = "hand"
-[[module]]
-name = "b"
-input = "hand"
-output = "stick1"
-[[module]]
-name = "c"
-input = "motor"
-output = "stick1"
-[[module]]
-name = "d"
-input = "stick1"
-output = "object"
-[choice]
-rule = "random"
-)";
-  std::ofstream(dir / "Wide.toml") << "description = \"wide\"\narchitecture = \"arch.toml\"\n"
-                                      "module_choice = \"random\"\n";
+  const std::string condition =
+      std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/wide-choice/Wide.toml";
   const fs::path out = fresh("wide_choice_run");
-  RunOptions o = options(out, (dir / "Wide.toml").string(), 800);
+  RunOptions o = options(out, condition, 800);
   o.log_samples = true;
   run_experiment(o);
   const std::string npy = contents(out).at("samples.npy");
