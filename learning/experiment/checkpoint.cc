@@ -20,12 +20,6 @@ namespace {
 constexpr char kMagic[] = "tooluse-checkpoint-2";
 constexpr char kMagicFormat1[] = "tooluse-checkpoint-1";
 
-// Every value of the profile file the run reads, in a canonical text: the
-// configuration names the profile, this says what it held.
-std::string profile_values(const Trial& trial) {
-  return core::canonical_toml(*trial.environment().profile().document);
-}
-
 void put_text(std::ostream& out, const std::string& text) {
   const std::uint64_t size = text.size();
   out.write(reinterpret_cast<const char*>(&size), sizeof size);
@@ -74,6 +68,10 @@ std::string read_whole(const fs::path& p) {
 }
 
 }  // namespace
+
+std::string profile_values(const Trial& trial) {
+  return core::canonical_toml(*trial.environment().profile().document);
+}
 
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h) {
   const auto* p = static_cast<const unsigned char*>(data);

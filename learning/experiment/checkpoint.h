@@ -59,6 +59,11 @@ class Checkpoint {
   std::string buffer_;
 };
 
+// Every value of the profile file the trial reads, in a canonical text
+// (core/toml_canonical.h): the configuration names the profile, this says
+// what it held. The snapshot records it; a finished run, its fnv1a.
+std::string profile_values(const Trial& trial);
+
 // FNV-1a, 64 bits, continued from `h`.
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull);
 

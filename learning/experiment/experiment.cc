@@ -14,7 +14,6 @@
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "core/host.h"
-#include "core/toml_canonical.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_writer.h"
 
@@ -50,7 +49,7 @@ bool empty_folder(const fs::path& p) {
 // a finished run records it, so that a sweep resumed after the profile was
 // edited does not mix trials of two profiles under one name.
 std::string profile_fingerprint(const Trial& trial) {
-  const std::string values = core::canonical_toml(*trial.environment().profile().document);
+  const std::string values = profile_values(trial);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx",
                 static_cast<unsigned long long>(fnv1a(values.data(), values.size())));
