@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "core/error.h"
 
 namespace tooluse::sim {
@@ -24,8 +26,10 @@ std::string edited_profile(const std::string& from, const std::string& to) {
   std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "not in paper.toml: " << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  std::string path =
-      testing::TempDir() + "/edited_" + std::to_string(std::hash<std::string>{}(to)) + ".toml";
+  // CTest runs each test in its own process, in parallel: the name holds the
+  // process and both texts, so two tests never write one file.
+  std::string path = testing::TempDir() + "/edited_" + std::to_string(::getpid()) + "_" +
+                     std::to_string(std::hash<std::string>{}(from + '\0' + to)) + ".toml";
   std::ofstream(path) << text;
   return path;
 }
