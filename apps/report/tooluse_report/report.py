@@ -4,7 +4,6 @@ REPORT/report.md with its figures and tables (default REPORT = DIR/report)."""
 from __future__ import annotations
 
 import argparse
-import itertools
 import os
 import shutil
 import subprocess
@@ -271,7 +270,8 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     return md, out_tables
 
 
-def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path, fig_dir: Path) -> list[str]:
+def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path,
+                fig_dir: Path) -> tuple[list[str], pd.DataFrame]:
     labelled = {setting_label(s): by for s, by in groups.items()}
     path = fig_dir / "settings-comparison.png"
     figures.settings_comparison(labelled, path)
@@ -279,20 +279,12 @@ def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path, fig_dir: P
           "Final exploration of each condition under each setting (engine and contact mode, "
           "learning rule and interest measure, profile, iterations), mean and standard "
           "deviation over trials.", "", f"![settings]({path.relative_to(out)})", ""]
-    rows = []
-    for (la, a), (lb, b) in itertools.combinations(labelled.items(), 2):
-        for cond in figures.ordered_conditions(set(a) & set(b)):
-            groups_by_space = {space: {la: [r.final_exploration()[space] for r in a[cond]],
-                                       lb: [r.final_exploration()[space] for r in b[cond]]}
-                               for space in SPACES}
-            t = tables.mann_whitney_table(groups_by_space, [(la, lb)])
-            t.insert(0, "condition", cond)
-            rows.append(t)
-    if rows:
-        t = pd.concat(rows, ignore_index=True)
+    t = tables.settings_tests(labelled)
+    if not t.empty:
         md += ["Mann-Whitney U tests between settings, per condition and space (Holm over the "
-               "spaces of one condition and pair):", "", tables.markdown(t), ""]
-    return md
+               "spaces of one condition and pair; `settings_tests.csv`):", "",
+               tables.markdown(t), ""]
+    return md, t
 
 
 def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
@@ -353,14 +345,19 @@ def write_report(root: Path, out: Path, tooluse: str | None,
                     all_tables.append((name, label, df))
         if len(distances) > 1:
             md += _authors_summary(distances)
+        names = {n for n, _, _ in all_tables}
         if len(groups) > 1:
-            md += _comparison(groups, tmp, fig_dir)
+            section, settings = _comparison(groups, tmp, fig_dir)
+            md += section
+            if not settings.empty:  # its rows name their two settings
+                settings.to_csv(tmp / "settings_tests.csv", index=False)
+                names.add("settings_tests")
         for name in sorted({n for n, _, _ in all_tables}):
             frames = [df.assign(setting=label) for n, label, df in all_tables if n == name]
             pd.concat(frames, ignore_index=True).to_csv(tmp / f"{name}.csv", index=False)
         md += ["## Files", "",
                "Tables as CSV beside this file: " +
-               ", ".join(f"`{n}.csv`" for n in sorted({n for n, _, _ in all_tables})) + ".",
+               ", ".join(f"`{n}.csv`" for n in sorted(names)) + ".",
                "", f"Report written in {time.time() - start:.1f} s."]
         (tmp / "report.md").write_text("\n".join(md) + "\n")
         if out.exists():

@@ -4,6 +4,7 @@ tool-choice counts, and the Fig. 5 statistic."""
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -38,9 +39,13 @@ def exploration_summary(by_condition: dict[str, list[Run]]) -> pd.DataFrame:
 
 
 def mann_whitney_table(groups: dict[str, list[float]] | dict[str, dict[str, list[float]]],
-                       pairs: list[tuple[str, str]]) -> pd.DataFrame:
-    """groups: space -> condition -> values. One row per (space, pair) present;
-    Holm's adjustment runs over the pairs of one space (one family per space)."""
+                       pairs: list[tuple[str, str]], holm_over: str = "pairs") -> pd.DataFrame:
+    """groups: space -> condition -> values. One row per (space, pair) present.
+    Holm's adjustment runs over the pairs of one space (holm_over="pairs":
+    one family per space), or over every row of the table (holm_over="all",
+    e.g. the spaces of one pair)."""
+    if holm_over not in ("pairs", "all"):
+        raise ValueError(f"holm_over: 'pairs' or 'all', not {holm_over!r}")
     rows = []
     for space, values in groups.items():
         family = []
@@ -53,15 +58,39 @@ def mann_whitney_table(groups: dict[str, list[float]] | dict[str, dict[str, list
                            "median_b": float(np.median(values[b])) * 100,
                            "U": r.u, "p": r.p, "method": r.method,
                            "rank_biserial": r.rank_biserial})
-        adjusted = stats.holm([row["p"] for row in family])
-        for row, p_holm in zip(family, adjusted):
-            row["p_holm"] = p_holm
-            row["stars"] = stats.stars(row["p"])
-            row["stars_holm"] = stats.stars(p_holm)
         rows.extend(family)
+        if holm_over == "pairs":
+            _adjust(family)
+    if holm_over == "all":
+        _adjust(rows)
     columns = ["space", "a", "b", "n_a", "n_b", "median_a", "median_b", "U", "p", "p_holm",
                "stars", "stars_holm", "rank_biserial", "method"]
     return pd.DataFrame(rows, columns=columns)
+
+
+def _adjust(family: list[dict]) -> None:
+    """Holm-adjusts one family of test rows in place."""
+    adjusted = stats.holm([row["p"] for row in family])
+    for row, p_holm in zip(family, adjusted):
+        row["p_holm"] = p_holm
+        row["stars"] = stats.stars(row["p"])
+        row["stars_holm"] = stats.stars(p_holm)
+
+
+def settings_tests(labelled: dict[str, dict[str, list[Run]]]) -> pd.DataFrame:
+    """Mann-Whitney U tests of final exploration between every two settings
+    (label -> condition -> runs), per condition both ran and per space; Holm
+    over the spaces of one condition and pair of settings."""
+    rows = []
+    for (la, a), (lb, b) in itertools.combinations(labelled.items(), 2):
+        for cond in ordered_conditions(set(a) & set(b)):
+            groups = {space: {la: [r.final_exploration()[space] for r in a[cond]],
+                              lb: [r.final_exploration()[space] for r in b[cond]]}
+                      for space in SPACES}
+            t = mann_whitney_table(groups, [(la, lb)], holm_over="all")
+            t.insert(0, "condition", cond)
+            rows.append(t)
+    return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
 
 
 def condition_tests(by_condition: dict[str, list[Run]]) -> pd.DataFrame:

@@ -89,6 +89,13 @@ def test_two_contact_modes_are_reported_apart_and_compared(sweep, tmp_path):
     assert "## paper, box2d-physical" in text
     assert "## Comparison of settings" in text
     assert (tmp_path / "r" / "figures" / "settings-comparison.png").exists()
+    # The tests between the settings: Holm over the five spaces of one
+    # condition and pair (the smallest p times 5, never below the raw p).
+    t = pd.read_csv(tmp_path / "r" / "settings_tests.csv")
+    h1 = t[t["condition"] == "H1"]
+    assert sorted(h1["space"]) == sorted(runs.SPACES)
+    assert h1["p_holm"].min() == pytest.approx(min(1, h1["p"].min() * 5))
+    assert (h1["p_holm"] >= h1["p"]).all()
 
 
 def test_unfinished_runs_are_left_out_with_a_warning(sweep):
