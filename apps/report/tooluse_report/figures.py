@@ -161,7 +161,8 @@ def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> 
     """Final exploration per condition under each setting (labels -> condition -> runs)."""
     labels = list(curves)
     conditions = ordered_conditions({c for by in curves.values() for c in by})
-    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), 3.6))
+    fig, axes = plt.subplots(1, len(SPACES),
+                             figsize=(4.0 * len(SPACES), 3.6 + 0.25 * len(labels)))
     width = 0.8 / max(1, len(labels))
     for ax, space in zip(axes, SPACES):
         for k, label in enumerate(labels):
@@ -177,7 +178,10 @@ def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> 
         ax.set_title(SPACE_TITLES[space])
         ax.grid(alpha=0.3, axis="y")
     axes[0].set_ylabel("final exploration (% of cells)")
-    axes[-1].legend(fontsize=7)
-    fig.tight_layout()
+    # Below the panels: setting labels are long, and inside a panel the
+    # legend hid its bars.
+    handles, names = axes[0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="lower center", ncol=1, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.06 * len(labels) + 0.02, 1, 1))
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
