@@ -161,8 +161,10 @@ def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> 
     """Final exploration per condition under each setting (labels -> condition -> runs)."""
     labels = list(curves)
     conditions = ordered_conditions({c for by in curves.values() for c in by})
-    fig, axes = plt.subplots(1, len(SPACES),
-                             figsize=(4.0 * len(SPACES), 3.6 + 0.25 * len(labels)))
+    # Room below the panels for the legend, one line per setting (inches).
+    legend_height = 0.25 + 0.17 * len(labels)
+    height = 3.4 + legend_height
+    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), height))
     width = 0.8 / max(1, len(labels))
     for ax, space in zip(axes, SPACES):
         for k, label in enumerate(labels):
@@ -182,6 +184,6 @@ def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> 
     # legend hid its bars.
     handles, names = axes[0].get_legend_handles_labels()
     fig.legend(handles, names, loc="lower center", ncol=1, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.06 * len(labels) + 0.02, 1, 1))
+    fig.tight_layout(rect=(0, legend_height / height, 1, 1))
     fig.savefig(path, dpi=DPI)
     plt.close(fig)

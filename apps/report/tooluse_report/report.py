@@ -352,7 +352,7 @@ def write_report(root: Path, out: Path, tooluse: str | None,
             if not settings.empty:  # its rows name their two settings
                 settings.to_csv(tmp / "settings_tests.csv", index=False)
                 names.add("settings_tests")
-        for name in sorted({n for n, _, _ in all_tables}):
+        for name in sorted(names - {"settings_tests"}):
             frames = [df.assign(setting=label) for n, label, df in all_tables if n == name]
             pd.concat(frames, ignore_index=True).to_csv(tmp / f"{name}.csv", index=False)
         md += ["## Files", "",
