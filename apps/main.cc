@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
   // freed. glibc's default raises this threshold to the size of each large
   // block freed (up to 32 MiB), after which a trial's large vectors (its
   // models' data, the nearest-neighbour trees rebuilt as they merge) come
-  // from the heap, and the space they free stays resident, fragmented: 63 MB
-  // of a 300 000-iteration H1 trial's 340 MB peak (docs/benchmarks.md).
+  // from the heap, and the space they free stays resident, fragmented: the
+  // threshold alone took a 300 000-iteration H1 trial's peak from 326 to
+  // 270 MB (docs/benchmarks.md).
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   use_installed_assets();
   CLI::App app{

@@ -73,7 +73,7 @@ class SaggRiac final : public InterestModel {
   std::vector<double> leaf_value_;    // progress * volume
   std::vector<double> leaf_weight_;   // exp(value / weight_divisor_)
   std::vector<double> prefix_;        // running sums of leaf_weight_, in order
-  double weight_divisor_ = 0;         // temperature * max value of the weights; 0: none yet
+  double weight_divisor_ = 0;         // temperature * the largest leaf value; 0: none yet
   std::size_t prefix_from_ = 0;       // prefix_ is valid below this position
   std::vector<int> stale_;            // leaves (node indices) whose weight is stale
   mutable std::vector<double> progress_scratch_;

@@ -71,7 +71,7 @@ class NearestIndex {
   // seen more than once (most are seen once: no entry, no allocation).
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
   std::unique_ptr<BucketedSearch> search_;
-  mutable std::vector<Neighbour> best_;  // nearest()'s room
+  mutable std::vector<Neighbour> best_;  // nearest_distinct()'s room
 };
 
 }  // namespace tooluse::learning
