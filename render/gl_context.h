@@ -4,10 +4,16 @@
 // a context needs no window and no surface of its own. Today it is OSMesa
 // (render/osmesa_context.cc); when Mesa drops OSMesa (25.1), an EGL
 // surfaceless context (EGL_MESA_platform_surfaceless + eglMakeCurrent with
-// EGL_NO_SURFACE) implements the same two functions and nothing else
-// changes.
+// EGL_NO_SURFACE) implements the same three functions (its GL entry points
+// from eglGetProcAddress) and nothing else changes.
+//
+// The context also hands out the GL entry points (render/gl_api.h): OSMesa's
+// library is loaded when the first context is made, not when the program
+// starts, so that processes which never render do not pay for it.
 #include <memory>
 #include <string>
+
+#include "render/gl_api.h"
 
 namespace tooluse::render {
 
@@ -20,9 +26,13 @@ class GlContext {
   virtual void make_current() = 0;
   // "renderer, GL version", for benchmarks and error messages.
   virtual std::string description() const = 0;
+  // The GL functions to draw with while this context is current.
+  virtual const GlApi& gl() const = 0;
 };
 
-// A new OSMesa context (~5-100 ms). Throws std::runtime_error on failure.
+// A new OSMesa context (~5-100 ms; the first also loads libOSMesa). Throws
+// std::runtime_error on failure, naming the library and the package to
+// install when it cannot be loaded.
 std::unique_ptr<GlContext> create_osmesa_context();
 
 // The process's single context, created on first use and current on the

@@ -1,10 +1,8 @@
 #include "render/painter.h"
 
-// OSMesa (and libOpenGL, for an EGL context) export the GL 3 entry points
-// directly, so no loader is needed.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
+// The GL functions are the context's (render/gl_api.h): the program is not
+// linked against a GL library.
+#include "render/gl_api.h"
 
 #include <algorithm>
 #include <array>
@@ -22,8 +20,8 @@ constexpr int kAtlasSize = 1024;      // texels per side, 1 MB of coverage
 constexpr int kSolid = 4;             // the atlas's top-left kSolid x kSolid texels are opaque
 constexpr int kMaxGlyphPixels = 256;  // larger text (a tiny --view) is left out
 
-void check_gl(const char* where) {
-  const GLenum e = glGetError();
+void check_gl(const GlApi& gl, const char* where) {
+  const GLenum e = gl.GetError();
   if (e != GL_NO_ERROR) {
     char text[96];
     std::snprintf(text, sizeof text, "OpenGL error 0x%04x in %s", e, where);
@@ -204,33 +202,33 @@ bool opaque(const Shape& s) {
 }  // namespace
 
 Painter::Painter(GlContext& context, const Style& style)
-    : context_(context), style_(style), font_(style.font) {
+    : context_(context), gl_(context.gl()), style_(style), font_(style.font) {
   context_.make_current();
-  glGenTextures(1, &atlas_);
-  glBindTexture(GL_TEXTURE_2D, atlas_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.GenTextures(1, &atlas_);
+  gl_.BindTexture(GL_TEXTURE_2D, atlas_);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   const std::vector<std::uint8_t> zeros(static_cast<std::size_t>(kAtlasSize) * kAtlasSize, 0);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, kAtlasSize, kAtlasSize, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, kAtlasSize, kAtlasSize, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
                zeros.data());
   reset_atlas();
-  check_gl("creating the glyph atlas");
+  check_gl(gl_, "creating the glyph atlas");
 }
 
 Painter::~Painter() {
   context_.make_current();
   release_target();
-  glDeleteTextures(1, &atlas_);
+  gl_.DeleteTextures(1, &atlas_);
 }
 
 void Painter::reset_atlas() {
   const std::vector<std::uint8_t> solid(kSolid * kSolid, 255);
-  glBindTexture(GL_TEXTURE_2D, atlas_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kSolid, kSolid, GL_ALPHA, GL_UNSIGNED_BYTE, solid.data());
+  gl_.BindTexture(GL_TEXTURE_2D, atlas_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kSolid, kSolid, GL_ALPHA, GL_UNSIGNED_BYTE, solid.data());
   slots_.clear();
   shelf_x_ = kSolid + 1;
   shelf_y_ = 0;
@@ -254,9 +252,9 @@ const Painter::Slot& Painter::place_glyph(char32_t c, int pixels, const Glyph& g
     shelf_h_ = 0;
   }
   const Slot slot{shelf_x_, shelf_y_};
-  glBindTexture(GL_TEXTURE_2D, atlas_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, slot.x, slot.y, g.width, g.rows, GL_ALPHA, GL_UNSIGNED_BYTE,
+  gl_.BindTexture(GL_TEXTURE_2D, atlas_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, slot.x, slot.y, g.width, g.rows, GL_ALPHA, GL_UNSIGNED_BYTE,
                   g.coverage.data());
   shelf_x_ += g.width + 1;  // a texel apart: no bleeding between glyphs
   shelf_h_ = std::max(shelf_h_, g.rows);
@@ -264,9 +262,9 @@ const Painter::Slot& Painter::place_glyph(char32_t c, int pixels, const Glyph& g
 }
 
 void Painter::release_target() {
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (colour_) glDeleteRenderbuffers(1, &colour_);
-  if (stencil_) glDeleteRenderbuffers(1, &stencil_);
+  if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+  if (colour_) gl_.DeleteRenderbuffers(1, &colour_);
+  if (stencil_) gl_.DeleteRenderbuffers(1, &stencil_);
   fbo_ = colour_ = stencil_ = 0;
   width_ = height_ = 0;
 }
@@ -274,25 +272,25 @@ void Painter::release_target() {
 void Painter::prepare_target(int width, int height) {
   if (width == width_ && height == height_) return;
   release_target();
-  glGenFramebuffers(1, &fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glGenRenderbuffers(1, &colour_);
-  glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+  gl_.GenFramebuffers(1, &fbo_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl_.GenRenderbuffers(1, &colour_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, colour_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
   // Depth is unused, but packed depth-stencil is the format every driver
   // takes, and clearing both together is the fast path (measured).
-  glGenRenderbuffers(1, &stencil_);
-  glBindRenderbuffer(GL_RENDERBUFFER, stencil_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  gl_.GenRenderbuffers(1, &stencil_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, stencil_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_);
+  const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     char text[96];
     std::snprintf(text, sizeof text, "framebuffer %dx%d incomplete: 0x%04x", width, height, status);
     throw std::runtime_error(text);
   }
-  check_gl("creating the framebuffer");
+  check_gl(gl_, "creating the framebuffer");
   width_ = width;
   height_ = height;
 }
@@ -384,10 +382,10 @@ void Painter::add_text(const Text& text, const View& view, std::vector<Vertex>& 
 
 void Painter::draw(const std::vector<Vertex>& v) {
   if (v.empty()) return;
-  glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].x);
-  glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].u);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+  gl_.VertexPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].x);
+  gl_.TexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].u);
+  gl_.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
+  gl_.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
 }
 
 void Painter::flush() {
@@ -398,31 +396,31 @@ void Painter::flush() {
 Image Painter::paint(const DrawList& list, const View& view) {
   context_.make_current();
   prepare_target(view.width(), view.height());
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glViewport(0, 0, width_, height_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl_.Viewport(0, 0, width_, height_);
+  gl_.MatrixMode(GL_PROJECTION);
+  gl_.LoadIdentity();
   const ViewBox& box = view.box();
-  glOrtho(box.xmin, box.xmax, box.ymin, box.ymax, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, atlas_);
+  gl_.Ortho(box.xmin, box.xmax, box.ymin, box.ymax, -1, 1);
+  gl_.MatrixMode(GL_MODELVIEW);
+  gl_.LoadIdentity();
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.Enable(GL_TEXTURE_2D);
+  gl_.BindTexture(GL_TEXTURE_2D, atlas_);
   // Alpha textures: the colour is the vertex's, the alpha the product.
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl_.EnableClientState(GL_VERTEX_ARRAY);
+  gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+  gl_.EnableClientState(GL_COLOR_ARRAY);
   const Rgba& bg = list.background;
-  glClearColor(bg.r, bg.g, bg.b, 1);
-  glClearStencil(0);
-  glClearDepth(1);
-  glStencilMask(0xFF);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl_.ClearColor(bg.r, bg.g, bg.b, 1);
+  gl_.ClearStencil(0);
+  gl_.ClearDepth(1);
+  gl_.StencilMask(0xFF);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   stencil_ref_ = 0;
 
   const double ppu = view.pixels_per_unit();
@@ -439,34 +437,34 @@ Image Painter::paint(const DrawList& list, const View& view) {
       single_.clear();
       tessellate(shape, ppu, single_);
       if (++stencil_ref_ > 255) {
-        glClear(GL_STENCIL_BUFFER_BIT);
+        gl_.Clear(GL_STENCIL_BUFFER_BIT);
         stencil_ref_ = 1;
       }
-      glEnable(GL_STENCIL_TEST);
-      glStencilFunc(GL_NOTEQUAL, stencil_ref_, 0xFF);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      gl_.Enable(GL_STENCIL_TEST);
+      gl_.StencilFunc(GL_NOTEQUAL, stencil_ref_, 0xFF);
+      gl_.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       draw(single_);
-      glDisable(GL_STENCIL_TEST);
+      gl_.Disable(GL_STENCIL_TEST);
     }
   }
   flush();
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisable(GL_TEXTURE_2D);
-  glDisable(GL_BLEND);
-  check_gl("drawing");
+  gl_.DisableClientState(GL_COLOR_ARRAY);
+  gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+  gl_.DisableClientState(GL_VERTEX_ARRAY);
+  gl_.Disable(GL_TEXTURE_2D);
+  gl_.Disable(GL_BLEND);
+  check_gl(gl_, "drawing");
 
   Image image;
   image.width = width_;
   image.height = height_;
   image.bottom_up = true;  // GL's row order; the PNG writer flips
   image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glFinish();
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  check_gl("reading the pixels");
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.Finish();
+  gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl(gl_, "reading the pixels");
   return image;
 }
 

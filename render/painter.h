@@ -65,6 +65,7 @@ class Painter {
   void flush();
 
   GlContext& context_;
+  const GlApi& gl_;  // the context's
   Style style_;
   Font font_;
   int width_ = 0;  // of the target prepared

@@ -11,6 +11,7 @@ tooluse_test(render_tests
   font_test.cc
   png_writer_test.cc
   painter_test.cc
+  osmesa_context_test.cc
   render_command_test.cc
 )
 target_link_libraries(render_tests PRIVATE render sim)
