@@ -100,6 +100,7 @@ void BM_NearestIndexQuery(benchmark::State& state, const char* condition, const 
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["distinct"] = static_cast<double>(index.distinct());
+  state.counters["buckets"] = static_cast<double>(index.stats().buckets);
 }
 
 BENCHMARK_CAPTURE(BM_NearestIndexAdd, H1_hand, "H1", "hand")->Unit(benchmark::kMillisecond);

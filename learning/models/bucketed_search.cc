@@ -72,11 +72,14 @@ struct BucketedSearch::Bucket {
   std::vector<int> keyed;              // the dims at a frequent value ...
   std::vector<double> keyed_values;    // ... and that value
   // A member's point is `pattern` with its varying values put in: every
-  // keyed dim holds its value (a point there may hold -0.0 for a keyed 0.0:
-  // q - (-0.0) and q - 0.0 differ at most in the sign of a zero, so their
-  // squares, and every distance, are the same).
+  // keyed dim holds its value, bit for bit (key_of() keys -0.0 apart from
+  // 0.0), so point() gives back what was added.
   std::vector<double> pattern;
-  std::vector<std::uint32_t> members;  // point indices, ascending
+  // Point indices by position. Positions are oldest first by run; inside a
+  // run they follow its tree's slots, and a tree's slot s is the member at
+  // position start + s; the tail's are in insertion order. Without varying
+  // dims (no trees) they stay ascending.
+  std::vector<std::uint32_t> members;
   std::vector<double> lo, hi;          // bounding box of the varying dims
   // Trees over consecutive runs of members, oldest and largest first, each
   // more than kMergeFactor times the size of the next. They cover the first
@@ -90,7 +93,8 @@ struct BucketedSearch::Bucket {
   std::size_t built = 0;
   std::vector<double> tail;
 
-  void add(std::uint32_t index, const double* p) {
+  // Appends a member; returns its position.
+  std::uint32_t add(std::uint32_t index, const double* p) {
     members.push_back(index);
     for (std::size_t d = 0; d < varying.size(); ++d) {
       const double v = p[varying[d]];
@@ -102,6 +106,24 @@ struct BucketedSearch::Bucket {
         hi[d] = std::max(hi[d], v);
       }
     }
+    return static_cast<std::uint32_t>(members.size() - 1);
+  }
+
+  // The member at `position`, all dims, into out[0, pattern.size()).
+  void put(std::size_t position, double* out) const {
+    std::copy(pattern.begin(), pattern.end(), out);
+    if (varying.empty()) return;
+    const double* v = values(position);
+    for (std::size_t d = 0; d < varying.size(); ++d) out[varying[d]] = v[d];
+  }
+
+  // The varying values of the member at `position`.
+  const double* values(std::size_t position) const {
+    const std::size_t nv = varying.size();
+    if (position >= built) return tail.data() + (position - built) * nv;
+    std::size_t r = runs.size() - 1;
+    while (runs[r].start > position) --r;
+    return runs[r].tree.row(position - runs[r].start);
   }
 
   // A full tail becomes a tree, merged with the newest runs while they are
@@ -110,7 +132,9 @@ struct BucketedSearch::Bucket {
   // member is rebuilt into a tree a few times per such level. Measured on
   // H0-GB's 300 000 25-D points (kTail 128-512, factor 2-16): factor 2
   // searched too many trees, 8 and 16 were equal, kTail barely mattered.
-  void grow_trees() {
+  // The merged trees' values are moved, not copied, into the new tree, and
+  // `places` follows the members the new tree reorders.
+  void grow_trees(std::vector<Place>& places) {
     if (varying.empty()) return;  // all members are the same point
     if (members.size() - built < kTail) return;
     std::size_t first = runs.size();  // the runs to merge: [first, end)
@@ -119,13 +143,39 @@ struct BucketedSearch::Bucket {
       start = runs[--first].start;
     }
     const std::size_t nv = varying.size();
-    std::vector<double> rows((members.size() - start) * nv);
-    for (std::size_t r = first; r < runs.size(); ++r) {
-      runs[r].tree.copy_rows(rows.data() + (runs[r].start - start) * nv);
+    // The values of positions [start, end) in position order: each merged
+    // tree's in its slot order, then the tail's.
+    std::vector<double> rows;
+    if (first < runs.size()) rows = std::move(runs[first].tree).take_rows();
+    const std::size_t needed = (members.size() - start) * nv;
+    // Room for the next merges too: this tree is merged again once its
+    // newer neighbours reach 1/kMergeFactor of it. Room not yet written is
+    // address space only (a block this large is its own mapping, see
+    // apps/main.cc), so it costs no memory, and the merge then never holds
+    // the old rows and a copy of them at once.
+    if (rows.capacity() < needed) {
+      std::vector<double> more;
+      more.reserve(needed + needed / 4);
+      more.assign(rows.begin(), rows.end());
+      rows.swap(more);
     }
-    std::copy(tail.begin(), tail.end(), rows.data() + (built - start) * nv);
+    for (std::size_t r = first + 1; r < runs.size(); ++r) {
+      const std::vector<double> merged = std::move(runs[r].tree).take_rows();
+      rows.insert(rows.end(), merged.begin(), merged.end());
+    }
+    rows.insert(rows.end(), tail.begin(), tail.end());
     runs.resize(first);
-    runs.push_back({start, TightKdTree(rows.data(), members.size() - start, nv)});
+    std::vector<std::uint32_t> order;
+    TightKdTree tree(std::move(rows), nv, order);
+    // The members into the tree's slot order.
+    const std::vector<std::uint32_t> before(members.begin() + static_cast<std::ptrdiff_t>(start),
+                                            members.end());
+    for (std::size_t slot = 0; slot < order.size(); ++slot) {
+      const std::uint32_t index = before[order[slot]];
+      members[start + slot] = index;
+      places[index].position = static_cast<std::uint32_t>(start + slot);
+    }
+    runs.push_back({start, std::move(tree)});
     built = members.size();
     tail.clear();
   }
@@ -173,8 +223,8 @@ struct BucketedSearch::Bucket {
         : bucket_(bucket), result_(result), query_(query), point_(point), members_(members),
           constant_(constant) {}
     double limit() const { return result_.bound() - constant_; }
-    void offer(std::uint32_t row, const double* values) {
-      result_.offer(members_[row], bucket_.exact_distance(query_, values, point_));
+    void offer(std::uint32_t slot, const double* values) {
+      result_.offer(members_[slot], bucket_.exact_distance(query_, values, point_));
     }
 
    private:
@@ -221,8 +271,7 @@ struct BucketedSearch::Bucket {
   }
 };
 
-BucketedSearch::BucketedSearch(const std::vector<double>& points, int dims)
-    : points_(points), dims_(dims), values_(std::size_t(dims)) {
+BucketedSearch::BucketedSearch(int dims) : dims_(dims), values_(std::size_t(dims)) {
   assert(dims > 0);
 }
 
@@ -233,7 +282,9 @@ std::string BucketedSearch::key_of(const double* p) const {
   for (int j = 0; j < dims_; ++j) {
     const auto& vs = values_[j];
     for (std::size_t i = 0; i < vs.size(); ++i) {
-      if (p[j] == vs[i]) {  // -0.0 == 0.0: both add the same to a distance
+      // Bit for bit, so that the bucket's pattern is the point's own value:
+      // a -0.0 varies where 0.0 is keyed (a frequent value is never -0.0).
+      if (p[j] == vs[i] && std::signbit(p[j]) == std::signbit(vs[i])) {
         key[j] = static_cast<char>(i + 1);
         break;
       }
@@ -242,8 +293,7 @@ std::string BucketedSearch::key_of(const double* p) const {
   return key;
 }
 
-BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index) {
-  const double* p = points_.data() + std::size_t(index) * dims_;
+BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index, const double* p) {
   std::string key = key_of(p);
   auto [it, inserted] =
       bucket_of_key_.try_emplace(key, static_cast<std::uint32_t>(buckets_.size()));
@@ -266,36 +316,44 @@ BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index) {
     buckets_.push_back(std::move(nb));
   }
   Bucket& b = *buckets_[it->second];
-  b.add(index, p);
+  places_[index] = {it->second, b.add(index, p)};
   return b;
 }
 
-void BucketedSearch::grew() {
-  assert(points_.size() == (count_ + 1) * std::size_t(dims_));
+void BucketedSearch::add(const double* point) {
   const auto index = static_cast<std::uint32_t>(count_++);
+  places_.emplace_back();
+  Bucket& b = place(index, point);
   if (count_ == next_examination_) {
     next_examination_ *= 2;
     if (examine()) return;  // every point, this one included, placed anew
   }
-  place(index).grow_trees();
+  b.grow_trees(places_);
+}
+
+void BucketedSearch::point(std::uint32_t index, double* out) const {
+  assert(index < count_);
+  const Place w = places_[index];
+  buckets_[w.bucket]->put(w.position, out);
 }
 
 bool BucketedSearch::examine() {
   // A deterministic, evenly spread sample of the points so far.
   const std::size_t n = count_;
   const std::size_t s = std::min(n, kSample);
-  std::vector<std::size_t> sample(s);
-  for (std::size_t i = 0; i < s; ++i) sample[i] = i * n / s;
+  const std::size_t dims = std::size_t(dims_);
+  std::vector<double> sample(s * dims);
+  for (std::size_t i = 0; i < s; ++i) point(static_cast<std::uint32_t>(i * n / s), &sample[i * dims]);
   const std::size_t min_count = std::max<std::size_t>(s / kFrequentShare, 4);
 
-  std::vector<std::vector<double>> values(static_cast<std::size_t>(dims_));
-  std::vector<std::size_t> coverage(std::size_t(dims_), 0);  // sample points keyed in dim j
+  std::vector<std::vector<double>> values(dims);
+  std::vector<std::size_t> coverage(dims, 0);  // sample points keyed in dim j
   std::vector<double> column;
   std::vector<std::pair<std::size_t, double>> frequent;  // (count, value)
-  for (int j = 0; j < dims_; ++j) {
+  for (std::size_t j = 0; j < dims; ++j) {
     column.clear();
-    for (std::size_t i : sample) {
-      const double v = points_[i * dims_ + j];
+    for (std::size_t i = 0; i < s; ++i) {
+      const double v = sample[i * dims + j];
       if (!std::isnan(v)) column.push_back(v == 0 ? 0.0 : v);
     }
     std::sort(column.begin(), column.end());
@@ -322,8 +380,8 @@ bool BucketedSearch::examine() {
   std::swap(values_, values);
   for (;;) {
     std::unordered_map<std::string, int> keys;
-    for (std::size_t i : sample) {
-      keys.emplace(key_of(points_.data() + i * dims_), 0);
+    for (std::size_t i = 0; i < s; ++i) {
+      keys.emplace(key_of(&sample[i * dims]), 0);
       if (keys.size() > kMaxBuckets) break;
     }
     if (keys.size() <= kMaxBuckets) break;
@@ -335,10 +393,19 @@ bool BucketedSearch::examine() {
   }
   if (values_ == values) return false;  // same keys: the buckets stand
 
-  buckets_.clear();
+  // Every point anew, read from the buckets as they were.
+  std::vector<std::unique_ptr<Bucket>> old_buckets;
+  old_buckets.swap(buckets_);
+  std::vector<Place> old_places(n);
+  old_places.swap(places_);
   bucket_of_key_.clear();
-  for (std::size_t i = 0; i < n; ++i) place(static_cast<std::uint32_t>(i));
-  for (auto& b : buckets_) b->grow_trees();
+  std::vector<double> p(dims);
+  for (std::size_t i = 0; i < n; ++i) {
+    old_buckets[old_places[i].bucket]->put(old_places[i].position, p.data());
+    place(static_cast<std::uint32_t>(i), p.data());
+  }
+  old_buckets.clear();
+  for (auto& b : buckets_) b->grow_trees(places_);
   return true;
 }
 

@@ -17,6 +17,12 @@
 // Every candidate's distance is recomputed over all dims in dimension order
 // (learning/models/space.h) and compared exactly, so the result is the brute-force
 // one, ties included: equal distances are ordered by point index.
+//
+// The search is the points' only store: a bucket keeps its keyed values
+// once and each member's varying values once, in its trees and tail, and
+// point() puts a point together again, bit for bit. (Keeping the points in
+// a flat array as well, as before 2026-12-15, cost dims x 8 bytes a point:
+// 60 MB of H0-GB's 25-D outcomes at 300 000 iterations.)
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -34,16 +40,16 @@ struct Neighbour {
 
 class BucketedSearch {
  public:
-  // `points` is flat, `dims` values per point; the search reads it through
-  // the vector (never a cached data pointer), so it may reallocate as it
-  // grows, but it must outlive this object.
-  BucketedSearch(const std::vector<double>& points, int dims);
+  explicit BucketedSearch(int dims);
   ~BucketedSearch();
   BucketedSearch(const BucketedSearch&) = delete;
   BucketedSearch& operator=(const BucketedSearch&) = delete;
 
-  // Call after appending one point to `points`.
-  void grew();
+  // Stores point number size() (`dims` values).
+  void add(const double* point);
+  std::size_t size() const { return count_; }
+  // Point `index`'s values, exactly as added, into out[0, dims).
+  void point(std::uint32_t index, double* out) const;
   // The k nearest points, as (squared distance, point index) ordered by
   // distance then index; fewer if fewer points.
   void knn(const double* query, std::size_t k, std::vector<Neighbour>& out) const;
@@ -75,13 +81,18 @@ class BucketedSearch {
  private:
   struct Bucket;  // bucketed_search.cc
 
+  // Where a point is: its bucket and its position among the bucket's members.
+  struct Place {
+    std::uint32_t bucket = 0;
+    std::uint32_t position = 0;
+  };
+
   // Re-learns the frequent values from a sample; when they changed, places
   // every point anew and returns true.
   bool examine();
-  Bucket& place(std::uint32_t index);
+  Bucket& place(std::uint32_t index, const double* p);
   std::string key_of(const double* p) const;
 
-  const std::vector<double>& points_;
   int dims_;
   std::size_t count_ = 0;
   std::size_t next_examination_ = kFirstExamination;
@@ -89,6 +100,7 @@ class BucketedSearch {
   // the position of its value in this list, or kVaries.
   std::vector<std::vector<double>> values_;
   std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
+  std::vector<Place> places_;                     // per point
   std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
   // Per-query room, kept to save allocations (an index serves one query at a time).
   mutable std::vector<std::tuple<double, double, std::uint32_t>> order_;

@@ -25,8 +25,8 @@ NearestIndex::NearestIndex(int dims, bool deduplicate, bool keep_copies)
     : dims_(dims),
       deduplicate_(deduplicate),
       keep_copies_(deduplicate && keep_copies),
-      points_(std::make_unique<std::vector<double>>()),
-      search_(std::make_unique<BucketedSearch>(*points_, dims)) {
+      search_(std::make_unique<BucketedSearch>(dims)),
+      stored_(static_cast<std::size_t>(dims)) {
   assert(dims > 0);
 }
 NearestIndex::~NearestIndex() = default;
@@ -44,10 +44,10 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
     for (; slots_[at] != 0; at = (at + 1) & mask) {
       if (slots_[at] >> 32 != h) continue;
       const auto d = static_cast<std::uint32_t>(slots_[at] & 0xffffffffu) - 1;
-      const double* p = points_->data() + std::size_t(d) * dims_;
+      search_->point(d, stored_.data());
       // Equal values (0.0 and -0.0 alike) are one point; at most one stored
       // point equals this one, since equal points are stored once.
-      if (std::equal(point.begin(), point.end(), p)) {  // a copy: reachable by a tie rule only
+      if (std::equal(point.begin(), point.end(), stored_.begin())) {  // a copy: reachable by a tie rule only
         distinct_of_.push_back(d);
         if (keep_copies_) {
           std::vector<std::uint32_t>& ids = copies_[d];
@@ -61,9 +61,8 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
     slots_[at] = std::uint64_t(h) << 32 | (std::uint64_t(d) + 1);
     distinct_of_.push_back(d);
   }
-  points_->insert(points_->end(), point.begin(), point.end());
   first_id_.push_back(id);
-  search_->grew();
+  search_->add(point.data());
   return id;
 }
 
@@ -97,10 +96,12 @@ void NearestIndex::grow_slots() {
   }
 }
 
-std::span<const double> NearestIndex::point(std::uint32_t id) const {
+std::vector<double> NearestIndex::point(std::uint32_t id) const {
   assert(id < count_);
   const std::uint32_t d = deduplicate_ ? distinct_of_[id] : id;
-  return {points_->data() + std::size_t(d) * dims_, std::size_t(dims_)};
+  std::vector<double> p(static_cast<std::size_t>(dims_));
+  search_->point(d, p.data());
+  return p;
 }
 
 void NearestIndex::knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const {

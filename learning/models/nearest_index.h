@@ -43,8 +43,9 @@ class NearestIndex {
   // The ids of every copy of distinct point `d`, ascending. Without
   // keep_copies, only the first.
   std::span<const std::uint32_t> copies(std::uint32_t d) const;
-  // The point added as `id` (a view into the index's copy of its value).
-  std::span<const double> point(std::uint32_t id) const;
+  // The point added as `id` (for a copy, the value of its first insertion,
+  // which equals it), put together from the search's store.
+  std::vector<double> point(std::uint32_t id) const;
   // The k nearest, ordered by (distance, id); fewer if fewer are indexed.
   // With deduplication a distinct point appears once, under its first id.
   void knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const;
@@ -57,9 +58,7 @@ class NearestIndex {
   bool deduplicate_;
   bool keep_copies_;
   std::uint32_t count_ = 0;
-  // The distinct points, flat, in first-seen order. Behind a pointer so that
-  // the search's reference survives moving the index.
-  std::unique_ptr<std::vector<double>> points_;
+  // The distinct points, in first-seen order, are stored by the search only.
   std::vector<std::uint32_t> first_id_;  // insertion id of each distinct point
   std::vector<std::uint32_t> distinct_of_;  // deduplicate: insertion id -> distinct index
   // deduplicate: the distinct points by hash, open addressing, linear
@@ -72,6 +71,7 @@ class NearestIndex {
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
   std::unique_ptr<BucketedSearch> search_;
   mutable std::vector<Neighbour> best_;  // nearest_distinct()'s room
+  std::vector<double> stored_;           // add()'s room for a stored point
 };
 
 }  // namespace tooluse::learning

@@ -21,7 +21,7 @@ void NearestNeighbourModel::update(std::span<const double> x, std::span<const do
   ys_index_.add(y);
 }
 
-std::span<const double> NearestNeighbourModel::forward(std::span<const double> x_query) const {
+std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_query) const {
   assert(size() > 0);
   while (xs_index_.size() < size()) xs_index_.add(x(xs_index_.size()));
   return y(xs_index_.nearest(x_query).id);

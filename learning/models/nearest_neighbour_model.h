@@ -29,7 +29,7 @@ class NearestNeighbourModel {
 
   // The y of the nearest stored x. Requires size() > 0. The x index is
   // built on first use: the learning loop never asks for it.
-  std::span<const double> forward(std::span<const double> x) const;
+  std::vector<double> forward(std::span<const double> x) const;
   // Empty model: uniform in the input bounds (one draw per dim). Else the x
   // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j)
   // per dim in explore mode, clipped to the input bounds unless !clip_noise.
@@ -43,7 +43,7 @@ class NearestNeighbourModel {
   std::span<const double> x(std::size_t i) const {
     return {xs_.data() + i * input_.size, std::size_t(input_.size)};
   }
-  std::span<const double> y(std::size_t i) const {
+  std::vector<double> y(std::size_t i) const {
     return ys_index_.point(static_cast<std::uint32_t>(i));
   }
 

@@ -25,12 +25,14 @@ float round_up(double v) {
 
 }  // namespace
 
-TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims)
+TightKdTree::TightKdTree(std::vector<double> rows, std::size_t dims,
+                         std::vector<std::uint32_t>& order)
     : dims_(dims), stride_(kRecordHeader + 2 * dims) {
-  assert(dims > 0);
-  if (n == 0) return;
-  std::vector<std::uint32_t> order(n);
+  assert(dims > 0 && rows.size() % dims == 0);
+  const std::size_t n = rows.size() / dims;
+  order.resize(n);
   std::iota(order.begin(), order.end(), 0u);
+  if (n == 0) return;
   // A binary tree with leaves of at most kLeafSize rows has fewer than
   // 2n / (kLeafSize / 2) nodes; reserve so that building never reallocates.
   const std::size_t most = 2 * (n / (kLeafSize / 2) + 1);
@@ -40,7 +42,7 @@ TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims)
   links.reserve(most * 3);
   boxes.resize(2 * dims);
   links.resize(3);
-  build(0, 0, static_cast<std::uint32_t>(n), order, coords, boxes, links);
+  build(0, 0, static_cast<std::uint32_t>(n), order, rows.data(), boxes, links);
   const std::size_t nodes = links.size() / 3;
   records_.assign(nodes * stride_, 0);
   for (std::size_t i = 0; i < nodes; ++i) {
@@ -53,11 +55,26 @@ TightKdTree::TightKdTree(const double* coords, std::size_t n, std::size_t dims)
       r[kRecordHeader + dims + d] = std::bit_cast<std::uint32_t>(round_up(hi[d]));
     }
   }
-  points_.resize(n * dims);
-  rows_ = std::move(order);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::copy_n(coords + std::size_t(rows_[i]) * dims, dims, points_.data() + i * dims);
+  // Rows into slot order, in place: slot s takes row order[s], following
+  // each cycle of the permutation once.
+  std::vector<bool> placed(n, false);
+  std::vector<double> held(dims);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (placed[s] || order[s] == s) continue;
+    std::copy_n(rows.data() + s * dims, dims, held.data());
+    std::size_t at = s;
+    for (;;) {
+      placed[at] = true;
+      const std::size_t from = order[at];
+      if (from == s) {
+        std::copy_n(held.data(), dims, rows.data() + at * dims);
+        break;
+      }
+      std::copy_n(rows.data() + from * dims, dims, rows.data() + at * dims);
+      at = from;
+    }
   }
+  points_ = std::move(rows);
 }
 
 void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
@@ -131,12 +148,6 @@ void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
   for (std::size_t d = 0; d < dims_; ++d) {
     box_lo(node)[d] = std::min(box_lo(left)[d], box_lo(left + 1)[d]);
     box_hi(node)[d] = std::max(box_hi(left)[d], box_hi(left + 1)[d]);
-  }
-}
-
-void TightKdTree::copy_rows(double* out) const {
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
-    std::copy_n(points_.data() + i * dims_, dims_, out + std::size_t(rows_[i]) * dims_);
   }
 }
 

@@ -27,6 +27,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace tooluse::learning {
@@ -36,18 +37,26 @@ class TightKdTree {
   static constexpr std::size_t kLeafSize = 16;
 
   TightKdTree() = default;
-  // Builds over rows [0, n) of `coords`, `dims` values per row (copied).
-  TightKdTree(const double* coords, std::size_t n, std::size_t dims);
+  // Builds over the n = rows.size() / dims rows of `rows`, which it takes
+  // and reorders into its own slot order, in place (no second copy of the
+  // values at any time). order[s] is the position in `rows` of the row now
+  // in slot s.
+  TightKdTree(std::vector<double> rows, std::size_t dims, std::vector<std::uint32_t>& order);
 
-  std::size_t size() const { return rows_.size(); }
-  // Writes the rows back in their original order: out[row * dims + d]. The
-  // tree is their only copy, so that merging trees needs no other.
-  void copy_rows(double* out) const;
+  std::size_t size() const { return dims_ ? points_.size() / dims_ : 0; }
+  // Slot s's values; the tree is their only copy.
+  const double* row(std::size_t slot) const { return points_.data() + slot * dims_; }
+  // Every row, in slot order, the tree left empty (merging trees moves their
+  // values rather than copying them).
+  std::vector<double> take_rows() && {
+    records_.clear();
+    return std::move(points_);
+  }
 
-  // Calls visitor.offer(row, coords) for every row whose squared distance to
-  // `query` (summed in dim order over the tree's dims) is below
-  // visitor.limit(), and maybe for others; `coords` are the row's values,
-  // the tree's copy. limit() may shrink as rows are offered; it is re-read.
+  // Calls visitor.offer(slot, coords) for every slot whose squared distance
+  // to `query` (summed in dim order over the tree's dims) is below
+  // visitor.limit(), and maybe for others; `coords` are the slot's values.
+  // limit() may shrink as rows are offered; it is re-read.
   template <class Visitor>
   void search(const double* query, Visitor& visitor) const {
     if (records_.empty()) return;
@@ -99,7 +108,7 @@ class TightKdTree {
           s += diff * diff;
         }
         if (s < limit) {
-          visitor.offer(rows_[i], p);
+          visitor.offer(i, p);
           limit = visitor.limit();
         }
       }
@@ -120,7 +129,6 @@ class TightKdTree {
   std::size_t stride_ = 0;               // words per record
   std::vector<std::uint32_t> records_;   // per node, see record()
   std::vector<double> points_;           // rows in slot order
-  std::vector<std::uint32_t> rows_;      // slot -> row given to the constructor
 };
 
 }  // namespace tooluse::learning

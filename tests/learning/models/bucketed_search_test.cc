@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <functional>
 #include <random>
 #include <set>
@@ -218,6 +221,13 @@ TEST_P(BucketedVsBruteForce, NearestAndKnnMatchTiesAndDuplicatesIncluded) {
   if (dedup) {
     EXPECT_LT(index.distinct(), index.size());
   }
+  // The index keeps no points of its own: each comes back from the search
+  // (a copy as its first insertion, which equals it).
+  for (int i = 0; i < n; ++i) {
+    const std::vector<double> back = index.point(static_cast<std::uint32_t>(i));
+    ASSERT_TRUE(std::equal(back.begin(), back.end(), pts.begin() + std::ptrdiff_t(i) * c.dims))
+        << c.name << " point " << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Spaces, BucketedVsBruteForce,
@@ -232,12 +242,12 @@ TEST(BucketedSearch, FindsTheGripperStructureOfTheHandSpace) {
   // Eight gripper patterns, the hand continuous: eight buckets of 6 dims.
   Rng rng(5);
   std::vector<double> pts;
-  BucketedSearch search(pts, 9);
+  BucketedSearch search(9);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 2000; ++i) {
     for (int j = 0; j < 6; ++j) pts.push_back(u(rng));
     for (int j = 0; j < 3; ++j) pts.push_back(rng() % 2 ? 1.0 : -1.0);
-    search.grew();
+    search.add(pts.data() + pts.size() - 9);
   }
   const BucketedSearch::Stats s = search.stats();
   EXPECT_EQ(s.buckets, 8u);
@@ -248,11 +258,11 @@ TEST(BucketedSearch, FindsTheGripperStructureOfTheHandSpace) {
 TEST(BucketedSearch, ContinuousDataMakeOneBucket) {
   Rng rng(6);
   std::vector<double> pts;
-  BucketedSearch search(pts, 6);
+  BucketedSearch search(6);
   std::normal_distribution<double> g(0, 1);
   for (int i = 0; i < 3000; ++i) {
     for (int j = 0; j < 6; ++j) pts.push_back(g(rng));
-    search.grew();
+    search.add(pts.data() + pts.size() - 6);
   }
   EXPECT_EQ(search.stats().buckets, 1u);
   EXPECT_EQ(search.stats().keyed_values, 0u);
@@ -263,13 +273,13 @@ TEST(BucketedSearch, TooManyKeysAreCapped) {
   // bucket per pattern can pay for.
   Rng rng(8);
   std::vector<double> pts;
-  BucketedSearch search(pts, 16);
+  BucketedSearch search(16);
   std::uniform_real_distribution<double> u(0, 1);
   for (int i = 0; i < 8192; ++i) {
     for (int j = 0; j < 14; ++j) pts.push_back(rng() % 2 ? 0.5 : -0.5);
     pts.push_back(u(rng));
     pts.push_back(u(rng));
-    search.grew();
+    search.add(pts.data() + pts.size() - 16);
   }
   // Examined last at 8192 points: the sample's keys fit in the cap.
   EXPECT_LE(search.stats().buckets, BucketedSearch::kMaxBuckets);
@@ -284,7 +294,7 @@ struct Radius {
   void offer(std::uint32_t row, const double*) { rows.push_back(row); }
 };
 
-TEST(TightKdTree, OffersEveryRowWithinTheLimitAndCopiesRowsBack) {
+TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   Rng rng(3);
   const std::size_t n = 5000, dims = 5;
   std::vector<double> coords(n * dims);
@@ -294,17 +304,30 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndCopiesRowsBack) {
       coords[i * dims + d] = i % 7 == 0 ? 0.25 : grid(rng, -1, 1) * (d + 1);
     }
   }
-  const TightKdTree tree(coords.data(), n, dims);
+  std::vector<std::uint32_t> order;
+  const TightKdTree tree(coords, dims, order);
   ASSERT_EQ(tree.size(), n);
-  std::vector<double> back(n * dims);
-  tree.copy_rows(back.data());
-  EXPECT_EQ(back, coords);
+  ASSERT_EQ(order.size(), n);
+  // A permutation, and slot s holds row order[s]: the rows were reordered
+  // in place, none lost or repeated.
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
+  std::size_t moved = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t d = 0; d < dims; ++d) {
+      ASSERT_EQ(tree.row(s)[d], coords[order[s] * dims + d]) << "slot " << s;
+    }
+    moved += order[s] != s;
+  }
+  EXPECT_GT(moved, n / 2) << "the tree reorders its rows";
   for (int t = 0; t < 200; ++t) {
     std::vector<double> q(dims);
     for (double& v : q) v = grid(rng, -3, 3);
     Radius visitor{grid(rng, 0, 4), {}};
     tree.search(q.data(), visitor);
-    std::set<std::uint32_t> offered(visitor.rows.begin(), visitor.rows.end());
+    std::set<std::uint32_t> offered;  // as rows of `coords`
+    for (std::uint32_t slot : visitor.rows) offered.insert(order[slot]);
     EXPECT_EQ(offered.size(), visitor.rows.size()) << "a row offered twice";
     for (std::size_t i = 0; i < n; ++i) {
       double s = 0;
@@ -317,6 +340,48 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndCopiesRowsBack) {
       }
     }
   }
+  // Moving the rows out leaves the tree empty, the rows in slot order.
+  TightKdTree moved_out(coords, dims, order);
+  const std::vector<double> rows = std::move(moved_out).take_rows();
+  ASSERT_EQ(rows.size(), n * dims);
+  EXPECT_EQ(rows[dims * 7 + 2], coords[order[7] * dims + 2]);
+  Radius none{1e9, {}};
+  moved_out.search(coords.data(), none);
+  EXPECT_TRUE(none.rows.empty());
+}
+
+// The search is the points' only store: every point comes back bit for
+// bit, through examinations that re-key the buckets and tree merges,
+// signed zeros (a -0.0 where 0.0 is frequent) and NaN included.
+TEST(BucketedSearch, GivesEveryPointBackBitForBit) {
+  Rng rng(12);
+  const int dims = 4;
+  BucketedSearch search(dims);
+  std::vector<double> pts;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    double p[dims];
+    // Early points continuous, later ones mostly at rest in dims 0 and 1:
+    // the keys change at a later examination.
+    const bool rest = i > 3000 && rng() % 4 != 0;
+    p[0] = rest ? 0.0 : grid(rng, -1, 1);
+    p[1] = rest ? (rng() % 2 ? 1.0 : -1.0) : grid(rng, -1, 1);
+    p[2] = rng() % 50 == 0 ? -0.0 : grid(rng, -2, 2);
+    p[3] = rng() % 997 == 0 ? std::numeric_limits<double>::quiet_NaN() : grid(rng, 0, 1);
+    if (i % 101 == 0) p[0] = -0.0;
+    pts.insert(pts.end(), p, p + dims);
+    search.add(p);
+  }
+  ASSERT_EQ(search.size(), std::size_t(n));
+  EXPECT_GT(search.stats().buckets, 1u) << "the rest values must have been keyed";
+  double got[dims];
+  int negative_zeros = 0;
+  for (int i = 0; i < n; ++i) {
+    search.point(static_cast<std::uint32_t>(i), got);
+    ASSERT_EQ(std::memcmp(got, &pts[std::size_t(i) * dims], sizeof got), 0) << "point " << i;
+    for (double v : got) negative_zeros += v == 0 && std::signbit(v);
+  }
+  EXPECT_GT(negative_zeros, 100);
 }
 
 }  // namespace
