@@ -80,7 +80,7 @@ struct BucketedSearch::Bucket {
   // position start + s; the tail's are in insertion order. Without varying
   // dims (no trees) they stay ascending.
   std::vector<std::uint32_t> members;
-  std::vector<double> lo, hi;          // bounding box of the varying dims
+  // (Its bounding box is the search's, BucketedSearch::box_lo_.)
   // Trees over consecutive runs of members, oldest and largest first, each
   // more than kMergeFactor times the size of the next. They cover the first
   // `built` members; the varying dims of the others (fewer than kTail) are
@@ -96,16 +96,7 @@ struct BucketedSearch::Bucket {
   // Appends a member; returns its position.
   std::uint32_t add(std::uint32_t index, const double* p) {
     members.push_back(index);
-    for (std::size_t d = 0; d < varying.size(); ++d) {
-      const double v = p[varying[d]];
-      tail.push_back(v);
-      if (members.size() == 1) {
-        lo[d] = hi[d] = v;
-      } else {
-        lo[d] = std::min(lo[d], v);
-        hi[d] = std::max(hi[d], v);
-      }
-    }
+    for (int j : varying) tail.push_back(p[j]);
     return static_cast<std::uint32_t>(members.size() - 1);
   }
 
@@ -186,17 +177,6 @@ struct BucketedSearch::Bucket {
     for (std::size_t i = 0; i < keyed.size(); ++i) {
       const double d = query[keyed[i]] - keyed_values[i];
       s += d * d;
-    }
-    return s;
-  }
-
-  // The squared distance from `query` to the bounding box of the varying dims.
-  double box_distance(const double* query) const {
-    double s = 0;
-    for (std::size_t d = 0; d < varying.size(); ++d) {
-      const double v = query[varying[d]];
-      const double out = v < lo[d] ? lo[d] - v : (v > hi[d] ? v - hi[d] : 0.0);
-      s += out * out;
     }
     return s;
   }
@@ -307,17 +287,45 @@ BucketedSearch::Bucket& BucketedSearch::place(std::uint32_t index, const double*
         nb->keyed_values.push_back(values_[j][std::size_t(key[j] - 1)]);
       }
     }
-    nb->lo.resize(nb->varying.size());
-    nb->hi.resize(nb->varying.size());
     nb->pattern.assign(std::size_t(dims_), 0.0);
     for (std::size_t i = 0; i < nb->keyed.size(); ++i) {
       nb->pattern[nb->keyed[i]] = nb->keyed_values[i];
     }
     buckets_.push_back(std::move(nb));
+    widen_boxes();
   }
   Bucket& b = *buckets_[it->second];
   places_[index] = {it->second, b.add(index, p)};
+  set_box(it->second, p, /*first=*/inserted);
   return b;
+}
+
+void BucketedSearch::widen_boxes() {
+  if (buckets_.size() <= box_stride_) return;
+  const std::size_t stride = std::max<std::size_t>(8, 2 * box_stride_);
+  std::vector<double> lo(stride * dims_), hi(stride * dims_);
+  for (std::size_t j = 0; j < std::size_t(dims_); ++j) {
+    std::copy_n(box_lo_.begin() + j * box_stride_, box_stride_, lo.begin() + j * stride);
+    std::copy_n(box_hi_.begin() + j * box_stride_, box_stride_, hi.begin() + j * stride);
+  }
+  box_lo_.swap(lo);
+  box_hi_.swap(hi);
+  box_stride_ = stride;
+}
+
+void BucketedSearch::set_box(std::uint32_t b, const double* p, bool first) {
+  const Bucket& bucket = *buckets_[b];
+  if (first) {
+    for (std::size_t i = 0; i < bucket.keyed.size(); ++i) {
+      const std::size_t at = bucket.keyed[i] * box_stride_ + b;
+      box_lo_[at] = box_hi_[at] = bucket.keyed_values[i];
+    }
+  }
+  for (int j : bucket.varying) {
+    const std::size_t at = j * box_stride_ + b;
+    box_lo_[at] = first ? p[j] : std::min(box_lo_[at], p[j]);
+    box_hi_[at] = first ? p[j] : std::max(box_hi_[at], p[j]);
+  }
 }
 
 void BucketedSearch::add(const double* point) {
@@ -396,6 +404,9 @@ bool BucketedSearch::examine() {
   // Every point anew, read from the buckets as they were.
   std::vector<std::unique_ptr<Bucket>> old_buckets;
   old_buckets.swap(buckets_);
+  box_lo_.clear();
+  box_hi_.clear();
+  box_stride_ = 0;
   std::vector<Place> old_places(n);
   old_places.swap(places_);
   bucket_of_key_.clear();
@@ -412,19 +423,34 @@ bool BucketedSearch::examine() {
 void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbour>& out) const {
   out.clear();
   if (count_ == 0 || k == 0) return;
-  // (lower bound, constant part, bucket), visited nearest bound first.
+  // A lower bound per bucket: the squared distance to its box, summed in
+  // dim order. It orders and prunes the buckets only (every candidate is
+  // then decided on its exact distance), so its rounding, a few ulps, is
+  // within Collector::bound()'s margin.
+  const std::size_t nb = buckets_.size();
+  bound_.assign(nb, 0.0);
+  double* bound = bound_.data();
+  for (std::size_t j = 0; j < std::size_t(dims_); ++j) {
+    const double q = query[j];
+    const double* lo = box_lo_.data() + j * box_stride_;
+    const double* hi = box_hi_.data() + j * box_stride_;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double out_of = std::max(std::max(lo[b] - q, q - hi[b]), 0.0);
+      bound[b] += out_of * out_of;
+    }
+  }
+  // Visited nearest bound first.
   auto& order = order_;
   order.clear();
-  for (std::size_t b = 0; b < buckets_.size(); ++b) {
-    const double c = buckets_[b]->constant(query);
-    order.emplace_back(c + buckets_[b]->box_distance(query), c, static_cast<std::uint32_t>(b));
-  }
+  for (std::size_t b = 0; b < nb; ++b) order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
   std::sort(order.begin(), order.end());
   Collector result(out, k);
   scratch_.resize(2 * static_cast<std::size_t>(dims_));
-  for (const auto& [bound, constant, b] : order) {
-    if (bound > result.bound()) break;
-    buckets_[b]->search(query, constant, k, scratch_.data(), scratch_.data() + dims_, result);
+  for (const auto& [lower, b] : order) {
+    if (lower > result.bound()) break;
+    const Bucket& bucket = *buckets_[b];
+    bucket.search(query, bucket.constant(query), k, scratch_.data(), scratch_.data() + dims_,
+                  result);
   }
 }
 

@@ -102,8 +102,17 @@ class BucketedSearch {
   std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
   std::vector<Place> places_;                     // per point
   std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
+  // Every bucket's bounding box over all dims (a keyed dim's lo = hi = its
+  // value), dim-major: box_lo_[j * box_stride_ + b]. A query bounds every
+  // bucket, dim by dim, across all buckets at once (vector instructions,
+  // no gather through the buckets' dim lists).
+  std::vector<double> box_lo_, box_hi_;
+  std::size_t box_stride_ = 0;
+  void widen_boxes();                          // room for one more bucket
+  void set_box(std::uint32_t b, const double* p, bool first);  // p joins bucket b
   // Per-query room, kept to save allocations (an index serves one query at a time).
-  mutable std::vector<std::tuple<double, double, std::uint32_t>> order_;
+  mutable std::vector<double> bound_;
+  mutable std::vector<std::pair<double, std::uint32_t>> order_;
   mutable std::vector<double> scratch_;
 };
 
