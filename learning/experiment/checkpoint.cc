@@ -180,18 +180,24 @@ void Checkpoint::snapshot(const Trial& trial) {
     throw core::InputError("cannot write the dataset log '" + (dir_ / "datasets.log").string() +
                            "': " + std::strerror(errno));
   }
+  // The file is put together in the stream's own buffer: magic, the
+  // payload's size (written once the payload is), payload, checksum. A
+  // state is megabytes, written every --checkpoint-every iterations, so
+  // it is not copied from buffer to buffer.
   std::ostringstream body;
+  const std::uint64_t unknown = 0;
+  body.write(kMagic, sizeof kMagic);
+  body.write(reinterpret_cast<const char*>(&unknown), sizeof unknown);
   put_text(body, trial.resolved_json().dump());
   put_text(body, profile_values(trial));
   body.write(reinterpret_cast<const char*>(&log_bytes_), sizeof log_bytes_);
   body.write(reinterpret_cast<const char*>(&log_hash_), sizeof log_hash_);
   trial.save_state(body);
-  std::string payload = body.str();
-  std::string file(kMagic, sizeof kMagic);
-  const std::uint64_t size = payload.size();
-  file.append(reinterpret_cast<const char*>(&size), sizeof size);
-  file += payload;
-  const std::uint64_t sum = fnv1a(payload.data(), payload.size());
+  std::string file = std::move(body).str();
+  const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
+  const std::uint64_t size = file.size() - head;
+  std::memcpy(file.data() + sizeof kMagic, &size, sizeof size);
+  const std::uint64_t sum = fnv1a(file.data() + head, size);
   file.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   core::write_file_atomically(dir_ / "state.bin", file);
 }
