@@ -3,19 +3,28 @@
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+#include <optional>
 
 namespace tooluse::learning {
 
 namespace {
 
 std::uint64_t hash_point(std::span<const double> p) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
+  // A value at a time (every query of a deduplicated index is hashed, so
+  // this is on the search's path): multiply, fold the high half into the
+  // low one (the table uses the low 32 bits), and a finaliser
+  // (MurmurHash3's fmix64).
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
   for (double v : p) {
     if (v == 0) v = 0;  // -0.0 and 0.0 are the same point
-    unsigned char bytes[sizeof(double)];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof v);
+    h = (h ^ bits) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
   }
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
   return h;
 }
 
@@ -33,29 +42,35 @@ NearestIndex::~NearestIndex() = default;
 NearestIndex::NearestIndex(NearestIndex&&) noexcept = default;
 NearestIndex& NearestIndex::operator=(NearestIndex&&) noexcept = default;
 
+std::optional<std::uint32_t> NearestIndex::probe(std::span<const double> point, std::uint32_t h,
+                                                 std::size_t& at) const {
+  const std::size_t mask = slots_.size() - 1;
+  for (at = h & mask; slots_[at] != 0; at = (at + 1) & mask) {
+    if (slots_[at] >> 32 != h) continue;
+    const auto d = static_cast<std::uint32_t>(slots_[at] & 0xffffffffu) - 1;
+    search_->point(d, stored_.data());
+    // Equal values (0.0 and -0.0 alike) are one point; at most one stored
+    // point equals this one, since equal points are stored once.
+    if (std::equal(point.begin(), point.end(), stored_.begin())) return d;
+  }
+  return std::nullopt;
+}
+
 std::uint32_t NearestIndex::add(std::span<const double> point) {
   assert(static_cast<int>(point.size()) == dims_);
   const std::uint32_t id = count_++;
   if (deduplicate_) {
     if (2 * (first_id_.size() + 1) > slots_.size()) grow_slots();
     const auto h = static_cast<std::uint32_t>(hash_point(point));
-    const std::size_t mask = slots_.size() - 1;
-    std::size_t at = h & mask;
-    for (; slots_[at] != 0; at = (at + 1) & mask) {
-      if (slots_[at] >> 32 != h) continue;
-      const auto d = static_cast<std::uint32_t>(slots_[at] & 0xffffffffu) - 1;
-      search_->point(d, stored_.data());
-      // Equal values (0.0 and -0.0 alike) are one point; at most one stored
-      // point equals this one, since equal points are stored once.
-      if (std::equal(point.begin(), point.end(), stored_.begin())) {  // a copy: reachable by a tie rule only
-        distinct_of_.push_back(d);
-        if (keep_copies_) {
-          std::vector<std::uint32_t>& ids = copies_[d];
-          if (ids.empty()) ids.push_back(first_id_[d]);
-          ids.push_back(id);
-        }
-        return id;
+    std::size_t at = 0;
+    if (const auto d = probe(point, h, at)) {  // a copy: reachable by a tie rule only
+      distinct_of_.push_back(*d);
+      if (keep_copies_) {
+        std::vector<std::uint32_t>& ids = copies_[*d];
+        if (ids.empty()) ids.push_back(first_id_[*d]);
+        ids.push_back(id);
       }
+      return id;
     }
     const auto d = static_cast<std::uint32_t>(first_id_.size());
     slots_[at] = std::uint64_t(h) << 32 | (std::uint64_t(d) + 1);
@@ -74,6 +89,19 @@ Neighbour NearestIndex::nearest(std::span<const double> query) const {
 
 Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
   assert(count_ > 0);
+  // A query equal to a stored point has it as its nearest: at distance 0
+  // (every term (q - p)^2 is exactly 0) and alone there, since the points
+  // equal to it are that one distinct point. So the brute-force answer is
+  // found in the hash, without a search. In a hierarchy this is the rule,
+  // not the exception: a module below the babbling one is asked for a point
+  // its producer stored, which it stored too (H1's mod1 is given hand
+  // values that mod2 and mod5 learnt, mod1 having learnt every one).
+  if (deduplicate_) {
+    std::size_t at = 0;
+    if (const auto d = probe(query, static_cast<std::uint32_t>(hash_point(query)), at)) {
+      return {0.0, *d};
+    }
+  }
   search_->knn(query.data(), 1, best_);
   return best_.front();
 }

@@ -14,6 +14,7 @@
 // each distinct point, for a tie rule that spreads over them (SPEC §4.2).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -66,12 +67,16 @@ class NearestIndex {
   // 0 when empty; at most half full.
   std::vector<std::uint64_t> slots_;
   void grow_slots();
+  // deduplicate: the distinct point equal to `point` (hash h), if any; else
+  // `at` is the empty slot where it would go.
+  std::optional<std::uint32_t> probe(std::span<const double> point, std::uint32_t h,
+                                     std::size_t& at) const;
   // keep_copies: distinct index -> ids of all its copies, for the points
   // seen more than once (most are seen once: no entry, no allocation).
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
   std::unique_ptr<BucketedSearch> search_;
   mutable std::vector<Neighbour> best_;  // nearest_distinct()'s room
-  std::vector<double> stored_;           // add()'s room for a stored point
+  mutable std::vector<double> stored_;   // probe()'s room for a stored point
 };
 
 }  // namespace tooluse::learning
