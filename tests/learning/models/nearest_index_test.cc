@@ -1,6 +1,7 @@
 #include "learning/models/nearest_index.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -115,6 +116,37 @@ TEST(NearestIndex, SurvivesMove) {
   b.add(std::vector<double>{2, 2});
   EXPECT_EQ(b.nearest(std::vector<double>{1.9, 1.9}).id, 2u);
   EXPECT_EQ(b.nearest(std::vector<double>{0.5, 0.5}).id, 0u);  // a tie: the oldest
+}
+
+// A query equal to a stored point is answered from the hash: the same
+// answer as the search, at distance exactly 0, the first of its copies,
+// -0.0 matching 0.0; a query that only nearly equals one is searched.
+TEST(NearestIndex, AQueryEqualToAStoredPointIsThatPoint) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1, 1);
+  NearestIndex index(3, true);
+  std::vector<std::vector<double>> pts;
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<double> p = {u(rng), i % 3 == 0 ? 0.0 : u(rng), u(rng)};
+    if (i > 0 && i % 10 == 0) p = pts[rng() % pts.size()];  // a copy
+    pts.push_back(p);
+    index.add(p);
+  }
+  for (int t = 0; t < 500; ++t) {
+    const std::size_t i = rng() % pts.size();
+    std::vector<double> q = pts[i];
+    if (q[1] == 0) q[1] = -0.0;
+    const Neighbour n = index.nearest(q);
+    EXPECT_EQ(n.squared_distance, 0.0);
+    EXPECT_FALSE(std::signbit(n.squared_distance));
+    const std::size_t first = static_cast<std::size_t>(
+        std::find(pts.begin(), pts.end(), pts[i]) - pts.begin());
+    EXPECT_EQ(n.id, first) << "the oldest copy";
+    q[0] = std::nextafter(q[0], 2.0);  // not stored: searched
+    const auto want = brute_knn(pts, q, 1, true)[0];
+    EXPECT_EQ(index.nearest(q).id, want.id);
+    EXPECT_GT(index.nearest(q).squared_distance, 0.0);
+  }
 }
 
 TEST(NearestIndex, KeepsTheIdOfEveryCopyOnRequest) {
