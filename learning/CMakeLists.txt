@@ -14,6 +14,7 @@ add_library(learning STATIC
   models/bucketed_search.cc
   models/nearest_index.cc
   models/neighbour_ties.cc
+  models/input_rows.cc
   models/nearest_neighbour_model.cc
   interest/competence.cc
   interest/random_interest.cc

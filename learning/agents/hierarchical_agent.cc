@@ -2,6 +2,8 @@
 
 #include <cassert>
 #include <istream>
+#include <map>
+#include <memory>
 #include <ostream>
 
 #include "core/error.h"
@@ -22,15 +24,26 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
   assert(!g.modules.empty() && g.modules.size() <= kMaxModules);  // load_module_graph checks
   check_against(g, layout, motor_dims);
   modules_.reserve(g.modules.size());
+  // One store of input values per space that several modules read (H1's
+  // hand: mod2 and mod5), learning/models/input_rows.h.
+  std::map<std::string, int> readers;
+  for (const ModuleSpec& d : g.modules) ++readers[d.input];
+  std::map<std::string, std::shared_ptr<InputRows>> shared;
   for (std::size_t k = 0; k < g.modules.size(); ++k) {
     const ModuleSpec& d = g.modules[k];
     SpaceDef in = resolve_space(g, layout, motor_dims, d.input, d.line);
     SpaceDef out = resolve_space(g, layout, motor_dims, d.output, d.line);
+    std::shared_ptr<InputRows> inputs;
+    if (readers[d.input] > 1) {
+      auto& store = shared[d.input];
+      if (!store) store = std::make_shared<InputRows>(in.size, /*shared=*/true);
+      inputs = store;
+    }
     auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
                                                        params_.competence_floor);
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
-                          params_.motor_clip == MotorClip::inverse, d.noise);
+                          params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs));
   }
   // The modules a choice picks among, per module whose input several produce
   // (modules_ is complete: the pointers stay valid).

@@ -6,9 +6,10 @@ namespace tooluse::learning {
 
 Module::Module(std::string name_, SpaceDef input, SpaceDef output,
                std::unique_ptr<InterestModel> interest_, TieBreaker ties, bool clip_noise,
-               std::optional<bool> noise)
+               std::optional<bool> noise, std::shared_ptr<InputRows> inputs)
     : name(std::move(name_)),
-      model(input, std::move(output), /*explore=*/noise.value_or(input.motor), ties, clip_noise),
+      model(input, std::move(output), /*explore=*/noise.value_or(input.motor), ties, clip_noise,
+            std::move(inputs)),
       interest(std::move(interest_)) {}
 
 bool left_rest(std::span<const double> values, std::span<const double> rest) {

@@ -15,8 +15,11 @@ struct Module {
   // `ties`, `clip_noise`: the model's tie and noise rules (NearestNeighbourModel).
   // `noise`: whether its inverses add exploration noise; unset: when the
   // input is the motor space (the study's rule: noise once, at the bottom).
+  // `inputs`: the store of the input values it shares with the modules that
+  // read the same space (null: its own).
   Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest,
-         TieBreaker ties, bool clip_noise = true, std::optional<bool> noise = std::nullopt);
+         TieBreaker ties, bool clip_noise = true, std::optional<bool> noise = std::nullopt,
+         std::shared_ptr<InputRows> inputs = nullptr);
 
   std::string name;  // "mod1".."mod6", or "flat"
   NearestNeighbourModel model;

@@ -435,7 +435,9 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
     const double* lo = box_lo_.data() + j * box_stride_;
     const double* hi = box_hi_.data() + j * box_stride_;
     for (std::size_t b = 0; b < nb; ++b) {
-      const double out_of = std::max(std::max(lo[b] - q, q - hi[b]), 0.0);
+      // 0 first: a NaN in a box (a point with a NaN) bounds by 0, so that
+      // the sort below never sees a NaN.
+      const double out_of = std::max(0.0, std::max(lo[b] - q, q - hi[b]));
       bound[b] += out_of * out_of;
     }
   }

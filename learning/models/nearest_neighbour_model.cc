@@ -6,18 +6,23 @@
 namespace tooluse::learning {
 
 NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
-                                             TieBreaker ties, bool clip_noise)
+                                             TieBreaker ties, bool clip_noise,
+                                             std::shared_ptr<InputRows> inputs)
     : input_(std::move(input)),
       output_(std::move(output)),
       explore_(explore),
       ties_(ties),
       clip_noise_(clip_noise),
+      xs_(inputs ? std::move(inputs) : std::make_shared<InputRows>(input_.size, false)),
       ys_index_(output_.size, true, ties.rule() != NeighbourTies::oldest),
-      xs_index_(input_.size, true) {}
+      xs_index_(input_.size, true) {
+  assert(xs_->dims() == input_.size);
+}
 
 void NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y) {
   assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
-  xs_.insert(xs_.end(), x.begin(), x.end());
+  const std::uint32_t row = xs_->add(x);
+  if (xs_->shared()) x_rows_.push_back(row);
   ys_index_.add(y);
 }
 

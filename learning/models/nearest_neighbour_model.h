@@ -5,10 +5,12 @@
 // tie rule, learning/models/neighbour_ties.h), with Gaussian exploration noise when
 // the input is the motor space.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "learning/models/input_rows.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/neighbour_ties.h"
 #include "learning/models/random.h"
@@ -21,8 +23,12 @@ class NearestNeighbourModel {
   // `explore`: add noise on inverse (only the module whose input is M).
   // `ties`: which copy of the nearest output an inverse takes; `clip_noise`:
   // whether the noisy input is clipped to the input bounds (MotorClip).
+  // `inputs`: where the inputs are kept, shared with the other models that
+  // read the same space (learning/models/input_rows.h); null: a store of
+  // its own.
   NearestNeighbourModel(SpaceDef input, SpaceDef output, bool explore,
-                        TieBreaker ties = {NeighbourTies::oldest, 0}, bool clip_noise = true);
+                        TieBreaker ties = {NeighbourTies::oldest, 0}, bool clip_noise = true,
+                        std::shared_ptr<InputRows> inputs = nullptr);
 
   void update(std::span<const double> x, std::span<const double> y);
   std::size_t size() const { return ys_index_.size(); }
@@ -41,7 +47,7 @@ class NearestNeighbourModel {
   const SpaceDef& output() const { return output_; }
   bool explores() const { return explore_; }
   std::span<const double> x(std::size_t i) const {
-    return {xs_.data() + i * input_.size, std::size_t(input_.size)};
+    return xs_->row(xs_->shared() ? x_rows_[i] : static_cast<std::uint32_t>(i));
   }
   std::vector<double> y(std::size_t i) const {
     return ys_index_.point(static_cast<std::uint32_t>(i));
@@ -55,7 +61,8 @@ class NearestNeighbourModel {
   bool explore_;
   TieBreaker ties_;
   bool clip_noise_;
-  std::vector<double> xs_;  // flat, insertion order
+  std::shared_ptr<InputRows> xs_;
+  std::vector<std::uint32_t> x_rows_;  // a shared store: each pair's row
   // The outputs: the index keeps each distinct value once (and which one
   // each pair has), so the model keeps no copy of its own.
   NearestIndex ys_index_;

@@ -4,6 +4,7 @@ tooluse_test(learning_tests
   models/neighbour_ties_test.cc
   models/bucketed_search_test.cc
   models/nearest_neighbour_model_test.cc
+  models/input_rows_test.cc
   interest/competence_test.cc
   interest/progress_interest_test.cc
   interest/sagg_riac_test.cc
