@@ -40,6 +40,7 @@ struct OsmesaLibrary {
     auto symbol = [handle](const char* name) {
       void* f = dlsym(handle, name);
       if (!f) {
+        dlclose(handle);  // a later context tries again from the start
         throw std::runtime_error(std::string(TOOLUSE_OSMESA_LIBRARY) + " has no " + name +
                                  ": not the OSMesa this program was built for");
       }

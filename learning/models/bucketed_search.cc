@@ -31,11 +31,11 @@ class Collector {
 
   bool full() const { return best_.size() >= k_; }
 
-  // The largest squared distance that may still enter. Box bounds and the
-  // partial distances of trees and tail scan are accumulated in other
-  // orders (and without the constant dims), so they may round a few
-  // ulps away from the exact distance of a point that ties the current
-  // worst; a relative margin of 1e-10 (rounding is ~1e-15 here) keeps every
+  // The largest squared distance that may still enter. The trees' box
+  // bounds and the partial distances of trees and tail scan leave out the
+  // constant dims, which are subtracted from this bound instead, so they
+  // may round a few ulps away from the exact distance of a point that ties
+  // the current worst; a relative margin of 1e-10 (rounding is ~1e-15 here) keeps every
   // tie reachable, and offer() then decides exactly. The margin is relative
   // to the full distance, so it stays valid after the constant part of a
   // bucket is subtracted.
@@ -140,10 +140,11 @@ struct BucketedSearch::Bucket {
     if (first < runs.size()) rows = std::move(runs[first].tree).take_rows();
     const std::size_t needed = (members.size() - start) * nv;
     // Room for the next merges too: this tree is merged again once its
-    // newer neighbours reach 1/kMergeFactor of it. Room not yet written is
-    // address space only (a block this large is its own mapping, see
-    // apps/main.cc), so it costs no memory, and the merge then never holds
-    // the old rows and a copy of them at once.
+    // newer neighbours reach 1/kMergeFactor of it, so the next merge finds
+    // room and the largest rows are not copied again (only the smaller
+    // trees' and the tail's are). Room not yet written is address space
+    // only where a block this large is its own mapping (`tooluse` sets the
+    // mmap threshold so, apps/main.cc): it costs no memory there.
     if (rows.capacity() < needed) {
       std::vector<double> more;
       more.reserve(needed + needed / 4);
@@ -424,9 +425,10 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
   out.clear();
   if (count_ == 0 || k == 0) return;
   // A lower bound per bucket: the squared distance to its box, summed in
-  // dim order. It orders and prunes the buckets only (every candidate is
-  // then decided on its exact distance), so its rounding, a few ulps, is
-  // within Collector::bound()'s margin.
+  // dim order. Each term is at most the same dim's term of any member's
+  // exact distance, and rounding is monotone, so the bound is never above
+  // a member's exact distance. It orders and prunes the buckets only: every
+  // candidate is then decided on its exact distance.
   const std::size_t nb = buckets_.size();
   bound_.assign(nb, 0.0);
   double* bound = bound_.data();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 #include <optional>
 
@@ -76,6 +77,12 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
     slots_[at] = std::uint64_t(h) << 32 | (std::uint64_t(d) + 1);
     distinct_of_.push_back(d);
   }
+  // Two different values of magnitude at least 2^-480 (or one of them 0)
+  // differ by at least 2^-532, whose square, 2^-1064, is no underflow to
+  // 0; smaller values, infinities and NaN end the hash's answers.
+  for (double v : point) {
+    if (!std::isfinite(v) || (v != 0 && std::abs(v) < 0x1p-480)) hash_answers_ = false;
+  }
   first_id_.push_back(id);
   search_->add(point.data());
   return id;
@@ -88,15 +95,17 @@ Neighbour NearestIndex::nearest(std::span<const double> query) const {
 }
 
 Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
-  assert(count_ > 0);
+  assert(count_ > 0 && static_cast<int>(query.size()) == dims_);
   // A query equal to a stored point has it as its nearest: at distance 0
   // (every term (q - p)^2 is exactly 0) and alone there, since the points
-  // equal to it are that one distinct point. So the brute-force answer is
-  // found in the hash, without a search. In a hierarchy this is the rule,
-  // not the exception: a module below the babbling one is asked for a point
-  // its producer stored, which it stored too (H1's mod1 is given hand
-  // values that mod2 and mod5 learnt, mod1 having learnt every one).
-  if (deduplicate_) {
+  // equal to it are that one distinct point, as long as no other point's
+  // squared differences can underflow to 0 (hash_answers_). So the
+  // brute-force answer is found in the hash, without a search. In a
+  // hierarchy this is the rule, not the exception: a module below the
+  // babbling one is asked for a point its producer stored, which it stored
+  // too (H1's mod1 is given hand values that mod2 and mod5 learnt, mod1
+  // having learnt every one).
+  if (deduplicate_ && hash_answers_) {
     std::size_t at = 0;
     if (const auto d = probe(query, static_cast<std::uint32_t>(hash_point(query)), at)) {
       return {0.0, *d};

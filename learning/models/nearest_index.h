@@ -74,6 +74,10 @@ class NearestIndex {
   // keep_copies: distinct index -> ids of all its copies, for the points
   // seen more than once (most are seen once: no entry, no allocation).
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies_;
+  // Whether a query equal to a stored point may be answered from the hash:
+  // while every stored value is finite and 0 or of magnitude >= 2^-480, no
+  // other point is at a computed distance 0 from it (nearest_distinct()).
+  bool hash_answers_ = true;
   std::unique_ptr<BucketedSearch> search_;
   mutable std::vector<Neighbour> best_;  // nearest_distinct()'s room
   mutable std::vector<double> stored_;   // probe()'s room for a stored point

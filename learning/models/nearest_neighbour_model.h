@@ -46,6 +46,8 @@ class NearestNeighbourModel {
   const SpaceDef& input() const { return input_; }
   const SpaceDef& output() const { return output_; }
   bool explores() const { return explore_; }
+  // A view into the store of inputs, which a model sharing it may grow:
+  // copy it before another model's update().
   std::span<const double> x(std::size_t i) const {
     return xs_->row(xs_->shared() ? x_rows_[i] : static_cast<std::uint32_t>(i));
   }

@@ -149,6 +149,24 @@ TEST(NearestIndex, AQueryEqualToAStoredPointIsThatPoint) {
   }
 }
 
+// Squared differences below 2^-1075 round to 0, so a point that differs
+// from the query by 1e-170 ties with it at distance 0, and the oldest of
+// the tie wins, as in a brute-force scan: the hash must not answer then.
+TEST(NearestIndex, AnUnderflowingTieAtZeroGoesToTheOldest) {
+  NearestIndex index(2, true);
+  index.add(std::vector<double>{0.0, 1.0});
+  index.add(std::vector<double>{1e-170, 1.0});
+  const std::vector<double> q = {1e-170, 1.0};
+  EXPECT_EQ(squared_distance(q, std::vector<double>{0.0, 1.0}), 0.0);
+  EXPECT_EQ(index.nearest(q).id, 0u);
+  EXPECT_EQ(index.nearest(q).squared_distance, 0.0);
+  // Values of ordinary size: the hash answers, and agrees.
+  NearestIndex plain(2, true);
+  plain.add(std::vector<double>{0.0, 1.0});
+  plain.add(std::vector<double>{1e-3, 1.0});
+  EXPECT_EQ(plain.nearest(std::vector<double>{1e-3, 1.0}).id, 1u);
+}
+
 TEST(NearestIndex, KeepsTheIdOfEveryCopyOnRequest) {
   NearestIndex kept(2, true, true), plain(2, true);
   const std::vector<std::vector<double>> pts = {{0, 1.2}, {1, 1}, {0, 1.2}, {0, 1.2}, {1, 1}, {-0.0, 1.2}};
