@@ -31,8 +31,8 @@ class GlContext {
 };
 
 // A new OSMesa context (~5-100 ms; the first also loads libOSMesa). Throws
-// std::runtime_error on failure, naming the library and the package to
-// install when it cannot be loaded.
+// core::InputError when the library cannot be loaded (naming it and the
+// package to install), std::runtime_error when the context fails.
 std::unique_ptr<GlContext> create_osmesa_context();
 
 // The process's single context, created on first use and current on the

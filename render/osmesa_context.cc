@@ -4,6 +4,8 @@
 // the program is not linked against it.
 #include "render/gl_context.h"  // first: render/gl_api.h includes the GL headers
 
+#include "core/error.h"
+
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
@@ -33,7 +35,8 @@ struct OsmesaLibrary {
     void* handle = dlopen(TOOLUSE_OSMESA_LIBRARY, RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
-      throw std::runtime_error(std::string("cannot load ") + TOOLUSE_OSMESA_LIBRARY +
+      // Not a bug but the machine's set-up: an error of the user's kind.
+      throw core::InputError(std::string("cannot load ") + TOOLUSE_OSMESA_LIBRARY +
                                ", which rendering needs (" + (why ? why : "no reason given") +
                                "); install it with: apt-get install libosmesa6");
     }
@@ -41,7 +44,7 @@ struct OsmesaLibrary {
       void* f = dlsym(handle, name);
       if (!f) {
         dlclose(handle);  // a later context tries again from the start
-        throw std::runtime_error(std::string(TOOLUSE_OSMESA_LIBRARY) + " has no " + name +
+        throw core::InputError(std::string(TOOLUSE_OSMESA_LIBRARY) + " has no " + name +
                                  ": not the OSMesa this program was built for");
       }
       return f;
