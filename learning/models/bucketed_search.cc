@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <span>
-#include <tuple>
 
 #include "learning/models/space.h"
 #include "learning/models/tight_kd_tree.h"

@@ -80,7 +80,8 @@ std::uint32_t NearestIndex::add(std::span<const double> point) {
   // Two different values of magnitude at least 2^-480 (or one of them 0)
   // differ by at least 2^-532, whose square, 2^-1064, is no underflow to
   // 0; smaller values, infinities and NaN end the hash's answers.
-  for (double v : point) {
+  for (std::size_t j = 0; deduplicate_ && hash_answers_ && j < point.size(); ++j) {
+    const double v = point[j];
     if (!std::isfinite(v) || (v != 0 && std::abs(v) < 0x1p-480)) hash_answers_ = false;
   }
   first_id_.push_back(id);
