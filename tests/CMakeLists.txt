@@ -15,6 +15,7 @@ tooluse_test(core_tests
   core/toml_canonical_test.cc
   core/subprocess_test.cc
   core/folder_lock_test.cc
+  core/realloc_buffer_test.cc
 )
 target_link_libraries(core_tests PRIVATE core)
 

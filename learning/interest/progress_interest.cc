@@ -85,7 +85,7 @@ void ProgressInterest::update(std::span<const double> goal, std::span<const doub
 void ProgressInterest::append(std::span<const double> goal, std::span<const double> reached_now) {
   goals_.add(goal);
   competences_.push_back(competence(goal, reached_now));
-  reached_.insert(reached_.end(), reached_now.begin(), reached_now.end());
+  reached_.append(reached_now.data(), reached_now.size());
 }
 
 double ProgressInterest::local_interest(std::span<const double> point) const {

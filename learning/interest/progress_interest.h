@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/realloc_buffer.h"
 #include "learning/interest/interest_model.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/space.h"
@@ -58,8 +59,8 @@ class ProgressInterest final : public InterestModel {
   double diagonal_;
   double interest_ = 0;
   NearestIndex goals_;                 // every goal, copies included
-  std::vector<double> competences_;    // per goal, this measure's c
-  std::vector<double> reached_;        // per goal, flat
+  core::ReallocBuffer<double> competences_;  // per goal, this measure's c
+  core::ReallocBuffer<double> reached_;      // per goal, flat
   mutable std::vector<Neighbour> scratch_;
   mutable std::vector<double> values_;
 };

@@ -78,7 +78,7 @@ struct BucketedSearch::Bucket {
   // run they follow its tree's slots, and a tree's slot s is the member at
   // position start + s; the tail's are in insertion order. Without varying
   // dims (no trees) they stay ascending.
-  std::vector<std::uint32_t> members;
+  core::ReallocBuffer<std::uint32_t> members;
   // (Its bounding box is the search's, BucketedSearch::box_lo_.)
   // Trees over consecutive runs of members, oldest and largest first, each
   // more than kMergeFactor times the size of the next. They cover the first
@@ -124,7 +124,7 @@ struct BucketedSearch::Bucket {
   // searched too many trees, 8 and 16 were equal, kTail barely mattered.
   // The merged trees' values are moved, not copied, into the new tree, and
   // `places` follows the members the new tree reorders.
-  void grow_trees(std::vector<Place>& places) {
+  void grow_trees(core::ReallocBuffer<Place>& places) {
     if (varying.empty()) return;  // all members are the same point
     if (members.size() - built < kTail) return;
     std::size_t first = runs.size();  // the runs to merge: [first, end)
@@ -135,29 +135,27 @@ struct BucketedSearch::Bucket {
     const std::size_t nv = varying.size();
     // The values of positions [start, end) in position order: each merged
     // tree's in its slot order, then the tail's.
-    std::vector<double> rows;
-    if (first < runs.size()) rows = std::move(runs[first].tree).take_rows();
+    TightKdTree::Storage storage;
+    if (first < runs.size()) storage = std::move(runs[first].tree).take();
+    core::ReallocBuffer<double>& rows = storage.rows;
     const std::size_t needed = (members.size() - start) * nv;
     // Room for the next merges too: this tree is merged again once its
     // newer neighbours reach 1/kMergeFactor of it, so the next merge finds
-    // room and the largest rows are not copied again (only the smaller
-    // trees' and the tail's are). Room not yet written is address space
-    // only where a block this large is its own mapping (`tooluse` sets the
-    // mmap threshold so, apps/main.cc): it costs no memory there.
-    if (rows.capacity() < needed) {
-      std::vector<double> more;
-      more.reserve(needed + needed / 4);
-      more.assign(rows.begin(), rows.end());
-      rows.swap(more);
-    }
+    // room and the largest rows are not moved again (only the smaller
+    // trees' and the tail's are copied). Room not yet written is address
+    // space only where a block this large is its own mapping (`tooluse`
+    // sets the mmap threshold so, apps/main.cc): it costs no memory there,
+    // and growing such a block moves its pages instead of copying them
+    // (core/realloc_buffer.h).
+    if (rows.capacity() < needed) rows.reserve(needed + needed / 4);
     for (std::size_t r = first + 1; r < runs.size(); ++r) {
-      const std::vector<double> merged = std::move(runs[r].tree).take_rows();
-      rows.insert(rows.end(), merged.begin(), merged.end());
+      const core::ReallocBuffer<double> merged = std::move(runs[r].tree).take_rows();
+      rows.append(merged.data(), merged.size());
     }
-    rows.insert(rows.end(), tail.begin(), tail.end());
+    rows.append(tail.data(), tail.size());
     runs.resize(first);
     std::vector<std::uint32_t> order;
-    TightKdTree tree(std::move(rows), nv, order);
+    TightKdTree tree(std::move(storage), nv, order);
     // The members into the tree's slot order.
     const std::vector<std::uint32_t> before(members.begin() + static_cast<std::ptrdiff_t>(start),
                                             members.end());
@@ -330,7 +328,7 @@ void BucketedSearch::set_box(std::uint32_t b, const double* p, bool first) {
 
 void BucketedSearch::add(const double* point) {
   const auto index = static_cast<std::uint32_t>(count_++);
-  places_.emplace_back();
+  places_.push_back(Place{});
   Bucket& b = place(index, point);
   if (count_ == next_examination_) {
     next_examination_ *= 2;
@@ -407,8 +405,8 @@ bool BucketedSearch::examine() {
   box_lo_.clear();
   box_hi_.clear();
   box_stride_ = 0;
-  std::vector<Place> old_places(n);
-  old_places.swap(places_);
+  core::ReallocBuffer<Place> old_places(n, Place{});
+  std::swap(old_places, places_);
   bucket_of_key_.clear();
   std::vector<double> p(dims);
   for (std::size_t i = 0; i < n; ++i) {

@@ -31,6 +31,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/realloc_buffer.h"
+
 namespace tooluse::learning {
 
 struct Neighbour {
@@ -100,7 +102,7 @@ class BucketedSearch {
   // the position of its value in this list, or kVaries.
   std::vector<std::vector<double>> values_;
   std::vector<std::unique_ptr<Bucket>> buckets_;  // Bucket is complete only in the .cc
-  std::vector<Place> places_;                     // per point
+  core::ReallocBuffer<Place> places_;             // per point
   std::unordered_map<std::string, std::uint32_t> bucket_of_key_;
   // Every bucket's bounding box over all dims (a keyed dim's lo = hi = its
   // value), dim-major: box_lo_[j * box_stride_ + b]. A query bounds every

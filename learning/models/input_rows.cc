@@ -16,7 +16,7 @@ std::uint32_t InputRows::add(std::span<const double> x) {
       std::memcmp(values_.data() + (n - 1) * dims_, x.data(), x.size_bytes()) == 0) {
     return static_cast<std::uint32_t>(n - 1);
   }
-  values_.insert(values_.end(), x.begin(), x.end());
+  values_.append(x.data(), x.size());
   return static_cast<std::uint32_t>(n);
 }
 

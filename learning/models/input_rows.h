@@ -10,7 +10,8 @@
 // with no row numbers.
 #include <cstdint>
 #include <span>
-#include <vector>
+
+#include "core/realloc_buffer.h"
 
 namespace tooluse::learning {
 
@@ -32,7 +33,7 @@ class InputRows {
  private:
   int dims_;
   bool shared_;
-  std::vector<double> values_;  // flat
+  core::ReallocBuffer<double> values_;  // flat; grows without copying (core/realloc_buffer.h)
 };
 
 }  // namespace tooluse::learning

@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/realloc_buffer.h"
 #include "learning/models/bucketed_search.h"
 
 namespace tooluse::learning {
@@ -60,8 +61,9 @@ class NearestIndex {
   bool keep_copies_;
   std::uint32_t count_ = 0;
   // The distinct points, in first-seen order, are stored by the search only.
-  std::vector<std::uint32_t> first_id_;  // insertion id of each distinct point
-  std::vector<std::uint32_t> distinct_of_;  // deduplicate: insertion id -> distinct index
+  // Per point, so grown without copies (core/realloc_buffer.h).
+  core::ReallocBuffer<std::uint32_t> first_id_;     // insertion id of each distinct point
+  core::ReallocBuffer<std::uint32_t> distinct_of_;  // deduplicate: insertion id -> distinct index
   // deduplicate: the distinct points by hash, open addressing, linear
   // probing; a slot holds (32 bits of the hash) << 32 | (distinct index + 1),
   // 0 when empty; at most half full.

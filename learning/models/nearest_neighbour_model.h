@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "core/realloc_buffer.h"
 #include "learning/models/input_rows.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/neighbour_ties.h"
@@ -64,7 +65,7 @@ class NearestNeighbourModel {
   TieBreaker ties_;
   bool clip_noise_;
   std::shared_ptr<InputRows> xs_;
-  std::vector<std::uint32_t> x_rows_;  // a shared store: each pair's row
+  core::ReallocBuffer<std::uint32_t> x_rows_;  // a shared store: each pair's row
   // The outputs: the index keeps each distinct value once (and which one
   // each pair has), so the model keeps no copy of its own.
   NearestIndex ys_index_;

@@ -25,35 +25,41 @@ float round_up(double v) {
 
 }  // namespace
 
-TightKdTree::TightKdTree(std::vector<double> rows, std::size_t dims,
+TightKdTree::TightKdTree(core::ReallocBuffer<double> rows, std::size_t dims,
                          std::vector<std::uint32_t>& order)
-    : dims_(dims), stride_(kRecordHeader + 2 * dims) {
+    : TightKdTree(Storage{std::move(rows), {}, {}}, dims, order) {}
+
+TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uint32_t>& order)
+    : dims_(dims),
+      stride_(kRecordHeader + 4 * dims),
+      inner_(std::move(storage.inner)),
+      leaf_begin_(std::move(storage.leaves)) {
+  core::ReallocBuffer<double>& rows = storage.rows;
+  inner_.clear();
+  leaf_begin_.clear();
   assert(dims > 0 && rows.size() % dims == 0);
   const std::size_t n = rows.size() / dims;
+  assert(n < kLeaf);
   order.resize(n);
   std::iota(order.begin(), order.end(), 0u);
   if (n == 0) return;
-  // A binary tree with leaves of at most kLeafSize rows has fewer than
-  // 2n / (kLeafSize / 2) nodes; reserve so that building never reallocates.
-  const std::size_t most = 2 * (n / (kLeafSize / 2) + 1);
-  std::vector<double> boxes;  // exact, per node: lo[dims], hi[dims]
-  std::vector<std::uint32_t> links;  // per node: begin, end, left
-  boxes.reserve(most * 2 * dims);
-  links.reserve(most * 3);
-  boxes.resize(2 * dims);
-  links.resize(3);
-  build(0, 0, static_cast<std::uint32_t>(n), order, rows.data(), boxes, links);
-  const std::size_t nodes = links.size() / 3;
-  records_.assign(nodes * stride_, 0);
-  for (std::size_t i = 0; i < nodes; ++i) {
-    std::uint32_t* r = records_.data() + i * stride_;
-    std::copy_n(links.data() + 3 * i, 3, r);
-    const double* lo = boxes.data() + i * 2 * dims;
-    const double* hi = lo + dims;
-    for (std::size_t d = 0; d < dims; ++d) {
-      r[kRecordHeader + d] = std::bit_cast<std::uint32_t>(round_down(lo[d]));
-      r[kRecordHeader + dims + d] = std::bit_cast<std::uint32_t>(round_up(hi[d]));
-    }
+  // A binary tree with leaves of more than kLeafSize / 2 rows (a split
+  // halves more than kLeafSize) has fewer than n / (kLeafSize / 2) + 1
+  // leaves, one more than its inner nodes; reserve so that building never
+  // reallocates. Median splits halve, so the depth is below log2(n) + 2.
+  const std::size_t most = n / (kLeafSize / 2) + 2;
+  inner_.reserve(most * stride_);
+  leaf_begin_.reserve(most + 1);
+  const std::size_t depth = std::bit_width(n) + 2;
+  std::vector<double> scratch((depth + 1) * 4 * dims);
+  std::vector<double> box(2 * dims);
+  root_ = build(0, static_cast<std::uint32_t>(n), order, rows.data(), box.data(),
+                box.data() + dims, scratch.data());
+  leaf_begin_.push_back(static_cast<std::uint32_t>(n));
+  root_box_.resize(2 * dims);
+  for (std::size_t d = 0; d < dims; ++d) {
+    root_box_[d] = round_down(box[d]);
+    root_box_[dims + d] = round_up(box[dims + d]);
   }
   // Rows into slot order, in place: slot s takes row order[s], following
   // each cycle of the permutation once.
@@ -77,16 +83,12 @@ TightKdTree::TightKdTree(std::vector<double> rows, std::size_t dims,
   points_ = std::move(rows);
 }
 
-void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-                        std::vector<std::uint32_t>& order, const double* coords,
-                        std::vector<double>& boxes, std::vector<std::uint32_t>& links) {
-  links[3 * node] = begin;
-  links[3 * node + 1] = end;
-  auto box_lo = [&](std::uint32_t i) { return boxes.data() + std::size_t(i) * 2 * dims_; };
-  auto box_hi = [&](std::uint32_t i) { return box_lo(i) + dims_; };
+std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
+                                 std::vector<std::uint32_t>& order, const double* coords,
+                                 double* lo, double* hi, double* scratch) {
   auto row = [&](std::uint32_t i) { return coords + std::size_t(order[i]) * dims_; };
   // The tight box of rows [begin, end) of `order` into lo, hi.
-  auto bound_rows = [&](double* lo, double* hi) {
+  auto bound_rows = [&] {
     std::copy_n(row(begin), dims_, lo);
     std::copy_n(row(begin), dims_, hi);
     for (std::uint32_t i = begin + 1; i < end; ++i) {
@@ -97,18 +99,21 @@ void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
       }
     }
   };
+  auto leaf = [&] {
+    leaf_begin_.push_back(begin);
+    return kLeaf | static_cast<std::uint32_t>(leaf_begin_.size() - 1);
+  };
   if (end - begin <= kLeafSize) {
-    bound_rows(box_lo(node), box_hi(node));
-    return;
+    bound_rows();
+    return leaf();
   }
   // Split the widest dim at the median row. The widths are estimated from
   // an evenly spread subset of the rows, which is enough to choose a dim
   // and keeps building O(n log n); the boxes themselves are exact.
-  std::vector<double> lo(dims_), hi(dims_);
   const std::uint32_t n = end - begin;
   const std::uint32_t step = std::max<std::uint32_t>(1, n / kLeafSize);
-  std::copy_n(row(begin), dims_, lo.data());
-  std::copy_n(row(begin), dims_, hi.data());
+  std::copy_n(row(begin), dims_, lo);
+  std::copy_n(row(begin), dims_, hi);
   for (std::uint32_t i = begin + step; i < end; i += step) {
     const double* p = row(i);
     for (std::size_t d = 0; d < dims_; ++d) {
@@ -122,15 +127,11 @@ void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
   }
   if (hi[split] == lo[split]) {
     // The subset is one point: check all rows before giving up splitting.
-    bound_rows(lo.data(), hi.data());
+    bound_rows();
     for (std::size_t d = 1; d < dims_; ++d) {
       if (hi[d] - lo[d] > hi[split] - lo[split]) split = d;
     }
-    if (hi[split] == lo[split]) {  // identical rows: a leaf, however many
-      std::copy_n(lo.data(), dims_, box_lo(node));
-      std::copy_n(hi.data(), dims_, box_hi(node));
-      return;
-    }
+    if (hi[split] == lo[split]) return leaf();  // identical rows: a leaf, however many
   }
   const std::uint32_t mid = begin + n / 2;
   std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
@@ -138,17 +139,31 @@ void TightKdTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
                      return coords[std::size_t(a) * dims_ + split] <
                             coords[std::size_t(b) * dims_ + split];
                    });
-  const auto left = static_cast<std::uint32_t>(links.size() / 3);
-  links[3 * node + 2] = left;
-  links.resize(links.size() + 6);
-  boxes.resize(links.size() / 3 * 2 * dims_);
-  build(left, begin, mid, order, coords, boxes, links);
-  build(left + 1, mid, end, order, coords, boxes, links);
-  // The union of the children's boxes.
-  for (std::size_t d = 0; d < dims_; ++d) {
-    box_lo(node)[d] = std::min(box_lo(left)[d], box_lo(left + 1)[d]);
-    box_hi(node)[d] = std::max(box_hi(left)[d], box_hi(left + 1)[d]);
+  // This node's record comes before its subtrees' (depth first), so that a
+  // search going down the left side reads forward.
+  const auto inner = static_cast<std::uint32_t>(inner_.size() / stride_);
+  inner_.resize(inner_.size() + stride_, 0u);
+  double* lo0 = scratch;
+  double* hi0 = lo0 + dims_;
+  double* lo1 = hi0 + dims_;
+  double* hi1 = lo1 + dims_;
+  double* below = hi1 + dims_;
+  const std::uint32_t left = build(begin, mid, order, coords, lo0, hi0, below);
+  const std::uint32_t right = build(mid, end, order, coords, lo1, hi1, below);
+  std::uint32_t* r = inner_.data() + std::size_t(inner) * stride_;
+  r[0] = left;
+  r[1] = right;
+  std::uint32_t* box = r + kRecordHeader;
+  for (std::size_t d = 0; d < dims_; ++d, box += 4) {
+    box[0] = std::bit_cast<std::uint32_t>(round_down(lo0[d]));
+    box[1] = std::bit_cast<std::uint32_t>(round_down(lo1[d]));
+    box[2] = std::bit_cast<std::uint32_t>(round_up(hi0[d]));
+    box[3] = std::bit_cast<std::uint32_t>(round_up(hi1[d]));
+    // This node's box: the union of its children's.
+    lo[d] = std::min(lo0[d], lo1[d]);
+    hi[d] = std::max(hi0[d], hi1[d]);
   }
+  return inner;
 }
 
 }  // namespace tooluse::learning

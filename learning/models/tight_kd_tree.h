@@ -15,20 +15,29 @@
 // 8 to 32 made little difference.
 //
 // A search is bound by memory latency (the trees of a 300 000-iteration
-// trial are far larger than the caches), so a node is one record: its row
-// range, its children and its box, the box in single precision rounded
-// outwards (lo down, hi up). A float box contains the exact box, so the
-// distance to it is never larger than the distance to the exact box (the
-// same differences, each no larger, squared and summed in the same order,
-// and rounding is monotone): it prunes a node only when the exact box would
-// have, the search offers every row the exact boxes would have offered (and
-// maybe a few more), and the caller decides on exact distances. Results are
-// unchanged; half the bytes are read per node.
+// trial are far larger than the caches). The boxes are in single precision
+// rounded outwards (lo down, hi up). A float box contains the exact box, so
+// the distance to it is never larger than the distance to the exact box
+// (the same differences, each no larger, squared and summed in the same
+// order, and rounding is monotone): it prunes a node only when the exact
+// box would have, the search offers every row the exact boxes would have
+// offered (and maybe a few more), and the caller decides on exact
+// distances. A node's box is kept in its parent's record, beside its
+// sibling's, so that a visit reads one record to bound both children, in
+// two vector lanes (learning/models/box_pair_distance.h); a leaf is only
+// its row range. Against one record per node with its own box, which the
+// search read for each child: nearest-neighbour queries -20 % (H1's hand
+// and stick spaces) and -17 % (H0-GB), `BM_NearestIndexQuery`, with the
+// two lanes as scalar code; -45 % with them in vector registers
+// (docs/benchmarks.md, 2026-12-18).
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "core/realloc_buffer.h"
+#include "learning/models/box_pair_distance.h"
 
 namespace tooluse::learning {
 
@@ -41,16 +50,28 @@ class TightKdTree {
   // and reorders into its own slot order, in place (no second copy of the
   // values at any time). order[s] is the position in `rows` of the row now
   // in slot s.
-  TightKdTree(std::vector<double> rows, std::size_t dims, std::vector<std::uint32_t>& order);
+  TightKdTree(core::ReallocBuffer<double> rows, std::size_t dims,
+              std::vector<std::uint32_t>& order);
+  // What a tree is made of. Merging trees hands the merged ones' storage
+  // on: their rows are moved into the new tree, and the node arrays of one
+  // of them are reused, so that a merge writes into pages already mapped.
+  struct Storage {
+    core::ReallocBuffer<double> rows;
+    core::ReallocBuffer<std::uint32_t> inner, leaves;
+  };
+  // The same, over storage.rows; the other two arrays are room to reuse.
+  TightKdTree(Storage storage, std::size_t dims, std::vector<std::uint32_t>& order);
 
   std::size_t size() const { return dims_ ? points_.size() / dims_ : 0; }
   // Slot s's values; the tree is their only copy.
   const double* row(std::size_t slot) const { return points_.data() + slot * dims_; }
   // Every row, in slot order, the tree left empty (merging trees moves their
   // values rather than copying them).
-  std::vector<double> take_rows() && {
-    records_.clear();
-    return std::move(points_);
+  core::ReallocBuffer<double> take_rows() && { return std::move(*this).take().rows; }
+  // Everything, the tree left empty.
+  Storage take() && {
+    root_box_.clear();
+    return {std::move(points_), std::move(inner_), std::move(leaf_begin_)};
   }
 
   // Calls visitor.offer(slot, coords) for every slot whose squared distance
@@ -59,36 +80,36 @@ class TightKdTree {
   // limit() may shrink as rows are offered; it is re-read.
   template <class Visitor>
   void search(const double* query, Visitor& visitor) const {
-    if (records_.empty()) return;
+    if (root_box_.empty()) return;
     const double limit = visitor.limit();
-    if (box_distance(0, query, limit) < limit) visit(0, query, visitor);
+    if (root_distance(query, limit) < limit) visit(root_, query, visitor);
   }
 
  private:
-  // A node's record, kRecordHeader words then lo[dims], hi[dims] as float bits.
-  static constexpr std::size_t kRecordHeader = 4;  // begin, end, left (0: a leaf), unused
-  const std::uint32_t* record(std::uint32_t node) const {
-    return records_.data() + std::size_t(node) * stride_;
+  // A node is an inner node's index or kLeaf | a leaf's index. Leaf i holds
+  // slots [leaf_begin_[i], leaf_begin_[i + 1]).
+  static constexpr std::uint32_t kLeaf = 1u << 31;
+  // An inner node's record: its two children, two unused words, then per
+  // dim the children's boxes as float bits, lo0, lo1, hi0, hi1. A node's
+  // box is kept by its parent (the root's in root_box_), so one record read
+  // bounds both children, each in its own lane of the same arithmetic.
+  static constexpr std::size_t kRecordHeader = 4;
+  const std::uint32_t* record(std::uint32_t inner) const {
+    return inner_.data() + std::size_t(inner) * stride_;
   }
 
-  // Fills node `node` with slots [begin, end) of `order` and its subtree;
-  // its exact box goes to boxes[node].
-  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-             std::vector<std::uint32_t>& order, const double* coords, std::vector<double>& boxes,
-             std::vector<std::uint32_t>& links);
+  // Builds the subtree over slots [begin, end) of `order`; returns its node
+  // and puts its exact box in lo, hi. `scratch` holds 4 dims per level below.
+  std::uint32_t build(std::uint32_t begin, std::uint32_t end, std::vector<std::uint32_t>& order,
+                      const double* coords, double* lo, double* hi, double* scratch);
 
-  // The squared distance from q to the node's box, or a partial sum of it
+  // The squared distance from q to the root's box, or a partial sum of it
   // that already reaches `limit` (the terms are non-negative: the full sum
   // would too, and the node is pruned either way).
-  double box_distance(std::uint32_t node, const double* q, double limit) const {
-    const std::uint32_t* lo = record(node) + kRecordHeader;
-    const std::uint32_t* hi = lo + dims_;
+  double root_distance(const double* q, double limit) const {
     double s = 0;
     for (std::size_t d = 0; d < dims_; ++d) {
-      const double l = std::bit_cast<float>(lo[d]);
-      const double h = std::bit_cast<float>(hi[d]);
-      const double out = q[d] < l ? l - q[d] : (q[d] > h ? q[d] - h : 0.0);
-      s += out * out;
+      s += box_term(q[d], root_box_[d], root_box_[dims_ + d]);
       if (s >= limit) return s;
     }
     return s;
@@ -96,11 +117,10 @@ class TightKdTree {
 
   template <class Visitor>
   void visit(std::uint32_t node, const double* q, Visitor& visitor) const {
-    const std::uint32_t* r = record(node);
-    const std::uint32_t left = r[2];
-    if (left == 0) {
+    if (node & kLeaf) {
+      const std::uint32_t leaf = node & ~kLeaf;
       double limit = visitor.limit();
-      for (std::uint32_t i = r[0]; i < r[1]; ++i) {
+      for (std::uint32_t i = leaf_begin_[leaf]; i < leaf_begin_[leaf + 1]; ++i) {
         const double* p = points_.data() + std::size_t(i) * dims_;
         double s = 0;
         for (std::size_t d = 0; d < dims_; ++d) {
@@ -115,20 +135,24 @@ class TightKdTree {
       return;
     }
     // The nearer box first: it lowers the limit that prunes the other.
+    const std::uint32_t* r = record(node);
     const double limit = visitor.limit();
-    const double a = box_distance(left, q, limit);
-    const double b = box_distance(left + 1, q, limit);
+    double a, b;
+    box_pair_distances(r + kRecordHeader, q, dims_, limit, a, b);
     const bool left_first = a <= b;
-    const std::uint32_t first = left_first ? left : left + 1;
-    const std::uint32_t second = left_first ? left + 1 : left;
+    const std::uint32_t first = left_first ? r[0] : r[1];
+    const std::uint32_t second = left_first ? r[1] : r[0];
     if ((left_first ? a : b) < limit) visit(first, q, visitor);
     if ((left_first ? b : a) < visitor.limit()) visit(second, q, visitor);
   }
 
   std::size_t dims_ = 0;
-  std::size_t stride_ = 0;               // words per record
-  std::vector<std::uint32_t> records_;   // per node, see record()
-  std::vector<double> points_;           // rows in slot order
+  std::size_t stride_ = 0;                 // words per inner record
+  core::ReallocBuffer<std::uint32_t> inner_;       // per inner node, see record()
+  core::ReallocBuffer<std::uint32_t> leaf_begin_;  // per leaf, then the slot count
+  std::vector<float> root_box_;            // lo[dims], hi[dims]; empty: no rows
+  std::uint32_t root_ = 0;
+  core::ReallocBuffer<double> points_;     // rows in slot order
 };
 
 }  // namespace tooluse::learning

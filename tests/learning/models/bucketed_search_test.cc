@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -15,6 +16,7 @@
 #include <set>
 #include <vector>
 
+#include "learning/models/box_pair_distance.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/space.h"
 #include "learning/models/tight_kd_tree.h"
@@ -294,6 +296,22 @@ struct Radius {
   void offer(std::uint32_t row, const double*) { rows.push_back(row); }
 };
 
+tooluse::core::ReallocBuffer<double> rows_of(const std::vector<double>& v) {
+  tooluse::core::ReallocBuffer<double> b;
+  b.append(v.data(), v.size());
+  return b;
+}
+
+// The slots offered for `q` within r2, as rows of the input (order[slot]).
+std::set<std::uint32_t> offered_rows(const TightKdTree& tree, const std::vector<std::uint32_t>& order,
+                                     const double* q, double r2) {
+  Radius visitor{r2, {}};
+  tree.search(q, visitor);
+  std::set<std::uint32_t> rows;
+  for (std::uint32_t slot : visitor.rows) rows.insert(order[slot]);
+  return rows;
+}
+
 TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   Rng rng(3);
   const std::size_t n = 5000, dims = 5;
@@ -305,7 +323,7 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
     }
   }
   std::vector<std::uint32_t> order;
-  const TightKdTree tree(coords, dims, order);
+  const TightKdTree tree(rows_of(coords), dims, order);
   ASSERT_EQ(tree.size(), n);
   ASSERT_EQ(order.size(), n);
   // A permutation, and slot s holds row order[s]: the rows were reordered
@@ -341,13 +359,98 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
     }
   }
   // Moving the rows out leaves the tree empty, the rows in slot order.
-  TightKdTree moved_out(coords, dims, order);
-  const std::vector<double> rows = std::move(moved_out).take_rows();
+  TightKdTree moved_out(rows_of(coords), dims, order);
+  const tooluse::core::ReallocBuffer<double> rows = std::move(moved_out).take_rows();
   ASSERT_EQ(rows.size(), n * dims);
   EXPECT_EQ(rows[dims * 7 + 2], coords[order[7] * dims + 2]);
   Radius none{1e9, {}};
   moved_out.search(coords.data(), none);
   EXPECT_TRUE(none.rows.empty());
+}
+
+// Brute force: the rows of `coords` within r2 of q (distances summed in
+// dim order, as the tree's contract says).
+std::set<std::uint32_t> rows_within(const std::vector<double>& coords, std::size_t dims,
+                                    const double* q, double r2) {
+  std::set<std::uint32_t> rows;
+  for (std::size_t i = 0; i < coords.size() / dims; ++i) {
+    double s = 0;
+    for (std::size_t d = 0; d < dims; ++d) {
+      const double diff = q[d] - coords[i * dims + d];
+      s += diff * diff;
+    }
+    if (s < r2) rows.insert(static_cast<std::uint32_t>(i));
+  }
+  return rows;
+}
+
+// Trees whose root is a leaf (at most kLeafSize rows, or identical rows),
+// just above it, and trees built in the storage of an older, larger or
+// smaller tree (as a merge does) offer every row within the limit; a tree
+// built in reused storage is the same tree.
+TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) {
+  Rng rng(31);
+  const std::size_t dims = 3;
+  auto random_rows = [&](std::size_t n, bool identical) {
+    std::vector<double> v(n * dims);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = identical ? 0.5 * double(i % dims) : grid(rng, -1, 1);
+    return v;
+  };
+  TightKdTree::Storage previous;
+  for (std::size_t n : {1u, 2u, 16u, 17u, 40u, 3000u, 200u, 5u, 1000u}) {
+    for (bool identical : {false, true}) {
+      const std::vector<double> coords = random_rows(n, identical);
+      std::vector<std::uint32_t> fresh_order, reused_order;
+      const TightKdTree fresh(rows_of(coords), dims, fresh_order);
+      TightKdTree::Storage storage = std::move(previous);
+      storage.rows.clear();
+      storage.rows.append(coords.data(), coords.size());
+      TightKdTree reused(std::move(storage), dims, reused_order);
+      ASSERT_EQ(reused.size(), n);
+      EXPECT_EQ(reused_order, fresh_order) << n;
+      for (int t = 0; t < 50; ++t) {
+        double q[dims];
+        for (double& v : q) v = grid(rng, -1.5, 1.5);
+        const double r2 = grid(rng, 0, 1);
+        const std::set<std::uint32_t> expected = rows_within(coords, dims, q, r2);
+        EXPECT_EQ(offered_rows(fresh, fresh_order, q, r2), expected) << n << " rows";
+        EXPECT_EQ(offered_rows(reused, reused_order, q, r2), expected) << n << " rows, reused";
+      }
+      previous = std::move(reused).take();
+      EXPECT_EQ(previous.rows.size(), n * dims);
+    }
+  }
+}
+
+// The two lanes of box_pair_distances() in vector registers are the scalar
+// sums bit for bit: boxes and queries with NaN, infinities, signed zeros,
+// queries inside, below and above, and limits that stop the sums early.
+TEST(TightKdTree, BoxPairDistancesEqualTheScalarSumsBitForBit) {
+  Rng rng(41);
+  const float specials[] = {0.0f, -0.0f, std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN(), 1e-40f, 3.0f};
+  auto value = [&](bool special) {
+    return special ? specials[rng() % std::size(specials)] : static_cast<float>(grid(rng, -2, 2));
+  };
+  for (int t = 0; t < 20000; ++t) {
+    const std::size_t dims = 1 + rng() % 13;
+    std::vector<std::uint32_t> box(4 * dims);
+    std::vector<double> q(dims);
+    for (std::size_t d = 0; d < dims; ++d) {
+      for (int k = 0; k < 4; ++k) box[4 * d + k] = std::bit_cast<std::uint32_t>(value(rng() % 8 == 0));
+      q[d] = rng() % 8 == 0 ? static_cast<double>(value(true)) : grid(rng, -3, 3);
+    }
+    const double limit = t % 3 == 0 ? std::numeric_limits<double>::max() : grid(rng, 0, 6);
+    double a = -1, b = -1, sa = -2, sb = -2;
+    box_pair_distances(box.data(), q.data(), dims, limit, a, b);
+    box_pair_distances_scalar(box.data(), q.data(), dims, limit, sa, sb);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(sa)) << t;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(b), std::bit_cast<std::uint64_t>(sb)) << t;
+    // A bound, never above the distance to the box: each term at most the
+    // exact one (0 where a NaN leaves it unknown).
+    EXPECT_FALSE(std::isnan(a) || std::isnan(b));
+  }
 }
 
 // The search is the points' only store: every point comes back bit for

@@ -1,0 +1,113 @@
+#pragma once
+// A growing array of trivially copyable values that grows with realloc.
+//
+// Why: `tooluse` has glibc map every block of 128 KiB or more on its own
+// (apps/main.cc), so that the trees and models a trial frees go back to the
+// system. A std::vector that grows then maps a new block, copies into it
+// (touching every page of it, each a page fault) and unmaps the old one: an
+// array that grows to n bytes by doubling touches about 2n bytes of fresh
+// pages and copies n. realloc of a mapped block is mremap, which moves the
+// pages themselves: nothing is copied, and only the new part is touched.
+// The models' inputs, the index's rows and its per-point tables grow for a
+// whole trial, so this is most of a trial's page faults (docs/benchmarks.md).
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+namespace tooluse::core {
+
+template <class T>
+class ReallocBuffer {
+  static_assert(std::is_trivially_copyable_v<T>, "moved by realloc and memcpy");
+
+ public:
+  ReallocBuffer() = default;
+  ReallocBuffer(std::size_t n, const T& value) { assign(n, value); }
+  ~ReallocBuffer() { std::free(data_); }
+  ReallocBuffer(const ReallocBuffer& o) { append(o.data_, o.size_); }
+  ReallocBuffer& operator=(const ReallocBuffer& o) {
+    if (this != &o) {
+      size_ = 0;
+      append(o.data_, o.size_);
+    }
+    return *this;
+  }
+  ReallocBuffer(ReallocBuffer&& o) noexcept
+      : data_(std::exchange(o.data_, nullptr)),
+        size_(std::exchange(o.size_, 0)),
+        capacity_(std::exchange(o.capacity_, 0)) {}
+  ReallocBuffer& operator=(ReallocBuffer&& o) noexcept {
+    if (this != &o) {
+      std::free(data_);
+      data_ = std::exchange(o.data_, nullptr);
+      size_ = std::exchange(o.size_, 0);
+      capacity_ = std::exchange(o.capacity_, 0);
+    }
+    return *this;
+  }
+
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+  bool empty() const { return size_ == 0; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  T* begin() { return data_; }
+  T* end() { return data_ + size_; }
+  const T* begin() const { return data_; }
+  const T* end() const { return data_ + size_; }
+  T& operator[](std::size_t i) { return data_[i]; }
+  const T& operator[](std::size_t i) const { return data_[i]; }
+  T& back() { return data_[size_ - 1]; }
+  const T& back() const { return data_[size_ - 1]; }
+
+  // Room for n values in all (never shrinks).
+  void reserve(std::size_t n) {
+    if (n <= capacity_) return;
+    void* p = std::realloc(data_, n * sizeof(T));
+    if (p == nullptr) throw std::bad_alloc();
+    data_ = static_cast<T*>(p);
+    capacity_ = n;
+  }
+  void push_back(const T& v) {
+    if (size_ == capacity_) grow(size_ + 1);
+    data_[size_++] = v;
+  }
+  // Appends values [p, p + n), which must not lie in this buffer.
+  void append(const T* p, std::size_t n) {
+    if (n == 0) return;
+    if (size_ + n > capacity_) grow(size_ + n);
+    std::memcpy(data_ + size_, p, n * sizeof(T));
+    size_ += n;
+  }
+  void assign(std::size_t n, const T& value) {
+    size_ = 0;
+    reserve(n);
+    for (std::size_t i = 0; i < n; ++i) data_[i] = value;
+    size_ = n;
+  }
+  // n values, the new ones (if any) set to `value`.
+  void resize(std::size_t n, const T& value) {
+    if (n > capacity_) grow(n);
+    for (std::size_t i = size_; i < n; ++i) data_[i] = value;
+    size_ = n;
+  }
+  // Keeps the first n values (n <= size()).
+  void truncate(std::size_t n) { size_ = n < size_ ? n : size_; }
+  void clear() { size_ = 0; }
+
+ private:
+  // Doubles (at least 16 values), so that appending is amortised O(1).
+  void grow(std::size_t at_least) {
+    std::size_t n = capacity_ < 8 ? 16 : 2 * capacity_;
+    reserve(n < at_least ? at_least : n);
+  }
+
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+}  // namespace tooluse::core
