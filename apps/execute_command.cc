@@ -1,8 +1,9 @@
 // `tooluse execute`: motor vectors in (CSV), sensory vectors out (CSV).
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
@@ -34,6 +35,42 @@ void write_header(std::ostream& out, const sim::Environment& env, bool final_sta
   out << "\n";
 }
 
+// Executes every row and writes its outcome line to `out`, a chunk of about
+// 1 MiB at a time. (Putting all the text together first, 79 MB for 200 000
+// movements, cost a page fault for each of its pages before the kernel
+// copied it again into the file: docs/benchmarks.md.)
+void write_outcomes(std::ostream& out, sim::Environment& env, const std::vector<MotorRow>& rows,
+                    bool final_state) {
+  constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::string text;
+  text.reserve(kChunk + 4096);
+  sim::Outcome outcome;
+  for (const MotorRow& row : rows) {
+    env.execute(row.values, false, outcome);
+    bool first = true;
+    for (double v : outcome.sensory) {
+      if (!first) text += ',';
+      append_number(text, v);
+      first = false;
+    }
+    if (final_state) {
+      for (double v : sim::final_state_columns(outcome.final)) {
+        text += ',';
+        append_number(text, v);
+      }
+    }
+    text += '\n';
+    if (text.size() >= kChunk) {
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+      // A failed write (a full disk) ends it here, errno still the write's,
+      // for the caller's message (core/atomic_file.h).
+      if (!out) return;
+      text.clear();
+    }
+  }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
 void run_execute(const ExecuteOptions& o) {
   sim::Environment env = o.environment.make();
   std::vector<MotorRow> rows;
@@ -44,34 +81,19 @@ void run_execute(const ExecuteOptions& o) {
     if (!in) throw core::InputError("cannot read '" + o.input + "'");
     rows = read_motor_rows(in, o.input, env.motor_dims());
   }
-  // Everything is computed before anything is written, so a failure leaves no output file.
-  std::ostringstream header;
-  if (o.header) write_header(header, env, o.final_state);
-  std::string text = header.str();
-  text.reserve(text.size() + rows.size() * (o.final_state ? 36 : 25) * 20);
-  sim::Outcome outcome;
-  for (const MotorRow& row : rows) {
-    env.execute(row.values, false, outcome);
-    bool first = true;
-    for (double v : outcome.sensory) {
-      if (!first) text += ',';
-      append_number(text, v);
-      first = false;
-    }
-    if (o.final_state) {
-      for (double v : sim::final_state_columns(outcome.final)) {
-        text += ',';
-        append_number(text, v);
-      }
-    }
-    text += '\n';
-  }
+  // The input is read and checked whole before the first movement, so a
+  // malformed line leaves no output; --output appears only complete (a
+  // temporary, renamed when written).
   if (o.output.empty()) {
-    std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (o.header) write_header(std::cout, env, o.final_state);
+    write_outcomes(std::cout, env, rows, o.final_state);
     std::cout.flush();
-  } else {
-    core::write_file_atomically(o.output, text);
+    return;
   }
+  core::AtomicFile file(o.output);
+  if (o.header) write_header(file.stream(), env, o.final_state);
+  write_outcomes(file.stream(), env, rows, o.final_state);
+  file.commit();
 }
 
 }  // namespace
