@@ -391,15 +391,28 @@ std::set<std::uint32_t> rows_within(const std::vector<double>& coords, std::size
 TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) {
   Rng rng(31);
   const std::size_t dims = 3;
-  auto random_rows = [&](std::size_t n, bool identical) {
+  // Shapes: spread, identical rows, a few ulps apart (a midpoint cut may
+  // round onto an end of the range), beyond half the double range (the
+  // width overflows), clustered at two far-apart points.
+  enum Shape { spread, identical, ulps, huge, clusters };
+  auto random_rows = [&](std::size_t n, Shape shape) {
     std::vector<double> v(n * dims);
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = identical ? 0.5 * double(i % dims) : grid(rng, -1, 1);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double u = grid(rng, -1, 1);
+      switch (shape) {
+        case spread: v[i] = u; break;
+        case identical: v[i] = 0.5 * double(i % dims); break;
+        case ulps: v[i] = std::nextafter(1.0, u < 0 ? 0.0 : 2.0) + (u > 0.5 ? 2e-16 : 0.0); break;
+        case huge: v[i] = u < 0 ? -1.7e308 : (u < 0.5 ? 1.7e308 : u); break;
+        case clusters: v[i] = (i / dims) % 2 ? 1e6 + u * 1e-3 : u; break;
+      }
+    }
     return v;
   };
   TightKdTree::Storage previous;
   for (std::size_t n : {1u, 2u, 16u, 17u, 40u, 3000u, 200u, 5u, 1000u}) {
-    for (bool identical : {false, true}) {
-      const std::vector<double> coords = random_rows(n, identical);
+    for (Shape shape : {spread, identical, ulps, huge, clusters}) {
+      const std::vector<double> coords = random_rows(n, shape);
       std::vector<std::uint32_t> fresh_order, reused_order;
       const TightKdTree fresh(rows_of(coords), dims, fresh_order);
       TightKdTree::Storage storage = std::move(previous);
@@ -410,8 +423,10 @@ TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) 
       EXPECT_EQ(reused_order, fresh_order) << n;
       for (int t = 0; t < 50; ++t) {
         double q[dims];
-        for (double& v : q) v = grid(rng, -1.5, 1.5);
-        const double r2 = grid(rng, 0, 1);
+        for (std::size_t d = 0; d < dims; ++d) {
+          q[d] = t % 5 == 0 ? coords[(rng() % n) * dims + d] : grid(rng, -1.5, 1.5);
+        }
+        const double r2 = t % 7 == 0 ? std::numeric_limits<double>::infinity() : grid(rng, 0, 1);
         const std::set<std::uint32_t> expected = rows_within(coords, dims, q, r2);
         EXPECT_EQ(offered_rows(fresh, fresh_order, q, r2), expected) << n << " rows";
         EXPECT_EQ(offered_rows(reused, reused_order, q, r2), expected) << n << " rows, reused";
