@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 
+#include "learning/models/box_distance.h"
 #include "learning/models/space.h"
 #include "learning/models/tight_kd_tree.h"
 
@@ -430,15 +431,10 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
   bound_.assign(nb, 0.0);
   double* bound = bound_.data();
   for (std::size_t j = 0; j < std::size_t(dims_); ++j) {
-    const double q = query[j];
-    const double* lo = box_lo_.data() + j * box_stride_;
-    const double* hi = box_hi_.data() + j * box_stride_;
-    for (std::size_t b = 0; b < nb; ++b) {
-      // 0 first: a NaN in a box (a point with a NaN) bounds by 0, so that
-      // the sort below never sees a NaN.
-      const double out_of = std::max(0.0, std::max(lo[b] - q, q - hi[b]));
-      bound[b] += out_of * out_of;
-    }
+    // A NaN in a box (a point with a NaN) bounds by 0 (box_term()), so that
+    // the sort below never sees a NaN.
+    add_box_terms(query[j], box_lo_.data() + j * box_stride_, box_hi_.data() + j * box_stride_,
+                  bound, nb);
   }
   // Visited nearest bound first.
   auto& order = order_;

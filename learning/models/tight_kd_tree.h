@@ -24,7 +24,7 @@
 // offered (and maybe a few more), and the caller decides on exact
 // distances. A node's box is kept in its parent's record, beside its
 // sibling's, so that a visit reads one record to bound both children, in
-// two vector lanes (learning/models/box_pair_distance.h); a leaf is only
+// two vector lanes (learning/models/box_distance.h); a leaf is only
 // its row range. Against one record per node with its own box, which the
 // search read for each child: nearest-neighbour queries -20 % (H1's hand
 // and stick spaces) and -17 % (H0-GB), `BM_NearestIndexQuery`, with the
@@ -37,7 +37,7 @@
 #include <vector>
 
 #include "core/realloc_buffer.h"
-#include "learning/models/box_pair_distance.h"
+#include "learning/models/box_distance.h"
 
 namespace tooluse::learning {
 

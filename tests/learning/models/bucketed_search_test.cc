@@ -16,7 +16,7 @@
 #include <set>
 #include <vector>
 
-#include "learning/models/box_pair_distance.h"
+#include "learning/models/box_distance.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/space.h"
 #include "learning/models/tight_kd_tree.h"
@@ -437,10 +437,10 @@ TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) 
   }
 }
 
-// The two lanes of box_pair_distances() in vector registers are the scalar
-// sums bit for bit: boxes and queries with NaN, infinities, signed zeros,
+// The two lanes of box_pair_distances() and add_box_terms() in vector
+// registers are the scalar sums bit for bit: boxes and queries with NaN, infinities, signed zeros,
 // queries inside, below and above, and limits that stop the sums early.
-TEST(TightKdTree, BoxPairDistancesEqualTheScalarSumsBitForBit) {
+TEST(BoxDistance, TwoLanesEqualTheScalarSumsBitForBit) {
   Rng rng(41);
   const float specials[] = {0.0f, -0.0f, std::numeric_limits<float>::infinity(),
                             -std::numeric_limits<float>::infinity(),
@@ -465,6 +465,24 @@ TEST(TightKdTree, BoxPairDistancesEqualTheScalarSumsBitForBit) {
     // A bound, never above the distance to the box: each term at most the
     // exact one (0 where a NaN leaves it unknown).
     EXPECT_FALSE(std::isnan(a) || std::isnan(b));
+  }
+  // add_box_terms(), the buckets' bounds: the same, over odd and even counts.
+  for (int t = 0; t < 5000; ++t) {
+    const std::size_t n = rng() % 9;
+    std::vector<double> lo(n), hi(n), sums(n), scalar(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      lo[i] = value(rng() % 6 == 0);
+      hi[i] = rng() % 2 ? lo[i] : value(rng() % 6 == 0);
+      sums[i] = scalar[i] = grid(rng, 0, 3);
+    }
+    const double q = rng() % 8 == 0 ? static_cast<double>(value(true)) : grid(rng, -3, 3);
+    add_box_terms(q, lo.data(), hi.data(), sums.data(), n);
+    add_box_terms_scalar(q, lo.data(), hi.data(), scalar.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(sums[i]), std::bit_cast<std::uint64_t>(scalar[i]))
+          << t << " box " << i;
+      EXPECT_FALSE(std::isnan(sums[i]));
+    }
   }
 }
 
