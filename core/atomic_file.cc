@@ -33,8 +33,9 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   // errno is the failed write's (a full disk: "No space left on device"):
-  // a failed stream does no more system calls, and the writers between the
-  // constructor (which clears it) and here only format text.
+  // a failed stream does no more system calls, and the writers stop at
+  // their first failed write and come here (`tooluse execute`, which
+  // computes between its writes, returns at once: apps/execute_command.cc).
   out_.flush();
   if (!out_) throw InputError("cannot write '" + path_.string() + "': " + reason());
   out_.close();

@@ -66,14 +66,17 @@ class ReallocBuffer {
   // Room for n values in all (never shrinks).
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
     void* p = std::realloc(data_, n * sizeof(T));
     if (p == nullptr) throw std::bad_alloc();
     data_ = static_cast<T*>(p);
     capacity_ = n;
   }
+  // `v` may be one of this buffer's values: it is copied before growing.
   void push_back(const T& v) {
+    const T copy = v;
     if (size_ == capacity_) grow(size_ + 1);
-    data_[size_++] = v;
+    data_[size_++] = copy;
   }
   // Appends values [p, p + n), which must not lie in this buffer.
   void append(const T* p, std::size_t n) {
@@ -83,15 +86,18 @@ class ReallocBuffer {
     size_ += n;
   }
   void assign(std::size_t n, const T& value) {
+    const T copy = value;
     size_ = 0;
     reserve(n);
-    for (std::size_t i = 0; i < n; ++i) data_[i] = value;
+    for (std::size_t i = 0; i < n; ++i) data_[i] = copy;
     size_ = n;
   }
-  // n values, the new ones (if any) set to `value`.
+  // n values, the new ones (if any) set to `value` (which may be one of
+  // this buffer's).
   void resize(std::size_t n, const T& value) {
+    const T copy = value;
     if (n > capacity_) grow(n);
-    for (std::size_t i = size_; i < n; ++i) data_[i] = value;
+    for (std::size_t i = size_; i < n; ++i) data_[i] = copy;
     size_ = n;
   }
   // Keeps the first n values (n <= size()).

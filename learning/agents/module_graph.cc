@@ -237,8 +237,14 @@ nlohmann::json to_json(const ModuleGraph& g, const sim::SensoryLayout& layout, i
     for (std::size_t i = 0; i < c.size();) {
       std::size_t j = i;
       while (j + 1 < c.size() && c[j + 1] == c[j] + 1) ++j;
-      text += (text.empty() ? "" : ", ") + std::to_string(c[i] + 1);
-      if (j > i) text += "-" + std::to_string(c[j] + 1);
+      // Appended piece by piece: `"-" + std::to_string(...)` makes GCC 12
+      // warn (-Wrestrict, a false positive in its inlined string copy).
+      if (!text.empty()) text += ", ";
+      text += std::to_string(c[i] + 1);
+      if (j > i) {
+        text += '-';
+        text += std::to_string(c[j] + 1);
+      }
       i = j + 1;
     }
     return text;

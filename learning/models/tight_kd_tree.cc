@@ -178,9 +178,12 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
     box[1] = std::bit_cast<std::uint32_t>(round_down(lo1[d]));
     box[2] = std::bit_cast<std::uint32_t>(round_up(hi0[d]));
     box[3] = std::bit_cast<std::uint32_t>(round_up(hi1[d]));
-    // This node's box: the union of its children's.
-    lo[d] = std::min(lo0[d], lo1[d]);
-    hi[d] = std::max(hi0[d], hi1[d]);
+    // This node's box: the union of its children's. A NaN bound (a child
+    // whose first row has a NaN there: its other rows' values are unknown
+    // to the box) stays NaN, which bounds that dim by 0 (box_term()); a
+    // plain std::min would drop the right child's NaN and with it rows.
+    lo[d] = std::isnan(lo1[d]) ? lo1[d] : std::min(lo0[d], lo1[d]);
+    hi[d] = std::isnan(hi1[d]) ? hi1[d] : std::max(hi0[d], hi1[d]);
   }
   return inner;
 }

@@ -36,6 +36,14 @@ TEST(ReallocBuffer, KeepsEveryValueThroughGrowthCopiesAndMoves) {
   EXPECT_TRUE(std::equal(b.begin(), b.end(), expected.begin()));
   EXPECT_EQ(b.back(), expected.back());
 
+  // A value of the buffer itself, appended as it grows (std::vector allows it).
+  ReallocBuffer<double> own;
+  own.push_back(1.5);
+  for (int i = 0; i < 20; ++i) own.push_back(own[0]);
+  own.resize(200, own[3]);
+  EXPECT_EQ(own.size(), 200u);
+  for (double v : own) ASSERT_EQ(v, 1.5);
+
   const ReallocBuffer<double> copy = b;  // a copy of its own
   b[0] = 42;
   EXPECT_EQ(copy[0], expected[0]);

@@ -390,12 +390,14 @@ std::set<std::uint32_t> rows_within(const std::vector<double>& coords, std::size
 // built in reused storage is the same tree.
 TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) {
   Rng rng(31);
-  const std::size_t dims = 3;
   // Shapes: spread, identical rows, a few ulps apart (a midpoint cut may
   // round onto an end of the range), beyond half the double range (the
-  // width overflows), clustered at two far-apart points.
-  enum Shape { spread, identical, ulps, huge, clusters };
-  auto random_rows = [&](std::size_t n, Shape shape) {
+  // width overflows), clustered at two far-apart points, with NaN values
+  // (a box whose first row has a NaN must not lose its other rows),
+  // geometric (each midpoint cut peels off a row or two, down to the
+  // levels where medians take over).
+  enum Shape { spread, identical, ulps, huge, clusters, nans, geometric };
+  auto random_rows = [&](std::size_t n, std::size_t dims, Shape shape) {
     std::vector<double> v(n * dims);
     for (std::size_t i = 0; i < v.size(); ++i) {
       const double u = grid(rng, -1, 1);
@@ -405,14 +407,20 @@ TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) 
         case ulps: v[i] = std::nextafter(1.0, u < 0 ? 0.0 : 2.0) + (u > 0.5 ? 2e-16 : 0.0); break;
         case huge: v[i] = u < 0 ? -1.7e308 : (u < 0.5 ? 1.7e308 : u); break;
         case clusters: v[i] = (i / dims) % 2 ? 1e6 + u * 1e-3 : u; break;
+        case nans: v[i] = rng() % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : u; break;
+        case geometric: v[i] = std::pow(1.5, double(i / dims % 400)) * (1 + 0.01 * u); break;
       }
     }
     return v;
   };
   TightKdTree::Storage previous;
+  std::size_t previous_dims = 0;
   for (std::size_t n : {1u, 2u, 16u, 17u, 40u, 3000u, 200u, 5u, 1000u}) {
-    for (Shape shape : {spread, identical, ulps, huge, clusters}) {
-      const std::vector<double> coords = random_rows(n, shape);
+    for (Shape shape : {spread, identical, ulps, huge, clusters, nans, geometric}) {
+      // The dims change, so that reused node arrays of another stride
+      // would show.
+      const std::size_t dims = 1 + (n + shape) % 4;
+      const std::vector<double> coords = random_rows(n, dims, shape);
       std::vector<std::uint32_t> fresh_order, reused_order;
       const TightKdTree fresh(rows_of(coords), dims, fresh_order);
       TightKdTree::Storage storage = std::move(previous);
@@ -421,17 +429,21 @@ TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) 
       TightKdTree reused(std::move(storage), dims, reused_order);
       ASSERT_EQ(reused.size(), n);
       EXPECT_EQ(reused_order, fresh_order) << n;
-      for (int t = 0; t < 50; ++t) {
-        double q[dims];
+      for (int t = 0; t < 200; ++t) {
+        std::vector<double> q(dims);
         for (std::size_t d = 0; d < dims; ++d) {
           q[d] = t % 5 == 0 ? coords[(rng() % n) * dims + d] : grid(rng, -1.5, 1.5);
         }
         const double r2 = t % 7 == 0 ? std::numeric_limits<double>::infinity() : grid(rng, 0, 1);
-        const std::set<std::uint32_t> expected = rows_within(coords, dims, q, r2);
-        EXPECT_EQ(offered_rows(fresh, fresh_order, q, r2), expected) << n << " rows";
-        EXPECT_EQ(offered_rows(reused, reused_order, q, r2), expected) << n << " rows, reused";
+        const std::set<std::uint32_t> expected = rows_within(coords, dims, q.data(), r2);
+        EXPECT_EQ(offered_rows(fresh, fresh_order, q.data(), r2), expected)
+            << n << " rows, shape " << shape;
+        EXPECT_EQ(offered_rows(reused, reused_order, q.data(), r2), expected)
+            << n << " rows, shape " << shape << ", in storage of a " << previous_dims
+            << "-dim tree";
       }
       previous = std::move(reused).take();
+      previous_dims = dims;
       EXPECT_EQ(previous.rows.size(), n * dims);
     }
   }
