@@ -37,6 +37,15 @@ std::string show(double v) {
   return std::string(buf, end);
 }
 
+// A number node's value as a double. toml++'s value<double>() of an integer
+// is empty when the integer has no exact double (beyond 2^53, such as
+// -500000000000000062, found by the style_toml fuzz target): such an
+// integer is rounded to the nearest double, as a float literal would be.
+double as_double(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return n.as_floating_point()->get();
+}
+
 }  // namespace
 
 TableReader::TableReader(const toml::table& table, std::string file, std::string prefix)
@@ -98,7 +107,7 @@ const toml::node& TableReader::require(std::string_view key) {
 double TableReader::number(std::string_view key) {
   const toml::node& n = require(key);
   if (!n.is_number()) fail(key, "expected a number, found " + type_name(n));
-  double v = n.value<double>().value();
+  double v = as_double(n);
   if (!std::isfinite(v)) fail(key, "expected a finite number, got " + show(v));
   return v;
 }
@@ -135,7 +144,7 @@ std::vector<double> TableReader::numbers(std::string_view key, std::size_t count
     if (!e.is_number()) {
       fail(key, "element " + std::to_string(i) + " is " + type_name(e) + ", expected a number");
     }
-    double v = e.value<double>().value();
+    double v = as_double(e);
     if (!std::isfinite(v)) fail(key, "element " + std::to_string(i) + " is not finite");
     out.push_back(v);
   }
@@ -177,10 +186,10 @@ std::vector<std::vector<double>> TableReader::number_rows(std::string_view key, 
     std::vector<double> row;
     for (std::size_t j = 0; j < width; ++j) {
       const toml::node& e = *r->get(j);
-      if (!e.is_number() || !std::isfinite(e.value<double>().value())) {
+      if (!e.is_number() || !std::isfinite(as_double(e))) {
         fail(key, "element " + std::to_string(i) + " must hold finite numbers only");
       }
-      row.push_back(e.value<double>().value());
+      row.push_back(as_double(e));
     }
     rows.push_back(std::move(row));
   }

@@ -50,6 +50,22 @@ TEST_F(Fixture, ReadsTypedValues) {
   EXPECT_EQ(t.table("sub").number("y"), -2);
 }
 
+// Integers with no exact double (beyond 2^53) are numbers too: rounded to
+// the nearest double, as a float literal would be, not an internal error
+// (toml++'s value<double>() is empty for them; found by the style_toml fuzz
+// target, 2026-12-18).
+TEST(TableReader, IntegersBeyondTheDoublesExactRangeAreNumbers) {
+  const char* doc_text = R"(big = -500000000000000062
+list = [-500000000000000062, 9007199254740993, 1.5]
+rows = [[9007199254740993, 2]]
+)";
+  toml::table doc = toml::parse(std::string_view(doc_text), std::string_view("b.toml"));
+  TableReader t{doc, "b.toml", ""};
+  EXPECT_EQ(t.number("big"), -500000000000000064.0);
+  EXPECT_EQ(t.numbers("list", 3), (std::vector<double>{-500000000000000064.0, 9007199254740992.0, 1.5}));
+  EXPECT_EQ(t.number_rows("rows", 2), (std::vector<std::vector<double>>{{9007199254740992.0, 2}}));
+}
+
 TEST_F(Fixture, MissingKeyNamesTheTableAndItsLine) {
   TableReader t = root.table("t");
   EXPECT_EQ(error_of([&] { t.number("absent"); }), "f.toml:2: [t]: missing key 'absent'");
