@@ -92,16 +92,14 @@ class ReallocBuffer {
     for (std::size_t i = 0; i < n; ++i) data_[i] = copy;
     size_ = n;
   }
-  // n values, the new ones (if any) set to `value` (which may be one of
-  // this buffer's).
+  // n values: the first n kept, the new ones (if any) set to `value`
+  // (which may be one of this buffer's).
   void resize(std::size_t n, const T& value) {
     const T copy = value;
     if (n > capacity_) grow(n);
     for (std::size_t i = size_; i < n; ++i) data_[i] = copy;
     size_ = n;
   }
-  // Keeps the first n values (n <= size()).
-  void truncate(std::size_t n) { size_ = n < size_ ? n : size_; }
   void clear() { size_ = 0; }
 
  private:

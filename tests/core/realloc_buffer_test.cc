@@ -55,7 +55,7 @@ TEST(ReallocBuffer, KeepsEveryValueThroughGrowthCopiesAndMoves) {
   EXPECT_TRUE(b.empty());  // NOLINT(bugprone-use-after-move): moved from is empty
   EXPECT_EQ(b.data(), nullptr);
 
-  moved.truncate(10);
+  moved.resize(10, 0.0);
   EXPECT_EQ(moved.size(), 10u);
   moved.resize(13, 2.5);
   EXPECT_EQ(moved[9], expected[9]);
