@@ -12,7 +12,7 @@
 // as the tree descends and cut most of it away. Measured by replaying the
 // 300 000 inverse queries of an H0-GB run on the same buckets: 50.9 s with
 // nanoflann 1.4 (static trees plus tail), 15.8 s with this tree; leaf sizes
-// 8 to 32 made little difference.
+// 8 to 32 made little difference then (median splits; see kLeafSize).
 //
 // A search is bound by memory latency (the trees of a 300 000-iteration
 // trial are far larger than the caches). The boxes are in single precision
@@ -43,7 +43,12 @@ namespace tooluse::learning {
 
 class TightKdTree {
  public:
-  static constexpr std::size_t kLeafSize = 16;
+  // Leaves of up to 64 rows: a leaf's rows are one run of memory, read in
+  // a stream, where each level of inner nodes costs a dependent load. With
+  // midpoint splits, against 16 rows, trials at 300 000 iterations: H1
+  // -8 %, H0-GB -3 %, H0-TR -2 %; 32 rows gave H1 -6 %, 128 rows H1 -4 %
+  // and H0-GB +5 % (docs/benchmarks.md, 2026-12-18, evening).
+  static constexpr std::size_t kLeafSize = 64;
 
   TightKdTree() = default;
   // Builds over the n = rows.size() / dims rows of `rows`, which it takes

@@ -415,7 +415,9 @@ TEST(TightKdTree, SmallTreesAndTreesInReusedStorageOfferEveryRowWithinTheLimit) 
   };
   TightKdTree::Storage previous;
   std::size_t previous_dims = 0;
-  for (std::size_t n : {1u, 2u, 16u, 17u, 40u, 3000u, 200u, 5u, 1000u}) {
+  constexpr std::size_t leaf = TightKdTree::kLeafSize;
+  for (std::size_t n : {std::size_t{1}, std::size_t{2}, leaf, leaf + 1, std::size_t{40},
+                        std::size_t{3000}, 2 * leaf + 3, std::size_t{5}, std::size_t{1000}}) {
     for (Shape shape : {spread, identical, ulps, huge, clusters, nans, geometric}) {
       // The dims change, so that reused node arrays of another stride
       // would show.
