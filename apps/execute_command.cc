@@ -1,4 +1,6 @@
 // `tooluse execute`: motor vectors in (CSV), sensory vectors out (CSV).
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -85,9 +87,17 @@ void run_execute(const ExecuteOptions& o) {
   // malformed line leaves no output; --output appears only complete (a
   // temporary, renamed when written).
   if (o.output.empty()) {
+    // Standard output redirected to a full disk fails like --output does,
+    // with the failed write's errno (main() checks every command's
+    // standard output as well, but after the errno is gone).
+    errno = 0;
     if (o.header) write_header(std::cout, env, o.final_state);
     write_outcomes(std::cout, env, rows, o.final_state);
     std::cout.flush();
+    if (!std::cout) {
+      throw core::InputError(std::string("cannot write to standard output: ") +
+                             (errno ? std::strerror(errno) : "write error"));
+    }
     return;
   }
   core::AtomicFile file(o.output);

@@ -3,6 +3,8 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -25,6 +27,25 @@ void use_installed_assets() {
   if (std::filesystem::exists(assets / "profiles", ec)) {
     tooluse::sim::set_default_assets_dir(assets.string());
   }
+}
+
+// What a command wrote on standard output must have reached it. Behind a
+// redirection to a full disk (ENOSPC) the last buffered lines are written
+// at exit, where a failure is silent: the command would exit 0 with a
+// truncated file. So the buffer is flushed here and a failure is an error.
+// (Into a closed pipe, a write ends the process with SIGPIPE first, as for
+// any Unix tool.)
+// `write_errno`: the errno of an earlier failed write, when the caller
+// knows it (0: unknown).
+int with_stdout_checked(int code, int write_errno = 0) {
+  const bool failed_before = !std::cout;
+  errno = 0;
+  std::cout.flush();
+  if (std::cout) return code;
+  const int e = failed_before ? write_errno : errno;
+  std::cerr << "tooluse: error: cannot write to standard output"
+            << (e ? std::string(": ") + std::strerror(e) : "") << "\n";
+  return code == 0 ? 1 : code;
 }
 
 }  // namespace
@@ -67,7 +88,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help, --version: printed, exit 0
+    // --help, --version: printed, exit 0. Nothing else runs between, so a
+    // failed write's errno is still there after it.
+    errno = 0;
+    const int code = app.exit(e);
+    return with_stdout_checked(code, errno);
   } catch (const CLI::ParseError& e) {
     // One convention for every mistake (README): one line, exit 1.
     std::string where = "tooluse";
@@ -81,5 +106,5 @@ int main(int argc, char** argv) {
     std::cerr << "tooluse: internal error: " << e.what() << "\n";
     return 3;
   }
-  return 0;
+  return with_stdout_checked(0);
 }

@@ -56,6 +56,21 @@ inline CliResult run_tooluse(const std::string& args, const std::string& stdin_t
   return r;
 }
 
+// The same, with standard output into `stdout_path` (a file, or a device
+// such as /dev/full), not captured.
+inline CliResult run_tooluse_into(const std::string& args, const std::string& stdout_path) {
+  static int counter = 0;
+  const std::string base = ::testing::TempDir() + "/cli_into_" + std::to_string(::getpid()) +
+                           "_" + std::to_string(counter++);
+  const std::string cmd =
+      std::string(TOOLUSE_BIN) + " " + args + " </dev/null >" + stdout_path + " 2>" + base + ".err";
+  int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(base + ".err");
+  return r;
+}
+
 // Starts `tooluse args` in the background in its own process group, output
 // to `log`, as the user `uid` if >= 0 (a root test dropping its rights);
 // returns its pid (kill it with kill(-pid, SIGKILL)).

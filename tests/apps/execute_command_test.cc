@@ -85,6 +85,27 @@ TEST(ExecuteCommand, OutputFileIsWrittenWholeOrNotAtAll) {
       << "no temporary left behind";
 }
 
+// On standard output as with --output: a full disk is an error (exit 1,
+// the reason), whether the output is a few lines (written at exit) or more
+// than one of the command's 1 MiB chunks (written as it goes).
+TEST(ExecuteCommand, AFullStandardOutputIsAnError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  fs::path many = fs::path(::testing::TempDir()) / "execute_many.csv";
+  {
+    std::ofstream m(many);
+    for (int i = 0; i < 4000; ++i) m << "0.5,-0.25,0,0.75,0,0,0,0,0,0,0," << (i % 2 ? 1 : -1) << "\n";
+  }
+  for (const std::string& input : {kExamples, many.string()}) {
+    SCOPED_TRACE(input);
+    auto r = testing::run_tooluse_into("execute --input " + input, "/dev/full");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "tooluse: error: cannot write to standard output: No space left on device\n");
+  }
+  auto whole = run_tooluse("execute --input " + many.string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_GT(whole.out.size(), std::size_t(1) << 20) << "more than one chunk";
+}
+
 TEST(ExecuteCommand, BadInputGivesAMessageAndExitCodeOne) {
   struct Case {
     std::string args, stdin_text, message;

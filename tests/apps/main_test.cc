@@ -3,6 +3,8 @@
 // print and exit 0.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cli_runner.h"
 
 namespace tooluse::apps {
@@ -37,6 +39,19 @@ TEST(Main, HelpAndVersionExitZero) {
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("--condition"), std::string::npos);
   EXPECT_EQ(h.err, "");
+}
+
+// Standard output behind a redirection to a full disk: the lines buffered
+// at exit were lost and the exit status was 0. /dev/full fails every write
+// with ENOSPC.
+TEST(Main, AFullStandardOutputIsAnErrorNotAnExitZero) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const char* args : {"--version", "run --help", "conditions"}) {
+    SCOPED_TRACE(args);
+    auto r = testing::run_tooluse_into(args, "/dev/full");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "tooluse: error: cannot write to standard output: No space left on device\n");
+  }
 }
 
 }  // namespace
