@@ -46,8 +46,9 @@ class TightKdTree {
   // Leaves of up to 64 rows: a leaf's rows are one run of memory, read in
   // a stream, where each level of inner nodes costs a dependent load. With
   // midpoint splits, against 16 rows, trials at 300 000 iterations: H1
-  // -8 %, H0-GB -3 %, H0-TR -2 %; 32 rows gave H1 -6 %, 128 rows H1 -4 %
-  // and H0-GB +5 % (docs/benchmarks.md, 2026-12-18, evening).
+  // -6 %, H0-GB -6 %, H0-TR -5 %; 8 rows gave H1 +10 %, 32 rows H1 -6 %,
+  // 128 rows H1 -4 % and H0-GB +5 % (docs/benchmarks.md, 2026-12-18,
+  // evening).
   static constexpr std::size_t kLeafSize = 64;
 
   TightKdTree() = default;
