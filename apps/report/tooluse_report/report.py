@@ -385,5 +385,15 @@ def main(argv: list[str] | None = None) -> int:
     except ReportError as e:
         print(f"tooluse: error: {e}", file=sys.stderr)
         return 1
-    print(path)
+    try:
+        print(path, flush=True)
+    except OSError as e:
+        # Standard output redirected to a full disk: the report is written,
+        # but the command fails as tooluse's own do (apps/main.cc), with one
+        # line, not a traceback. The interpreter flushes standard output
+        # again at exit, so it is pointed at /dev/null first.
+        print(f"tooluse: error: cannot write to standard output: {e.strerror or e}",
+              file=sys.stderr)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     return 0
