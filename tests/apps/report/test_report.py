@@ -174,7 +174,8 @@ def test_a_full_standard_output_is_one_error_line_not_a_traceback(sweep, tmp_pat
     root, _, _ = sweep
     with open("/dev/full", "w") as full:
         r = subprocess.run([sys.executable, "-m", "tooluse_report", str(root)], stdout=full,
-                           stderr=subprocess.PIPE, text=True, env=os.environ | {"MPLBACKEND": "Agg"})
+                           stderr=subprocess.PIPE, text=True,
+                           env=os.environ | {"MPLBACKEND": "Agg"})
     assert r.returncode == 1
     assert r.stderr == "tooluse: error: cannot write to standard output: No space left on device\n"
     assert (root / "report" / "report.md").exists()
