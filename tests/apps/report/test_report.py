@@ -166,16 +166,17 @@ def test_user_conditions_are_reported_with_their_descriptions_and_modules(tmp_pa
     assert figures.colour_of("H1-one-tool") in figures.PALETTE
 
 
-def test_a_full_standard_output_is_one_error_line_not_a_traceback(sweep, tmp_path):
+def test_a_full_standard_output_is_one_error_line_not_a_traceback(sweep):
     """`tooluse report DIR > file` on a full disk: exit 1 and the reason, as
     tooluse's own commands say it (the report itself is written)."""
     if not os.path.exists("/dev/full"):
         pytest.skip("no /dev/full")
     root, _, _ = sweep
+    package = os.path.dirname(os.path.dirname(report.__file__))  # holds tooluse_report
     with open("/dev/full", "w") as full:
         r = subprocess.run([sys.executable, "-m", "tooluse_report", str(root)], stdout=full,
                            stderr=subprocess.PIPE, text=True,
-                           env=os.environ | {"MPLBACKEND": "Agg"})
+                           env=os.environ | {"MPLBACKEND": "Agg", "PYTHONPATH": package})
     assert r.returncode == 1
     assert r.stderr == "tooluse: error: cannot write to standard output: No space left on device\n"
     assert (root / "report" / "report.md").exists()
