@@ -9,6 +9,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -26,6 +28,39 @@ namespace tooluse::learning {
 namespace fs = std::filesystem;
 
 namespace {
+
+// What differs between a run folder's config.json and this run's, key by
+// key ("seed: was 1, now 43"), so that a user sees which argument to change
+// without comparing two long lines. A key the folder lacks is one added by
+// a later tooluse; a folder with only such differences was started by an
+// earlier version, which is said.
+std::string config_differences(const nlohmann::json& old, const nlohmann::json& now) {
+  if (!old.is_object() || !now.is_object()) return "was " + old.dump() + ", now " + now.dump();
+  std::vector<std::string> changed;
+  bool only_added = true;
+  for (const auto& [key, value] : now.items()) {
+    if (!old.contains(key)) {
+      changed.push_back(key + ": absent, now " + value.dump());
+    } else if (old[key] != value) {
+      changed.push_back(key + ": was " + old[key].dump() + ", now " + value.dump());
+      only_added = false;
+    }
+  }
+  for (const auto& [key, value] : old.items()) {
+    if (!now.contains(key)) {
+      changed.push_back(key + ": was " + value.dump() + ", now absent");
+      only_added = false;
+    }
+  }
+  std::string list;
+  for (std::size_t k = 0; k < changed.size() && k < 8; ++k) list += (k ? "; " : "") + changed[k];
+  if (changed.size() > 8) list += "; and " + std::to_string(changed.size() - 8) + " more";
+  if (only_added) {
+    list += " (the folder was started by an earlier tooluse, whose configuration had no such "
+            "keys: finish it with that version, or start over in a new folder)";
+  }
+  return list;
+}
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -114,8 +149,8 @@ RunResult run_experiment(const RunOptions& options) {
     const nlohmann::json old = read_json(config_path);
     if (old != config) {
       throw core::InputError("cannot resume in '" + out.string() +
-                             "': its config.json differs from these arguments (was " +
-                             old.dump() + ", now " + config.dump() + ")");
+                             "': its config.json differs from these arguments: " +
+                             config_differences(old, config));
     }
   } else {
     write_json(config_path, config);

@@ -10,6 +10,8 @@
 #include <map>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "learning/experiment/checkpoint.h"
@@ -273,7 +275,24 @@ TEST(Experiment, BadInput) {
   RunOptions other = options(dir, "H1", 1000);
   other.trial.seed = 43;
   other.resume = true;
-  EXPECT_NE(error_of(other).find("differs from these arguments"), std::string::npos);
+  EXPECT_NE(error_of(other).find("differs from these arguments: seed: was 42, now 43"),
+            std::string::npos)
+      << error_of(other);
+  // A folder of an earlier tooluse, whose config.json lacks a key added
+  // since, is named as such.
+  const fs::path older = fresh("older_schema");
+  RunOptions first = options(older, "H1", 1000);
+  first.stop_after = 700;
+  run_experiment(first);
+  nlohmann::json config = nlohmann::json::parse(std::ifstream(older / "config.json"));
+  const std::string dropped = config.begin().key();
+  config.erase(dropped);
+  std::ofstream(older / "config.json") << config.dump(2);
+  first.stop_after = 0;
+  first.resume = true;
+  const std::string message = error_of(first);
+  EXPECT_NE(message.find(dropped + ": absent, now "), std::string::npos) << message;
+  EXPECT_NE(message.find("started by an earlier tooluse"), std::string::npos) << message;
   // A truncated snapshot is refused, never silently reused.
   const fs::path state = Checkpoint::folder(dir) / "state.bin";
   ASSERT_TRUE(fs::exists(state));
