@@ -46,17 +46,17 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
   // Room for a tree whose leaves hold more than kLeafSize / 2 rows, as
   // median splits give; midpoint splits may make more nodes, and the arrays
   // grow (the build addresses them by index). Splits are at midpoints for
-  // at most midpoint_levels_ levels and at medians below, which halve, so
-  // the depth is below midpoint_levels_ + log2(n) + 2.
+  // at most `midpoint_levels` levels and at medians below, which halve, so
+  // the depth is below midpoint_levels + log2(n) + 2.
   const std::size_t most = n / (kLeafSize / 2) + 2;
   inner_.reserve(most * stride_);
   leaf_begin_.reserve(most + 1);
-  midpoint_levels_ = 2 * std::bit_width(n);
-  const std::size_t depth = midpoint_levels_ + std::bit_width(n) + 2;
+  const std::size_t midpoint_levels = 2 * std::bit_width(n);
+  const std::size_t depth = midpoint_levels + std::bit_width(n) + 2;
   std::vector<double> scratch((depth + 1) * 4 * dims);
   std::vector<double> box(2 * dims);
   root_ = build(0, static_cast<std::uint32_t>(n), order, rows.data(), box.data(),
-                box.data() + dims, scratch.data(), 0);
+                box.data() + dims, scratch.data(), midpoint_levels);
   leaf_begin_.push_back(static_cast<std::uint32_t>(n));
   root_box_.resize(2 * dims);
   for (std::size_t d = 0; d < dims; ++d) {
@@ -87,7 +87,8 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
 
 std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
                                  std::vector<std::uint32_t>& order, const double* coords,
-                                 double* lo, double* hi, double* scratch, std::size_t level) {
+                                 double* lo, double* hi, double* scratch,
+                                 std::size_t midpoint_levels) {
   auto row = [&](std::uint32_t i) { return coords + std::size_t(order[i]) * dims_; };
   // The tight box of rows [begin, end) of `order` into lo, hi.
   auto bound_rows = [&] {
@@ -117,10 +118,10 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
   // clusters: against median splits, `BM_NearestIndexAdd` -26 % to -40 %,
   // `BM_NearestIndexQuery` -2 % (H1's stick space) to -22 % (its hand
   // space), H0-TR at 300 000 -13 %, H1 -4 % (docs/benchmarks.md,
-  // 2026-12-18). Below midpoint_levels_ levels, or when the cut leaves a
-  // side empty (a cut rounded onto the end of a range a few ulps wide, a
-  // range wider than the largest double), the median row, which halves:
-  // the depth stays bounded.
+  // 2026-12-18). Once no midpoint levels are left (`midpoint_levels` counts
+  // down), or when the cut leaves a side empty (a cut rounded onto the end
+  // of a range a few ulps wide, a range wider than the largest double), the
+  // median row, which halves: the depth stays bounded.
   const std::uint32_t n = end - begin;
   const std::uint32_t step = std::max<std::uint32_t>(1, n / kLeafSize);
   std::copy_n(row(begin), dims_, lo);
@@ -146,7 +147,7 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
   }
   auto value = [&](std::uint32_t a) { return coords[std::size_t(a) * dims_ + split]; };
   std::uint32_t mid = begin;
-  if (level < midpoint_levels_) {
+  if (midpoint_levels > 0) {
     const double cut = lo[split] + (hi[split] - lo[split]) / 2;
     mid = static_cast<std::uint32_t>(
         std::partition(order.begin() + begin, order.begin() + end,
@@ -167,8 +168,9 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
   double* lo1 = hi0 + dims_;
   double* hi1 = lo1 + dims_;
   double* below = hi1 + dims_;
-  const std::uint32_t left = build(begin, mid, order, coords, lo0, hi0, below, level + 1);
-  const std::uint32_t right = build(mid, end, order, coords, lo1, hi1, below, level + 1);
+  const std::size_t below_levels = midpoint_levels > 0 ? midpoint_levels - 1 : 0;
+  const std::uint32_t left = build(begin, mid, order, coords, lo0, hi0, below, below_levels);
+  const std::uint32_t right = build(mid, end, order, coords, lo1, hi1, below, below_levels);
   std::uint32_t* r = inner_.data() + std::size_t(inner) * stride_;
   r[0] = left;
   r[1] = right;

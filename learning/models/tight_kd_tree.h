@@ -104,13 +104,13 @@ class TightKdTree {
     return inner_.data() + std::size_t(inner) * stride_;
   }
 
-  // Builds the subtree over slots [begin, end) of `order`, at depth `level`;
-  // returns its node and puts its exact box in lo, hi. `scratch` holds 4
-  // dims per level below.
+  // Builds the subtree over slots [begin, end) of `order`; returns its node
+  // and puts its exact box in lo, hi. `scratch` holds 4 dims per level
+  // below. Its top `midpoint_levels` levels are split at midpoints, those
+  // below at medians.
   std::uint32_t build(std::uint32_t begin, std::uint32_t end, std::vector<std::uint32_t>& order,
                       const double* coords, double* lo, double* hi, double* scratch,
-                      std::size_t level);
-  std::size_t midpoint_levels_ = 0;  // levels split at midpoints, then at medians
+                      std::size_t midpoint_levels);
 
   // The squared distance from q to the root's box, or a partial sum of it
   // that already reaches `limit` (the terms are non-negative: the full sum
