@@ -11,10 +11,10 @@ namespace tooluse::apps {
 
 struct SlurmOptions {
   bool submit = false;
-  std::string partition;  // passed through to both jobs
-  std::string time;       // a trial task's --time; empty: from the measured trial
-  std::string mem;        // a trial task's --mem; empty: from the measured trial
-  double sizing_seconds = 2;  // measuring budget per condition
+  std::string partition;      // passed through to both jobs
+  std::string time;           // a trial task's --time; empty: from the measured trial
+  std::string mem;            // a trial task's --mem; empty: from the measured trial
+  double sizing_seconds = 4;  // measuring budget per condition (apps/trial_sizing.h)
 };
 
 // Validates the Slurm options (core::InputError naming the option and value).

@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,8 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
   TrialSizing s;
   s.condition = config.condition;
   const std::int64_t limit = std::min(max_iterations, trial.total());
-  // Times at every 1/8 of the way, to fit the growth on halves of the run.
+  // The time every 64 iterations: the extrapolation reads the cost of any
+  // stretch of the measurement from these.
   const auto t0 = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   std::vector<std::pair<std::int64_t, double>> marks = {{0, 0.0}};
@@ -34,9 +36,7 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
     trial.step();
     if (trial.completed() % 64 == 0 || trial.completed() == limit) {
       const double t = seconds();
-      if (trial.completed() >= marks.back().first + std::max<std::int64_t>(limit / 8, 1)) {
-        marks.emplace_back(trial.completed(), t);
-      }
+      marks.emplace_back(trial.completed(), t);
       if (t > budget_seconds) break;
     }
   }
@@ -45,6 +45,8 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
   s.measured_bytes = std::max(0.0, heap_bytes() - heap0);
   if (marks.back().first != s.measured_iterations) {
     marks.emplace_back(s.measured_iterations, s.measured_seconds);
+  } else {
+    marks.back().second = s.measured_seconds;
   }
 
   const double n = static_cast<double>(s.measured_iterations);
@@ -54,27 +56,48 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
     s.estimated_bytes = s.measured_bytes;
     return s;
   }
-  // Mean cost per iteration on each half, at the halves' midpoints n/4 and 3n/4.
-  auto time_at = [&](double k) {  // linear interpolation between marks
-    for (std::size_t i = 1; i < marks.size(); ++i) {
-      if (static_cast<double>(marks[i].first) >= k) {
-        const double a = static_cast<double>(marks[i - 1].first);
-        const double b = static_cast<double>(marks[i].first);
-        const double f = b > a ? (k - a) / (b - a) : 1;
-        return marks[i - 1].second + f * (marks[i].second - marks[i - 1].second);
-      }
-    }
-    return marks.back().second;
-  };
-  const double half = time_at(n / 2);
-  const double c1 = half / (n / 2);
-  const double c2 = (s.measured_seconds - half) / (n / 2);
-  const double slope = std::max(0.0, (c2 - c1) / (n / 2));  // cost(k) = c0 + slope * k
-  const double c0 = std::max(0.0, c1 - slope * n / 4);
-  s.estimated_seconds = c0 * total + slope * total * total / 2;
-  s.estimated_seconds = std::max(s.estimated_seconds, s.measured_seconds * total / n);
+  s.estimated_seconds = extrapolate_seconds(marks, total);
   s.estimated_bytes = s.measured_bytes * total / n;
   return s;
+}
+
+double extrapolate_seconds(const std::vector<std::pair<std::int64_t, double>>& marks,
+                           double total) {
+  const double n = static_cast<double>(marks.back().first);
+  const double measured = marks.back().second;
+  if (n <= 0) return 0;
+  // T(k) between marks, linearly.
+  std::size_t i = 1;
+  auto time_at = [&](double k) {  // k increasing from call to call
+    while (i + 1 < marks.size() && static_cast<double>(marks[i].first) < k) ++i;
+    const double a = static_cast<double>(marks[i - 1].first);
+    const double b = static_cast<double>(marks[i].first);
+    const double f = b > a ? std::clamp((k - a) / (b - a), 0.0, 1.0) : 1.0;
+    return marks[i - 1].second + f * (marks[i].second - marks[i - 1].second);
+  };
+  constexpr int kParts = 16;
+  std::array<double, kParts> cost{};  // per iteration, in each sixteenth
+  double before = 0;
+  for (int p = 0; p < kParts; ++p) {
+    const double t = time_at(n * (p + 1) / kParts);
+    cost[p] = (t - before) / (n / kParts);
+    before = t;
+  }
+  // The slope: the median of the slopes between every two sixteenths
+  // (Theil and Sen's estimator). It is b itself when the cost grows
+  // linearly, and a lump in a sixteenth or two moves it little, where it
+  // moved a comparison of the two halves' means by as much as the growth.
+  std::vector<double> slopes;
+  slopes.reserve(kParts * (kParts - 1) / 2);
+  for (int p = 0; p < kParts; ++p) {
+    for (int q = p + 1; q < kParts; ++q)
+      slopes.push_back((cost[q] - cost[p]) / ((q - p) * n / kParts));
+  }
+  std::sort(slopes.begin(), slopes.end());
+  const std::size_t m = slopes.size() / 2;  // 120 slopes: the mean of the middle two
+  const double b = std::max(0.0, (slopes[m - 1] + slopes[m]) / 2);
+  // a n + b n^2 / 2 = T(n); the estimate is a total + b total^2 / 2.
+  return measured * total / n + b * total * (total - n) / 2;
 }
 
 TaskResources task_resources(const std::vector<TrialSizing>& sizings) {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 namespace tooluse::apps {
 namespace {
 
@@ -13,7 +17,7 @@ TEST(SlurmTime, FormatsDaysHoursMinutes) {
 
 TEST(TaskResources, TakesTheLargestEstimateWithTheMargin) {
   TrialSizing a, b;
-  a.estimated_seconds = 90;   // x 2 = 3 min
+  a.estimated_seconds = 90;  // x 2 = 3 min
   a.estimated_bytes = 100.0 * 1024 * 1024;
   b.estimated_seconds = 30;
   b.estimated_bytes = 300.0 * 1024 * 1024;  // x 1.5 + 128 = 578 MB -> 640 MB
@@ -23,6 +27,51 @@ TEST(TaskResources, TakesTheLargestEstimateWithTheMargin) {
   const TaskResources none = task_resources({});
   EXPECT_EQ(none.minutes, 5);
   EXPECT_EQ(none.megabytes, 128);
+}
+
+// The marks of a measurement of n iterations whose k-th iteration costs
+// a + b k seconds, plus `lump` seconds at iteration `at` (an index that
+// reorganises itself), one mark every 64 iterations as size_trial() takes them.
+std::vector<std::pair<std::int64_t, double>> marks_of(std::int64_t n, double a, double b,
+                                                      std::int64_t at = -1, double lump = 0) {
+  std::vector<std::pair<std::int64_t, double>> m = {{0, 0.0}};
+  for (std::int64_t k = 64; k <= n; k += 64) {
+    const double x = static_cast<double>(k);
+    m.emplace_back(k, a * x + b * x * x / 2 + (at >= 0 && k > at ? lump : 0));
+  }
+  return m;
+}
+
+TEST(ExtrapolateSeconds, IsExactForACostThatGrowsLinearly) {
+  const double a = 5e-6, b = 1e-10, total = 300100;
+  const double estimate = extrapolate_seconds(marks_of(60032, a, b), total);
+  EXPECT_NEAR(estimate, a * total + b * total * total / 2, 1e-6 * estimate);
+  EXPECT_NEAR(extrapolate_seconds(marks_of(60032, a, 0), total), a * total, 1e-9);
+}
+
+TEST(ExtrapolateSeconds, ALumpInTheFirstHalfDoesNotHideTheGrowth) {
+  // H0-GB's index places its points anew when their count doubles: a lump as
+  // large as the growth of the whole measurement made the two halves' mean
+  // costs equal, and the trial was sized as if it never slowed down.
+  const std::int64_t n = 60032;
+  const double a = 5e-6, b = 1e-10, total = 3000100;
+  const double x = static_cast<double>(n);
+  const double lump = b * x * x / 2;
+  const double estimate = extrapolate_seconds(marks_of(n, a, b, n / 8, lump), total);
+  EXPECT_GE(estimate, a * total + b * total * total / 2 + lump);
+}
+
+TEST(ExtrapolateSeconds, ALumpInTheSecondHalfIsNotTakenForGrowth) {
+  const std::int64_t n = 60032;
+  const double a = 5e-6, total = 3000100;
+  const double lump = 0.5 * a * static_cast<double>(n);
+  const double estimate = extrapolate_seconds(marks_of(n, a, 0, 3 * n / 4, lump), total);
+  // Proportional, the lump amortised: not a growth that squares with N.
+  EXPECT_NEAR(estimate, (a * static_cast<double>(n) + lump) * total / static_cast<double>(n), 1e-9);
+}
+
+TEST(ExtrapolateSeconds, NothingMeasuredIsNothing) {
+  EXPECT_EQ(extrapolate_seconds({{0, 0.0}}, 1000), 0);
 }
 
 TEST(SizeTrial, AWholeShortTrialIsMeasuredNotExtrapolated) {
