@@ -125,8 +125,7 @@ void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& 
         }
       }
       if (first.condition.empty()) continue;
-      TrialSizing z =
-          size_trial(run_options(s, first).trial, kSizingIterations, o.sizing_seconds);
+      TrialSizing z = size_trial(run_options(s, first).trial, kSizingIterations, o.sizing_seconds);
       char line[256];
       std::snprintf(line, sizeof line,
                     "%s: %lld iterations measured in %.2f s, heap %.0f MB; whole trial "

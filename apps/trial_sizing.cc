@@ -51,7 +51,7 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
 
   const double n = static_cast<double>(s.measured_iterations);
   const double total = static_cast<double>(trial.total());
-  if (n >= total) {  // measured whole: nothing to extrapolate
+  if (n >= total || n <= 0) {  // measured whole (or a trial of nothing): nothing to extrapolate
     s.estimated_seconds = s.measured_seconds;
     s.estimated_bytes = s.measured_bytes;
     return s;
@@ -63,10 +63,13 @@ TrialSizing size_trial(const learning::TrialConfig& config, std::int64_t max_ite
 
 double extrapolate_seconds(const std::vector<std::pair<std::int64_t, double>>& marks,
                            double total) {
+  if (marks.size() < 2 || marks.back().first <= 0) return 0;  // nothing measured
   const double n = static_cast<double>(marks.back().first);
   const double measured = marks.back().second;
-  if (n <= 0) return 0;
-  // T(k) between marks, linearly.
+  // T(k) between marks, linearly. (When n is under 16 x 64 iterations, the
+  // sixteenths are finer than the marks and the growth is underestimated:
+  // that takes iterations of 4 ms and more, for the 4 s budget to stop a
+  // sizing so early.)
   std::size_t i = 1;
   auto time_at = [&](double k) {  // k increasing from call to call
     while (i + 1 < marks.size() && static_cast<double>(marks[i].first) < k) ++i;

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/trial_sizing.h"
 #include "cli_runner.h"
 
 namespace tooluse::apps {
@@ -102,14 +103,18 @@ TEST(SlurmSweep, ResourcesAreSizedFromAMeasuredTrialUnlessGiven) {
                   "the sanitized trial is 2-5 times slower than the one being sized)";
 #endif
   const fs::path dir = fresh("sized");
-  auto r = run_in(dir, "sweep --conditions H0-GB,H1 --trials 1 --iterations 40000 --out s "
+  // Longer than a sizing's measurement (kSizingIterations), so extrapolated.
+  auto r = run_in(dir, "sweep --conditions H0-GB,H1 --trials 1 --iterations 100000 --out s "
                        "--slurm");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("slurm: sizing H0-GB: "), std::string::npos) << r.err;
-  // 20 000 iterations, or fewer when the 2 s measuring budget ran out first
-  // (a loaded machine).
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("slurm: sizing H1: \\d+ iterations measured in")))
+  // 60 000 iterations, or fewer when the 4 s measuring budget ran out first
+  // (a loaded machine); never the whole 100 100.
+  std::smatch measured;
+  ASSERT_TRUE(std::regex_search(r.err, measured,
+                                std::regex("slurm: sizing H1: (\\d+) iterations measured in")))
       << r.err;
+  EXPECT_LE(std::stoi(measured[1]), kSizingIterations);
   const std::string script = slurp((dir / "s/slurm/trials.sbatch").string());
   std::smatch time, mem;
   ASSERT_TRUE(std::regex_search(script, time, std::regex("#SBATCH --time=0-00:(\\d\\d):00\n")))
