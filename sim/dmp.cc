@@ -18,6 +18,19 @@ Dmp::Dmp(const DmpDef& def) : def_(def) {
     centres_.push_back(c);
     widths_.push_back(std::pow(n, 1.5) / c);
   }
+  // a / 2^k and a * 2^-k are the same real number, so they round to the
+  // same double (subnormal, infinite and NaN results included), provided
+  // 2^-k is itself a normal double; a / 1 is a.
+  int exponent = 0;
+  if (def.tau == 1.0) {
+    tau_scaling_ = TauScaling::identity;
+  } else if (def.tau > 0 && std::frexp(def.tau, &exponent) == 0.5) {
+    const double inverse = std::ldexp(1.0, 1 - exponent);
+    if (std::isnormal(inverse)) {
+      tau_scaling_ = TauScaling::multiply;
+      inverse_tau_ = inverse;
+    }
+  }
   // The canonical system is the same for every movement: tabulate psi_i(x_k).
   double x = 1.0;
   for (int k = 0; k < def.steps; ++k) {
@@ -53,6 +66,13 @@ void Dmp::rollout(std::span<const double> motor, CommandTrajectory& out) const {
   }
   const double y0 = 0.0;
   std::array<double, kDofs> y{}, v{};
+  const TauScaling scaling = tau_scaling_;
+  const double tau = def_.tau, inverse_tau = inverse_tau_;
+  auto over_tau = [&](double a) {
+    return scaling == TauScaling::identity ? a
+           : scaling == TauScaling::multiply ? a * inverse_tau
+                                             : a / tau;
+  };
   for (int k = 0; k < def_.steps; ++k) {
     const double x = phases_[k];
     const double* psi = &psi_[static_cast<std::size_t>(k) * n];
@@ -63,8 +83,8 @@ void Dmp::rollout(std::span<const double> motor, CommandTrajectory& out) const {
       double front = goal[d] == y0 ? x : x * (goal[d] - y0);
       double f = front * weighted / psi_sum_[k];
       double a = def_.alpha_y * (def_.beta_y * (goal[d] - y[d]) - v[d]) + f;
-      v[d] = v[d] + a / def_.tau * def_.dt;
-      y[d] = y[d] + v[d] / def_.tau * def_.dt;
+      v[d] = v[d] + over_tau(a) * def_.dt;
+      y[d] = y[d] + over_tau(v[d]) * def_.dt;
       out[k][d] = y[d];
     }
   }

@@ -36,6 +36,13 @@ class Dmp {
   std::vector<double> phases_;   // x_k, one per step
   std::vector<double> psi_;      // psi_i(x_k), row-major [k][i]
   std::vector<double> psi_sum_;  // sum_i psi_i(x_k)
+  // How rollout() computes a / tau. Each step's v and y wait for the
+  // previous step's, so the two divisions by tau a step were most of a
+  // rollout's latency. When tau is a power of two, a / tau is a * (1 / tau)
+  // bit for bit, and when tau is 1 (both profiles) it is a itself.
+  enum class TauScaling { identity, multiply, divide };
+  TauScaling tau_scaling_ = TauScaling::divide;
+  double inverse_tau_ = 0;  // 1 / tau, for multiply
 };
 
 }  // namespace tooluse::sim

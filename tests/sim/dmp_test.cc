@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
 #include "sim/profile.h"
 
 namespace tooluse::sim {
@@ -91,6 +97,59 @@ TEST(Dmp, MotorValuesAreClippedToUnitRange) {
   big[5] = -3.0;
   one[5] = -1.0;
   EXPECT_EQ(dmp.rollout(big), dmp.rollout(one));
+}
+
+// SPEC §2.1's integration written out with its divisions by tau, from the
+// basis the Dmp tabulates: rollout() multiplies or skips them where that
+// is exact, and must give these bits.
+CommandTrajectory rollout_dividing_by_tau(const Dmp& dmp, const std::vector<double>& motor) {
+  const DmpDef& def = dmp.def();
+  const int n = def.basis_per_dof;
+  CommandTrajectory out(def.steps);
+  std::array<double, kDofs> y{}, v{};
+  for (int k = 0; k < def.steps; ++k) {
+    const double x = dmp.phase(k);
+    std::vector<double> psi(n);
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const double d = x - dmp.centres()[i];
+      psi[i] = std::exp(-dmp.widths()[i] * d * d);
+      sum += psi[i];
+    }
+    for (int d = 0; d < kDofs; ++d) {
+      double weighted = 0;
+      for (int b = 0; b < n; ++b) {
+        weighted += psi[b] * (std::clamp(motor[d * n + b], -1.0, 1.0) * def.weight_scale);
+      }
+      const double f = x * weighted / sum;  // goal 0: the front term is x
+      const double a = def.alpha_y * (def.beta_y * (0.0 - y[d]) - v[d]) + f;
+      v[d] = v[d] + a / def.tau * def.dt;
+      y[d] = y[d] + v[d] / def.tau * def.dt;
+      out[k][d] = y[d];
+    }
+  }
+  return out;
+}
+
+TEST(Dmp, EveryTauGivesTheBitsOfDividingByIt) {
+  // 1 (both profiles) is skipped, powers of two are multiplied by their
+  // inverse, anything else divides, and so does 2^-1070, whose inverse
+  // overflows. Tiny taus drive the movement to infinities and NaN.
+  for (double tau : {1.0, 2.0, 0.5, 0.25, 4.0, 0.75, 1.1, 3.0, 0x1p-60, 0x1p-1070}) {
+    DmpDef def = load_profile("paper")->environment.dmp;
+    def.tau = tau;
+    const Dmp dmp(def);
+    const CommandTrajectory got = dmp.rollout(kReference);
+    const CommandTrajectory want = rollout_dividing_by_tau(dmp, kReference);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      for (int d = 0; d < kDofs; ++d) {
+        // Bit for bit, NaN and infinities included (a tiny tau overflows).
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got[k][d]), std::bit_cast<std::uint64_t>(want[k][d]))
+            << "tau " << tau << " step " << k << " dof " << d;
+      }
+    }
+  }
 }
 
 }  // namespace
