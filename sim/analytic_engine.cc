@@ -78,7 +78,9 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
   }
 
   assemble_sensory(env_, layout_, observations_, s.sphere, out.sensory);
-  out.final.hand = arm_pose(env_.arm, s.joints).hand();  // cheap: once per movement
+  // The last step is always observed, so `pose` is already the final
+  // joints' (the same call on the same angles); without steps, the rest's.
+  out.final.hand = steps > 0 ? pose.hand() : arm_pose(env_.arm, s.joints).hand();
   out.final.stick_ends = ends;
   out.final.sphere = s.sphere;
   out.final.held = (s.sticks[0].held ? 1 : 0) + (s.sticks[1].held ? 2 : 0);
