@@ -16,9 +16,15 @@ namespace fs = std::filesystem;
 namespace {
 
 // Format 2 added the profile's values (format 1 named the profile only, so
-// an edited profile resumed silently).
-constexpr char kMagic[] = "tooluse-checkpoint-2";
+// an edited profile resumed silently). Format 3 hashes the dataset log a
+// word at a time (log_hash()) where format 2 hashed it a byte at a time
+// (fnv1a()), a dependent multiplication per byte that cost 2-3 % of a
+// trial. A format-2 snapshot still resumes: its log is checked with
+// fnv1a() while it is hashed anew, and the run goes on in format 3.
+constexpr char kMagic[] = "tooluse-checkpoint-3";
+constexpr char kMagicFormat2[] = "tooluse-checkpoint-2";
 constexpr char kMagicFormat1[] = "tooluse-checkpoint-1";
+static_assert(sizeof kMagic == sizeof kMagicFormat2 && sizeof kMagic == sizeof kMagicFormat1);
 
 void put_text(std::ostream& out, const std::string& text) {
   const std::uint64_t size = text.size();
@@ -79,6 +85,17 @@ std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h) {
   return h;
 }
 
+std::uint64_t log_hash(const void* data, std::size_t n, std::uint64_t h) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (; n >= 8; n -= 8, p += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p, sizeof w);
+    h = (h ^ w) * 1099511628211ull;
+    h ^= h >> 32;
+  }
+  return fnv1a(p, n, h);
+}
+
 void encode_record(const IterationRecord& r, std::string& out) {
   out.clear();
   const Production& p = r.production;
@@ -136,7 +153,7 @@ bool decode_record(const char*& at, const char* end, IterationRecord& r) {
   return true;
 }
 
-Checkpoint::Checkpoint(fs::path run_dir) : dir_(folder(run_dir)), log_hash_(fnv1a(nullptr, 0)) {}
+Checkpoint::Checkpoint(fs::path run_dir) : dir_(folder(run_dir)), log_hash_(kLogHashStart) {}
 
 Checkpoint::~Checkpoint() {
   if (log_) std::fclose(log_);
@@ -156,7 +173,7 @@ void Checkpoint::start() {
                            "': " + std::strerror(errno));
   }
   log_bytes_ = 0;
-  log_hash_ = fnv1a(nullptr, 0);
+  log_hash_ = kLogHashStart;
 }
 
 void Checkpoint::append(const IterationRecord& r) {
@@ -168,8 +185,8 @@ void Checkpoint::append(const IterationRecord& r) {
     throw core::InputError("cannot append to the dataset log '" +
                            (dir_ / "datasets.log").string() + "': " + std::strerror(errno));
   }
-  log_hash_ = fnv1a(&n, sizeof n, log_hash_);
-  log_hash_ = fnv1a(buffer_.data(), buffer_.size(), log_hash_);
+  log_hash_ = log_hash(&n, sizeof n, log_hash_);
+  log_hash_ = log_hash(buffer_.data(), buffer_.size(), log_hash_);
   log_bytes_ += sizeof n + buffer_.size();
 }
 
@@ -214,7 +231,10 @@ void Checkpoint::resume(Trial& trial) {
                            "cannot check them); finish the run with the version that started "
                            "it, or remove the folder to start over");
   }
-  if (file.size() < head || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0) {
+  const bool format2 =
+      file.size() >= head && std::memcmp(file.data(), kMagicFormat2, sizeof kMagicFormat2) == 0;
+  if (file.size() < head ||
+      (!format2 && std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)) {
     throw core::InputError(where + " is not a tooluse checkpoint (or is truncated); "
                            "remove the folder to start over");
   }
@@ -250,9 +270,9 @@ void Checkpoint::resume(Trial& trial) {
                            "with: " + list + "; restore it, or start the run over in a new "
                            "folder");
   }
-  std::uint64_t log_bytes = 0, log_hash = 0;
+  std::uint64_t log_bytes = 0, recorded_hash = 0;
   body.read(reinterpret_cast<char*>(&log_bytes), sizeof log_bytes);
-  body.read(reinterpret_cast<char*>(&log_hash), sizeof log_hash);
+  body.read(reinterpret_cast<char*>(&recorded_hash), sizeof recorded_hash);
   if (!body) throw core::InputError(where + " is corrupt");
 
   // Replay the log's prefix that the snapshot counts on; anything after it
@@ -266,7 +286,8 @@ void Checkpoint::resume(Trial& trial) {
   }
   std::ifstream in(log_path, std::ios::binary);
   std::string chunk;
-  std::uint64_t hash = fnv1a(nullptr, 0), read = 0;
+  std::uint64_t hash = kLogHashStart, read = 0;
+  std::uint64_t format2_hash = fnv1a(nullptr, 0);  // what a format-2 snapshot recorded
   IterationRecord r;
   while (read < log_bytes) {
     std::uint32_t n = 0;
@@ -277,14 +298,18 @@ void Checkpoint::resume(Trial& trial) {
     chunk.resize(n);
     in.read(chunk.data(), n);
     if (!in) throw core::InputError("checkpoint: the dataset log is truncated");
-    hash = fnv1a(&n, sizeof n, hash);
-    hash = fnv1a(chunk.data(), chunk.size(), hash);
+    hash = log_hash(&n, sizeof n, hash);
+    hash = log_hash(chunk.data(), chunk.size(), hash);
+    if (format2) {
+      format2_hash = fnv1a(&n, sizeof n, format2_hash);
+      format2_hash = fnv1a(chunk.data(), chunk.size(), format2_hash);
+    }
     read += sizeof n + n;
     const char* at = chunk.data();
     decode_record(at, chunk.data() + chunk.size(), r);
     trial.replay(r);
   }
-  if (hash != log_hash) {
+  if ((format2 ? format2_hash : hash) != recorded_hash) {
     throw core::InputError("checkpoint: the dataset log does not match the snapshot (hash)");
   }
   trial.load_state(body);
@@ -296,7 +321,7 @@ void Checkpoint::resume(Trial& trial) {
                            std::strerror(errno));
   }
   log_bytes_ = log_bytes;
-  log_hash_ = log_hash;
+  log_hash_ = hash;  // format 3's, whatever the snapshot's format
 }
 
 void Checkpoint::for_each_record(const std::function<void(const IterationRecord&)>& f) const {

@@ -67,4 +67,12 @@ std::string profile_values(const Trial& trial);
 // FNV-1a, 64 bits, continued from `h`.
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull);
 
+// The dataset log's hash (checkpoint format 3), continued from `h`: FNV-1a's
+// step on 8-byte words, each followed by a shift that carries its high bits
+// down (a product carries only up), then fnv1a() on the bytes left. A
+// record of 600 bytes costs 75 dependent multiplications, not 600. Every
+// step is a bijection of h, so any one changed word changes the hash.
+inline constexpr std::uint64_t kLogHashStart = 1469598103934665603ull;
+std::uint64_t log_hash(const void* data, std::size_t n, std::uint64_t h);
+
 }  // namespace tooluse::learning

@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -389,6 +391,68 @@ TEST(Experiment, AFormatOneSnapshotIsRefusedByName) {
   EXPECT_NE(error_of(o).find("checkpoint format 1"), std::string::npos) << error_of(o);
 }
 
+// Rewrites the format-3 snapshot in `dir` as format 2 wrote it: the same
+// layout (magic, payload size, configuration, profile values, log length,
+// log hash, state, checksum), the log hashed byte by byte with fnv1a().
+// With `keep_hash`, the format-3 hash stays: a format-2 reader must refuse it.
+void rewrite_as_format_two(const fs::path& dir, bool keep_hash = false) {
+  const fs::path state = Checkpoint::folder(dir) / "state.bin";
+  std::string file = contents(Checkpoint::folder(dir)).at("state.bin");
+  const std::size_t head = 21 + 8;
+  ASSERT_EQ(file.compare(0, 21, std::string("tooluse-checkpoint-3\0", 21)), 0);
+  std::size_t at = head;
+  for (int text = 0; text < 2; ++text) {  // configuration, profile values
+    std::uint64_t size = 0;
+    std::memcpy(&size, file.data() + at, sizeof size);
+    at += sizeof size + size;
+  }
+  std::uint64_t log_bytes = 0;
+  std::memcpy(&log_bytes, file.data() + at, sizeof log_bytes);
+  const std::string log = contents(Checkpoint::folder(dir)).at("datasets.log");
+  ASSERT_GE(log.size(), log_bytes);
+  if (!keep_hash) {
+    const std::uint64_t old_hash = fnv1a(log.data(), log_bytes);  // byte by byte: one call
+    std::memcpy(file.data() + at + sizeof log_bytes, &old_hash, sizeof old_hash);
+  }
+  file.replace(0, 21, std::string("tooluse-checkpoint-2\0", 21));
+  const std::uint64_t sum = fnv1a(file.data() + head, file.size() - head - 8);
+  std::memcpy(file.data() + file.size() - 8, &sum, sizeof sum);
+  std::ofstream(state, std::ios::binary | std::ios::trunc) << file;
+}
+
+// A snapshot of format 2 (the log hashed byte by byte, before 2026-12-22)
+// resumes to the uninterrupted files, and the run goes on in format 3.
+TEST(Experiment, AFormatTwoSnapshotResumesToTheSameFiles) {
+  const fs::path ref = fresh("format2_ref"), dir = fresh("format2");
+  run_experiment(options(ref, "H1", 1000));
+  RunOptions o = options(dir, "H1", 1000);
+  o.stop_after = 500;
+  run_experiment(o);
+  rewrite_as_format_two(dir);
+  o.resume = true;
+  o.stop_after = 900;  // a snapshot at 800, written in format 3
+  run_experiment(o);
+  const std::string state = contents(Checkpoint::folder(dir)).at("state.bin");
+  EXPECT_EQ(state.compare(0, 21, std::string("tooluse-checkpoint-3\0", 21)), 0);
+  o.stop_after = 0;
+  run_experiment(o);
+  EXPECT_EQ(contents(dir), contents(ref));
+
+  // Its log is checked with format 2's hash: a format-3 hash under a
+  // format-2 magic does not match, and nothing is changed.
+  const fs::path bad = fresh("format2_bad");
+  RunOptions b = options(bad, "H1", 1000);
+  b.stop_after = 500;
+  run_experiment(b);
+  rewrite_as_format_two(bad, /*keep_hash=*/true);
+  const auto before = contents(Checkpoint::folder(bad));
+  b.stop_after = 0;
+  b.resume = true;
+  EXPECT_NE(error_of(b).find("does not match the snapshot (hash)"), std::string::npos)
+      << error_of(b);
+  EXPECT_EQ(contents(Checkpoint::folder(bad)), before);
+}
+
 }  // namespace
 }  // namespace tooluse::learning
 
@@ -417,6 +481,27 @@ TEST(Checkpoint, RecordsWithEmptyVectorsRoundTrip) {
   EXPECT_FALSE(decode_record(at, bytes.data() + bytes.size(), back));  // a clean end
   const char* cut = bytes.data();
   EXPECT_THROW(decode_record(cut, bytes.data() + bytes.size() - 1, back), core::InputError);
+}
+
+// The log's hash reads words, then the bytes left, and any one changed
+// byte, in a word or in the bytes left, changes it.
+TEST(Checkpoint, EveryByteOfTheLogCountsInItsHash) {
+  std::string bytes(203, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 37 + 11);
+  const std::uint64_t h = log_hash(bytes.data(), bytes.size(), kLogHashStart);
+  EXPECT_EQ(h, log_hash(bytes.data(), bytes.size(), kLogHashStart));
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    for (unsigned bit = 0; bit < 8; ++bit) {
+      std::string changed = bytes;
+      changed[i] = static_cast<char>(changed[i] ^ (1u << bit));
+      EXPECT_NE(log_hash(changed.data(), changed.size(), kLogHashStart), h)
+          << "byte " << i << " bit " << bit;
+    }
+  }
+  // A word is not the bytes of another order: swapped words differ.
+  std::string swapped = bytes;
+  std::swap_ranges(swapped.begin(), swapped.begin() + 8, swapped.begin() + 8);
+  EXPECT_NE(log_hash(swapped.data(), swapped.size(), kLogHashStart), h);
 }
 
 }  // namespace
