@@ -1,6 +1,7 @@
 #include "learning/models/bucketed_search.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -64,6 +65,43 @@ class Collector {
   std::vector<Neighbour>& best_;
   std::size_t k_;
 };
+
+// A hash table slot of count_frequent(): a value's bits and how often it
+// occurs. The bits of a NaN mark an empty slot (NaNs are never counted).
+struct ValueCount {
+  std::uint64_t bits;
+  std::uint32_t count;
+};
+constexpr std::uint64_t kEmptySlot = 0x7ff8'0000'0000'0001ull;
+
+// Puts in `frequent` (cleared) each value of `column` that occurs at least
+// `min_count` times, with its count, in no particular order. The column
+// holds no NaN and no -0.0, so equal values are equal bits. Counted in an
+// open-addressing table at most half full, where sorting the column, as
+// before 2026-12-22, cost 5 % of a 20 000-iteration trial (every index
+// examines 4 096 values per dim at each doubling); the same pairs.
+void count_frequent(const std::vector<double>& column, std::size_t min_count,
+                    std::vector<ValueCount>& table,
+                    std::vector<std::pair<std::size_t, double>>& frequent) {
+  frequent.clear();
+  if (column.size() < min_count) return;
+  const std::size_t size = std::bit_ceil(2 * column.size());
+  const int shift = 64 - std::countr_zero(size);
+  table.assign(size, ValueCount{kEmptySlot, 0});
+  for (const double v : column) {
+    const auto bits = std::bit_cast<std::uint64_t>(v);
+    // Fibonacci hashing: the top bits of the product mix every bit of the value.
+    std::size_t at = static_cast<std::size_t>((bits * 0x9e37'79b9'7f4a'7c15ull) >> shift);
+    while (table[at].bits != bits && table[at].bits != kEmptySlot) at = (at + 1) & (size - 1);
+    table[at].bits = bits;
+    ++table[at].count;
+  }
+  for (const ValueCount& slot : table) {
+    if (slot.bits != kEmptySlot && slot.count >= min_count) {
+      frequent.emplace_back(slot.count, std::bit_cast<double>(slot.bits));
+    }
+  }
+}
 
 }  // namespace
 
@@ -357,20 +395,14 @@ bool BucketedSearch::examine() {
   std::vector<std::size_t> coverage(dims, 0);  // sample points keyed in dim j
   std::vector<double> column;
   std::vector<std::pair<std::size_t, double>> frequent;  // (count, value)
+  std::vector<ValueCount> counts;
   for (std::size_t j = 0; j < dims; ++j) {
     column.clear();
     for (std::size_t i = 0; i < s; ++i) {
       const double v = sample[i * dims + j];
       if (!std::isnan(v)) column.push_back(v == 0 ? 0.0 : v);
     }
-    std::sort(column.begin(), column.end());
-    frequent.clear();
-    for (std::size_t a = 0; a < column.size();) {
-      std::size_t b = a;
-      while (b < column.size() && column[b] == column[a]) ++b;
-      if (b - a >= min_count) frequent.emplace_back(b - a, column[a]);
-      a = b;
-    }
+    count_frequent(column, min_count, counts, frequent);
     // Most frequent first (the key lookup scans the list), then by value.
     std::sort(frequent.begin(), frequent.end(), [](const auto& x, const auto& y) {
       return x.first > y.first || (x.first == y.first && x.second < y.second);

@@ -270,6 +270,30 @@ TEST(BucketedSearch, ContinuousDataMakeOneBucket) {
   EXPECT_EQ(search.stats().keyed_values, 0u);
 }
 
+// A value is frequent from 1/64 of the sample, at least 4 times (at the
+// first examination, 128 points: 4): 0.25 four times is, 0.5 three times is
+// not, 0.0 twice and -0.0 twice are one value four times, and four NaN are
+// no value at all.
+TEST(BucketedSearch, AValueIsFrequentFromItsShareOfTheSample) {
+  ASSERT_EQ(BucketedSearch::kFirstExamination, 128u);
+  Rng rng(9);
+  std::uniform_real_distribution<double> u(1, 2);
+  BucketedSearch search(2);
+  for (int i = 0; i < 128; ++i) {
+    double p[2] = {u(rng), u(rng)};
+    if (i < 4) p[0] = 0.25;
+    if (i >= 4 && i < 7) p[0] = 0.5;
+    if (i >= 7 && i < 9) p[0] = 0.0;
+    if (i >= 9 && i < 11) p[0] = -0.0;
+    if (i >= 11 && i < 15) p[1] = std::numeric_limits<double>::quiet_NaN();
+    search.add(p);
+  }
+  EXPECT_EQ(search.stats().keyed_values, 2u);  // 0.25 and 0.0, in dim 0
+  // Their buckets: 0.25, 0.0 (which keys the two 0.0 only: a -0.0 varies,
+  // so that its point comes back bit for bit), and the rest.
+  EXPECT_EQ(search.stats().buckets, 3u);
+}
+
 TEST(BucketedSearch, TooManyKeysAreCapped) {
   // Every dim takes one of two values: 2^14 patterns, far more than a
   // bucket per pattern can pay for.
