@@ -468,18 +468,34 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
     add_box_terms(query[j], box_lo_.data() + j * box_stride_, box_hi_.data() + j * box_stride_,
                   bound, nb);
   }
-  // Visited nearest bound first.
-  auto& order = order_;
-  order.clear();
-  for (std::size_t b = 0; b < nb; ++b) order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
-  std::sort(order.begin(), order.end());
+  // Visited nearest bound first: the nearest bucket, whose members set the
+  // bound that prunes most of the others, then the others still within
+  // it, sorted (sorting every bucket's bound was 2 % of an H0-GB trial, 41
+  // buckets a query). The order decides only how soon buckets are pruned:
+  // every candidate is decided on its exact distance and index, and a
+  // bucket is skipped only when its bound exceeds the k-th distance found.
   Collector result(out, k);
   scratch_.resize(2 * static_cast<std::size_t>(dims_));
-  for (const auto& [lower, b] : order) {
-    if (lower > result.bound()) break;
+  auto search = [&](std::size_t b) {
     const Bucket& bucket = *buckets_[b];
     bucket.search(query, bucket.constant(query), k, scratch_.data(), scratch_.data() + dims_,
                   result);
+  };
+  std::size_t nearest = 0;
+  for (std::size_t b = 1; b < nb; ++b) {
+    if (bound[b] < bound[nearest]) nearest = b;
+  }
+  search(nearest);
+  auto& order = order_;
+  order.clear();
+  const double reach = result.bound();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (b != nearest && bound[b] <= reach) order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [lower, b] : order) {
+    if (lower > result.bound()) break;
+    search(b);
   }
 }
 
