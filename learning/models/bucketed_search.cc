@@ -485,6 +485,8 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
   for (std::size_t b = 1; b < nb; ++b) {
     if (bound[b] < bound[nearest]) nearest = b;
   }
+  // As in the loop below: nothing is within reach of an infinite bound.
+  if (bound[nearest] > result.bound()) return;
   search(nearest);
   auto& order = order_;
   order.clear();

@@ -133,9 +133,11 @@ CommandTrajectory rollout_dividing_by_tau(const Dmp& dmp, const std::vector<doub
 
 TEST(Dmp, EveryTauGivesTheBitsOfDividingByIt) {
   // 1 (both profiles) is skipped, powers of two are multiplied by their
-  // inverse, anything else divides, and so does 2^-1070, whose inverse
-  // overflows. Tiny taus drive the movement to infinities and NaN.
-  for (double tau : {1.0, 2.0, 0.5, 0.25, 4.0, 0.75, 1.1, 3.0, 0x1p-60, 0x1p-1070}) {
+  // inverse, anything else divides, and so do 2^1023, whose inverse is
+  // subnormal, and 2^-1070, whose inverse overflows. 2^1000 makes a / tau
+  // subnormal; tiny taus make every output NaN.
+  for (double tau : {1.0, 2.0, 0.5, 0.25, 4.0, 0.75, 1.1, 3.0, 0x1p1000, 0x1p1023, 0x1p-60,
+                     0x1p-1070}) {
     DmpDef def = load_profile("paper")->environment.dmp;
     def.tau = tau;
     const Dmp dmp(def);

@@ -430,10 +430,13 @@ TEST(Experiment, AFormatTwoSnapshotResumesToTheSameFiles) {
   run_experiment(o);
   rewrite_as_format_two(dir);
   o.resume = true;
+  auto magic = [&] { return contents(Checkpoint::folder(dir)).at("state.bin").substr(0, 20); };
+  o.stop_after = 700;  // stopped before the next snapshot: still the format-2 one
+  run_experiment(o);
+  EXPECT_EQ(magic(), "tooluse-checkpoint-2");
   o.stop_after = 900;  // a snapshot at 800, written in format 3
   run_experiment(o);
-  const std::string state = contents(Checkpoint::folder(dir)).at("state.bin");
-  EXPECT_EQ(state.compare(0, 21, std::string("tooluse-checkpoint-3\0", 21)), 0);
+  EXPECT_EQ(magic(), "tooluse-checkpoint-3");
   o.stop_after = 0;
   run_experiment(o);
   EXPECT_EQ(contents(dir), contents(ref));
