@@ -492,7 +492,9 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
   order.clear();
   const double reach = result.bound();
   for (std::size_t b = 0; b < nb; ++b) {
-    if (b != nearest && bound[b] <= reach) order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
+    if (b != nearest && bound[b] <= reach) {
+      order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
+    }
   }
   std::sort(order.begin(), order.end());
   for (const auto& [lower, b] : order) {
