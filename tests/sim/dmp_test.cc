@@ -146,7 +146,7 @@ TEST(Dmp, EveryTauGivesTheBitsOfDividingByIt) {
     ASSERT_EQ(got.size(), want.size());
     for (std::size_t k = 0; k < got.size(); ++k) {
       for (int d = 0; d < kDofs; ++d) {
-        // Bit for bit, NaN and infinities included (a tiny tau overflows).
+        // Bit for bit, NaN included (a tiny tau makes every output NaN).
         EXPECT_EQ(std::bit_cast<std::uint64_t>(got[k][d]), std::bit_cast<std::uint64_t>(want[k][d]))
             << "tau " << tau << " step " << k << " dof " << d;
       }
