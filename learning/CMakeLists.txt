@@ -10,6 +10,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(learning STATIC
   models/random.cc
   models/space.cc
+  models/row_distances.cc
   models/tight_kd_tree.cc
   models/bucketed_search.cc
   models/nearest_index.cc

@@ -8,6 +8,7 @@
 #include <span>
 
 #include "learning/models/box_distance.h"
+#include "learning/models/row_distances.h"
 #include "learning/models/space.h"
 #include "learning/models/tight_kd_tree.h"
 
@@ -21,6 +22,8 @@ constexpr char kVaries = 0;
 // The newest members of a bucket, scanned, before they become a tree.
 constexpr std::size_t kTail = 256;
 constexpr std::size_t kMergeFactor = 8;
+// Rows whose distances the tail scan computes at a time.
+constexpr std::size_t kChunk = 64;
 
 // The k best (squared distance, point index) pairs, compared exactly:
 // whatever proposed a point, its distance is recomputed over all dims in
@@ -272,18 +275,21 @@ struct BucketedSearch::Bucket {
       Visitor visitor(*this, result, query, point, members.data() + run.start, constant);
       run.tree.search(scratch, visitor);
     }
+    // The tail as a leaf is scanned (TightKdTree::visit): distances in
+    // chunks, then the offers in order.
     double limit = result.bound() - constant;
-    for (std::size_t i = built; i < members.size(); ++i) {
+    double s[kChunk];
+    for (std::size_t i = built; i < members.size();) {
+      const std::size_t n = std::min(members.size() - i, kChunk);
       const double* c = tail.data() + (i - built) * nv;
-      double s = 0;
-      for (std::size_t d = 0; d < nv; ++d) {
-        const double diff = scratch[d] - c[d];
-        s += diff * diff;
+      squared_distances(scratch, c, n, nv, s);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (s[j] < limit) {
+          result.offer(members[i + j], exact_distance(query, c + j * nv, point));
+          limit = result.bound() - constant;
+        }
       }
-      if (s < limit) {
-        result.offer(members[i], exact_distance(query, c, point));
-        limit = result.bound() - constant;
-      }
+      i += n;
     }
   }
 };

@@ -30,6 +30,7 @@
 // and stick spaces) and -17 % (H0-GB), `BM_NearestIndexQuery`, with the
 // two lanes as scalar code; -45 % with them in vector registers
 // (docs/benchmarks.md, 2026-12-18).
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -38,6 +39,7 @@
 
 #include "core/realloc_buffer.h"
 #include "learning/models/box_distance.h"
+#include "learning/models/row_distances.h"
 
 namespace tooluse::learning {
 
@@ -128,18 +130,24 @@ class TightKdTree {
   void visit(std::uint32_t node, const double* q, Visitor& visitor) const {
     if (node & kLeaf) {
       const std::uint32_t leaf = node & ~kLeaf;
+      // The rows' distances first (learning/models/row_distances.h), then
+      // the offers in row order, each against the limit as the offers
+      // before it left it: the decisions of a row-by-row scan. A leaf of
+      // identical rows may exceed kLeafSize: in chunks.
       double limit = visitor.limit();
-      for (std::uint32_t i = leaf_begin_[leaf]; i < leaf_begin_[leaf + 1]; ++i) {
+      double s[kLeafSize];
+      const std::uint32_t end = leaf_begin_[leaf + 1];
+      for (std::uint32_t i = leaf_begin_[leaf]; i < end;) {
+        const std::uint32_t n = std::min<std::uint32_t>(end - i, kLeafSize);
         const double* p = points_.data() + std::size_t(i) * dims_;
-        double s = 0;
-        for (std::size_t d = 0; d < dims_; ++d) {
-          const double diff = q[d] - p[d];
-          s += diff * diff;
+        squared_distances(q, p, n, dims_, s);
+        for (std::uint32_t j = 0; j < n; ++j) {
+          if (s[j] < limit) {
+            visitor.offer(i + j, p + std::size_t(j) * dims_);
+            limit = visitor.limit();
+          }
         }
-        if (s < limit) {
-          visitor.offer(i, p);
-          limit = visitor.limit();
-        }
+        i += n;
       }
       return;
     }

@@ -2,6 +2,7 @@ tooluse_test(learning_tests
   models/space_test.cc
   models/nearest_index_test.cc
   models/neighbour_ties_test.cc
+  models/row_distances_test.cc
   models/bucketed_search_test.cc
   models/nearest_neighbour_model_test.cc
   models/input_rows_test.cc

@@ -1,0 +1,31 @@
+#pragma once
+// Squared distances from a query to many rows at once, the nearest-neighbour
+// search's inner loop (the leaves of learning/models/tight_kd_tree.h and the
+// tails of learning/models/bucketed_search.h scan their rows with it).
+//
+// out[i] is the sum over d < dims, in dim order, of (q[d] - row_i[d])^2,
+// starting from 0: the same IEEE operations in the same order as the scalar
+// loop, so the same bits. Where the machine has AVX2 (checked once, at run
+// time: the build stays for any x86-64), four rows are computed a step, one
+// in each lane of the same operations. A row's sum is a chain of dependent
+// additions, and the compiler may not reorder it, so a row a step (as
+// before 2026-12-22, whatever -march) spends most of its instructions on
+// one row's chain; in four lanes, 1.9 -> 1.1 ns a 6-D row in cache, and a
+// trial, whose scans wait on memory as well: H1 -3 %, H0-GB -7 %
+// (docs/benchmarks.md, 2026-12-22).
+#include <cstddef>
+
+namespace tooluse::learning {
+
+// Rows are `dims` consecutive values each, row i at rows + i * dims.
+void squared_distances(const double* q, const double* rows, std::size_t n, std::size_t dims,
+                       double* out);
+
+// The one-row-a-step loop, on every machine (tests compare the two).
+void squared_distances_scalar(const double* q, const double* rows, std::size_t n,
+                              std::size_t dims, double* out);
+
+// Whether squared_distances() runs the four-lane code on this machine.
+bool squared_distances_vectorised();
+
+}  // namespace tooluse::learning
