@@ -55,8 +55,9 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
   const std::size_t depth = midpoint_levels + std::bit_width(n) + 2;
   std::vector<double> scratch((depth + 1) * 4 * dims);
   std::vector<double> box(2 * dims);
+  std::vector<std::uint32_t> spare(n);
   root_ = build(0, static_cast<std::uint32_t>(n), order, rows.data(), box.data(),
-                box.data() + dims, scratch.data(), midpoint_levels);
+                box.data() + dims, scratch.data(), spare.data(), midpoint_levels);
   leaf_begin_.push_back(static_cast<std::uint32_t>(n));
   root_box_.resize(2 * dims);
   for (std::size_t d = 0; d < dims; ++d) {
@@ -87,7 +88,7 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
 
 std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
                                  std::vector<std::uint32_t>& order, const double* coords,
-                                 double* lo, double* hi, double* scratch,
+                                 double* lo, double* hi, double* scratch, std::uint32_t* spare,
                                  std::size_t midpoint_levels) {
   auto row = [&](std::uint32_t i) { return coords + std::size_t(order[i]) * dims_; };
   // The tight box of rows [begin, end) of `order` into lo, hi.
@@ -148,11 +149,28 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
   auto value = [&](std::uint32_t a) { return coords[std::size_t(a) * dims_ + split]; };
   std::uint32_t mid = begin;
   if (midpoint_levels > 0) {
+    // The rows below the cut to the front, in their order, the others into
+    // `spare`, then after them. No branch on the comparison, whose outcome
+    // is a coin toss: std::partition, which branched on it, was half of
+    // the build's time, mispredicted and waiting on each row's value in
+    // turn, where without the branch the loads of many rows overlap. The
+    // build went from 7.6 to 6.0 % of an H1 trial (perf, 2026-12-22). The
+    // order inside each side differs from std::partition's, so trees differ;
+    // what a search finds does not (the brute-force answer, whatever the tree).
     const double cut = lo[split] + (hi[split] - lo[split]) / 2;
-    mid = static_cast<std::uint32_t>(
-        std::partition(order.begin() + begin, order.begin() + end,
-                       [&](std::uint32_t a) { return value(a) < cut; }) -
-        order.begin());
+    std::uint32_t* rows = order.data();
+    std::uint32_t front = begin;
+    std::size_t others = 0;
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const std::uint32_t a = rows[i];
+      const bool below = value(a) < cut;
+      rows[front] = a;  // front <= i: row i has been read
+      spare[others] = a;
+      front += below;
+      others += !below;
+    }
+    std::copy_n(spare, others, rows + front);
+    mid = front;
   }
   if (mid == begin || mid == end) {
     mid = begin + n / 2;
@@ -169,8 +187,9 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
   double* hi1 = lo1 + dims_;
   double* below = hi1 + dims_;
   const std::size_t below_levels = midpoint_levels > 0 ? midpoint_levels - 1 : 0;
-  const std::uint32_t left = build(begin, mid, order, coords, lo0, hi0, below, below_levels);
-  const std::uint32_t right = build(mid, end, order, coords, lo1, hi1, below, below_levels);
+  const std::uint32_t left =
+      build(begin, mid, order, coords, lo0, hi0, below, spare, below_levels);
+  const std::uint32_t right = build(mid, end, order, coords, lo1, hi1, below, spare, below_levels);
   std::uint32_t* r = inner_.data() + std::size_t(inner) * stride_;
   r[0] = left;
   r[1] = right;

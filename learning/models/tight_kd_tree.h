@@ -108,11 +108,11 @@ class TightKdTree {
 
   // Builds the subtree over slots [begin, end) of `order`; returns its node
   // and puts its exact box in lo, hi. `scratch` holds 4 dims per level
-  // below. Its top `midpoint_levels` levels are split at midpoints, those
-  // below at medians.
+  // below, `spare` room for end - begin slots. Its top `midpoint_levels`
+  // levels are split at midpoints, those below at medians.
   std::uint32_t build(std::uint32_t begin, std::uint32_t end, std::vector<std::uint32_t>& order,
                       const double* coords, double* lo, double* hi, double* scratch,
-                      std::size_t midpoint_levels);
+                      std::uint32_t* spare, std::size_t midpoint_levels);
 
   // The squared distance from q to the root's box, or a partial sum of it
   // that already reaches `limit` (the terms are non-negative: the full sum
