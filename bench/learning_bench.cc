@@ -10,6 +10,7 @@
 #include "learning/experiment/trial.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/random.h"
+#include "learning/models/row_distances.h"
 #include "learning/models/space.h"
 
 namespace {
@@ -102,6 +103,34 @@ void BM_NearestIndexQuery(benchmark::State& state, const char* condition, const 
   state.counters["distinct"] = static_cast<double>(index.distinct());
   state.counters["buckets"] = static_cast<double>(index.stats().buckets);
 }
+
+// The scans' kernel alone (learning/models/row_distances.h): a leaf of 64
+// rows of `dims` values, in cache, against a query; the one-row-a-step loop
+// (`scalar`) and what squared_distances() runs on this machine (four AVX2
+// lanes where it has them; the label says which).
+void BM_SquaredDistances(benchmark::State& state, bool scalar) {
+  const auto dims = static_cast<std::size_t>(state.range(0));
+  constexpr std::size_t kRows = 64;
+  std::vector<double> rows(kRows * dims), query(dims, 2.0), out(kRows);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = double(i % 97) / 97.0;
+  for (auto _ : state) {
+    if (scalar) {
+      tooluse::learning::squared_distances_scalar(query.data(), rows.data(), kRows, dims,
+                                                  out.data());
+    } else {
+      tooluse::learning::squared_distances(query.data(), rows.data(), kRows, dims, out.data());
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kRows);  // rows
+  if (!scalar) {
+    state.SetLabel(tooluse::learning::squared_distances_vectorised() ? "avx2" : "scalar");
+  }
+}
+
+BENCHMARK_CAPTURE(BM_SquaredDistances, scalar, true)->Arg(2)->Arg(6)->Arg(9)->Arg(25);
+BENCHMARK_CAPTURE(BM_SquaredDistances, dispatched, false)->Arg(2)->Arg(6)->Arg(9)->Arg(25);
 
 BENCHMARK_CAPTURE(BM_NearestIndexAdd, H1_hand, "H1", "hand")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_NearestIndexAdd, H1_stick1, "H1", "stick1")->Unit(benchmark::kMillisecond);

@@ -8,11 +8,11 @@
 // loop, so the same bits. Where the machine has AVX2 (checked once, at run
 // time: the build stays for any x86-64), four rows are computed a step, one
 // in each lane of the same operations. A row's sum is a chain of dependent
-// additions, and the compiler may not reorder it, so a row a step (as
-// before 2026-12-22, whatever -march) spends most of its instructions on
-// one row's chain; in four lanes, 1.9 -> 1.1 ns a 6-D row in cache, and a
-// trial, whose scans wait on memory as well: H1 -3 %, H0-GB -7 %
-// (docs/benchmarks.md, 2026-12-22).
+// additions that the compiler may not reorder, so it could only work
+// inside a row (as before 2026-12-22, whatever -march); in four lanes, four
+// rows' chains advance together: `BM_SquaredDistances` 1.6 -> 1.1 ns a 6-D
+// row in cache, and in a trial, whose scans also wait on memory, H1 -3 %,
+// H0-GB -7 % (docs/benchmarks.md, 2026-12-22).
 #include <cstddef>
 
 namespace tooluse::learning {
