@@ -163,11 +163,11 @@ std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,
     std::size_t others = 0;
     for (std::uint32_t i = begin; i < end; ++i) {
       const std::uint32_t a = rows[i];
-      const bool below = value(a) < cut;
+      const bool under = value(a) < cut;
       rows[front] = a;  // front <= i: row i has been read
       spare[others] = a;
-      front += below;
-      others += !below;
+      front += under;
+      others += !under;
     }
     std::copy_n(spare, others, rows + front);
     mid = front;
