@@ -1,6 +1,7 @@
 #include "sim/profile.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -22,11 +23,23 @@ Vec2 read_vec2(TableReader& t, std::string_view key) {
   return {v[0], v[1]};
 }
 
+// Sensory values are clipped to their bounds and goals drawn inside them,
+// so bounds this small keep every squared distance of the learners finite
+// (a few dozen dims of (2e150)^2 each); wider ones made them overflow into
+// infinite and NaN competences.
+constexpr double kMaxBound = 1e150;
+
 Interval read_interval(TableReader& t, std::string_view key) {
   auto v = t.numbers(key, 2);
   if (!(v[0] < v[1])) {
     std::ostringstream m;
     m << "bounds must be [min, max] with min < max, got [" << v[0] << ", " << v[1] << "]";
+    t.fail(key, m.str());
+  }
+  if (!(std::abs(v[0]) <= kMaxBound && std::abs(v[1]) <= kMaxBound)) {
+    std::ostringstream m;
+    m << "bounds must lie within +-" << kMaxBound << " (distances across the space must not "
+      << "overflow), got [" << v[0] << ", " << v[1] << "]";
     t.fail(key, m.str());
   }
   return {v[0], v[1]};

@@ -52,6 +52,10 @@ class Collector {
   // `d`: the point's exact squared distance (squared_distance() of the
   // query and the point).
   void offer(std::uint32_t index, double d) {
+    // A NaN distance is after every number (BucketedSearch::knn): never
+    // admitted here, where it would compare with nothing; knn appends such
+    // points last when it is short of k.
+    if (std::isnan(d)) return;
     const Neighbour n{d, index};
     auto less = [](const Neighbour& a, const Neighbour& b) {
       return a.squared_distance < b.squared_distance ||
@@ -492,21 +496,53 @@ void BucketedSearch::knn(const double* query, std::size_t k, std::vector<Neighbo
     if (bound[b] < bound[nearest]) nearest = b;
   }
   // As in the loop below: nothing is within reach of an infinite bound.
-  if (bound[nearest] > result.bound()) return;
-  search(nearest);
-  auto& order = order_;
-  order.clear();
-  const double reach = result.bound();
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (b != nearest && bound[b] <= reach) {
-      order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
+  if (bound[nearest] <= result.bound()) {
+    search(nearest);
+    auto& order = order_;
+    order.clear();
+    const double reach = result.bound();
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (b != nearest && bound[b] <= reach) {
+        order.emplace_back(bound[b], static_cast<std::uint32_t>(b));
+      }
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [lower, b] : order) {
+      if (lower > result.bound()) break;
+      search(b);
     }
   }
-  std::sort(order.begin(), order.end());
-  for (const auto& [lower, b] : order) {
-    if (lower > result.bound()) break;
-    search(b);
+  // While fewer than k are found, every point at a squared distance below
+  // the largest double is offered; so when the search ends short, the
+  // others are at an infinite or NaN one, which no bound or scan admits.
+  if (out.size() < std::min(k, count_)) complete_by_scan(query, k, out);
+}
+
+void BucketedSearch::complete_by_scan(const double* query, std::size_t k,
+                                      std::vector<Neighbour>& out) const {
+  // Only values whose squares overflow, or NaN, come here, which no run
+  // makes since profiles bound their spaces (sim/profile.cc); a caller of
+  // the library may. Every point is read once, as by a brute-force search.
+  std::vector<bool> found(count_, false);
+  for (const Neighbour& n : out) found[n.id] = true;
+  std::vector<double> p(static_cast<std::size_t>(dims_));
+  const std::span<const double> q(query, p.size());
+  for (std::uint32_t i = 0; i < count_; ++i) {
+    if (found[i]) continue;
+    point(i, p.data());
+    out.push_back({squared_distance(q, p), i});
   }
+  // By (distance, index) with a NaN distance after every number: the order
+  // of the search's own results (no NaN among them), extended.
+  std::sort(out.begin(), out.end(), [](const Neighbour& a, const Neighbour& b) {
+    const bool a_nan = std::isnan(a.squared_distance), b_nan = std::isnan(b.squared_distance);
+    if (a_nan != b_nan) return b_nan;
+    if (!a_nan && a.squared_distance != b.squared_distance) {
+      return a.squared_distance < b.squared_distance;
+    }
+    return a.id < b.id;
+  });
+  if (out.size() > k) out.resize(k);
 }
 
 BucketedSearch::Stats BucketedSearch::stats() const {

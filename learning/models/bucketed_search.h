@@ -53,7 +53,10 @@ class BucketedSearch {
   // Point `index`'s values, exactly as added, into out[0, dims).
   void point(std::uint32_t index, double* out) const;
   // The k nearest points, as (squared distance, point index) ordered by
-  // distance then index; fewer if fewer points.
+  // distance then index; fewer if fewer points. A point whose squared
+  // distance is NaN (a NaN coordinate, inf - inf) comes after every other.
+  // So there are always min(k, size()) of them, also when the squares
+  // overflow (a query or points beyond about 1e154).
   void knn(const double* query, std::size_t k, std::vector<Neighbour>& out) const;
 
   // What the data taught the index, for tests and benchmarks.
@@ -93,6 +96,8 @@ class BucketedSearch {
   // every point anew and returns true.
   bool examine();
   Bucket& place(std::uint32_t index, const double* p);
+  // knn()'s answer when the search found fewer than k: by brute force.
+  void complete_by_scan(const double* query, std::size_t k, std::vector<Neighbour>& out) const;
   std::string key_of(const double* p) const;
 
   int dims_;

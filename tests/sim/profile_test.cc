@@ -127,6 +127,9 @@ TEST(Profile, ImpossibleValuesAreErrors) {
       {"length = 0.6", "length = -0.6", "environment.sticks[0].length: must be > 0, got -0.6"},
       {"hand = [-1.0, 1.0]", "hand = [1.0, -1.0]",
        "environment.sensory.hand: bounds must be [min, max] with min < max, got [1, -1]"},
+      {"hand = [-1.0, 1.0]", "hand = [-1.0e300, 1.0e300]",
+       "environment.sensory.hand: bounds must lie within +-1e+150 (distances across the space "
+       "must not overflow), got [-1e+300, 1e+300]"},
       {"grasp_tolerance = 0.1", "grasp_tolerance = 0",
        "environment.arm.grasp_tolerance: must be > 0, got 0"},
       {"substeps = 4", "substeps = 1", "environment.box2d.substeps: must be in 2..1000, got 1"},

@@ -558,5 +558,69 @@ TEST(BucketedSearch, GivesEveryPointBackBitForBit) {
   EXPECT_GT(negative_zeros, 100);
 }
 
+// Queries and points whose squared distances overflow to infinity, or are
+// NaN, which no box bound or scan admits: knn still answers with
+// min(k, size()) points, those of a brute-force scan ordered by (distance,
+// index), a NaN distance after every number. (Before 2026-12-22 it returned
+// none, or a point at a NaN distance, and a nearest-neighbour inverse read
+// past an empty result: a user profile with sensory bounds of 1e300
+// crashed `tooluse run`.)
+TEST(BucketedSearch, OverflowingAndNaNDistancesGetTheScansAnswer) {
+  Rng rng(77);
+  const int dims = 3;
+  BucketedSearch search(dims);
+  std::vector<std::vector<double>> pts;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<double> p(dims);
+    for (int j = 0; j < dims; ++j) {
+      const auto r = rng() % 100;
+      // Frequent values (buckets, infinity among them), ordinary ones,
+      // huge ones whose squares overflow against a far query, and NaN.
+      p[j] = r < 30   ? 1.0
+             : r < 90 ? grid(rng, -1, 1)
+             : r < 97 ? grid(rng, -1, 1) * 1e200
+             : r < 99 ? inf
+                      : nan;
+    }
+    search.add(p.data());
+    pts.push_back(p);
+  }
+  auto scan_order = [](const Neighbour& a, const Neighbour& b) {
+    const bool a_nan = std::isnan(a.squared_distance), b_nan = std::isnan(b.squared_distance);
+    if (a_nan != b_nan) return b_nan;
+    if (!a_nan && a.squared_distance != b.squared_distance) {
+      return a.squared_distance < b.squared_distance;
+    }
+    return a.id < b.id;
+  };
+  std::vector<Neighbour> got;
+  int short_searches = 0;
+  for (int t = 0; t < 300; ++t) {
+    std::vector<double> q(dims);
+    for (int j = 0; j < dims; ++j) {
+      const auto r = rng() % 10;
+      q[j] = r < 4 ? grid(rng, -1, 1) : r < 8 ? grid(rng, -1, 1) * 1e200 : r < 9 ? -inf : nan;
+    }
+    std::vector<Neighbour> all;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      all.push_back({squared_distance(q, pts[i]), static_cast<std::uint32_t>(i)});
+    }
+    std::sort(all.begin(), all.end(), scan_order);
+    for (std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{40}}) {
+      search.knn(q.data(), k, got);
+      ASSERT_EQ(got.size(), k) << t;
+      for (std::size_t i = 0; i < k; ++i) {
+        ASSERT_EQ(got[i].id, all[i].id) << "query " << t << ", k " << k << ", rank " << i;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got[i].squared_distance),
+                  std::bit_cast<std::uint64_t>(all[i].squared_distance));
+      }
+      short_searches += !std::isfinite(all[k - 1].squared_distance);
+    }
+  }
+  EXPECT_GT(short_searches, 100) << "queries whose k-th neighbour is at an infinite or NaN distance";
+}
+
 }  // namespace
 }  // namespace tooluse::learning

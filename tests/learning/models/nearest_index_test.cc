@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -187,6 +188,29 @@ TEST(NearestIndex, KeepsTheIdOfEveryCopyOnRequest) {
   const auto first = plain.copies(0);
   EXPECT_EQ(std::vector<std::uint32_t>(first.begin(), first.end()), (std::vector<std::uint32_t>{0}));
   EXPECT_EQ(plain.nearest(std::vector<double>{0.9, 1}).id, kept.nearest(std::vector<double>{0.9, 1}).id);
+}
+
+// A query far enough that every squared distance overflows (what a profile
+// with sensory bounds of 1e300 made, before such bounds were refused) is
+// answered as a scan answers it: every point at infinity, the oldest
+// first. It used to read the first of an empty result.
+TEST(NearestIndex, AQueryWhoseSquaresOverflowGetsTheOldestPoint) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (bool dedup : {false, true}) {
+    NearestIndex index(2, dedup);
+    for (int i = 0; i < 600; ++i) index.add(std::vector<double>{0.25 * (i % 40), 1.0 * (i % 3)});
+    const std::vector<double> far = {1e200, -1e200};
+    const Neighbour n = index.nearest(far);
+    EXPECT_EQ(n.id, 0u) << dedup;
+    EXPECT_EQ(n.squared_distance, inf);
+    EXPECT_EQ(index.nearest_distinct(far).id, 0u);
+    std::vector<Neighbour> got;
+    index.knn(far, 3, got);
+    ASSERT_EQ(got.size(), 3u);
+    EXPECT_EQ(got[0].id, 0u);
+    EXPECT_EQ(got[1].id, 1u);
+    EXPECT_EQ(got[2].id, 2u);
+  }
 }
 
 }  // namespace
