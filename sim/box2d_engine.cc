@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -546,9 +547,11 @@ std::unique_ptr<Engine> make_box2d_engine(const EnvironmentDef& env, ContactMode
     const double reach = std::abs(env.arm.base.x) + std::abs(env.arm.base.y) + env.arm.reach() +
                          longest + 2 * env.box2d.sphere_radius;
     if (env.box2d.wall_half_extent <= reach) {
-      throw core::InputError(
-          "box2d.wall_half_extent = " + std::to_string(env.box2d.wall_half_extent) +
-          " puts the walls within reach of a held stick (" + std::to_string(reach) + ")");
+      // Shortest form (std::to_string printed 300 digits for an arm of 1e300).
+      std::ostringstream m;
+      m << "box2d.wall_half_extent = " << env.box2d.wall_half_extent
+        << " puts the walls within reach of a held stick (" << reach << ")";
+      throw core::InputError(m.str());
     }
   }
   return std::make_unique<Box2dEngine>(env, contact);

@@ -718,7 +718,14 @@ TEST(Box2dEngine, SettingsAreValidated) {
   EXPECT_THROW(edited("wall_half_extent = 2.5", "wall_half_extent = 0.01"), core::InputError);
   // Walls a held stick could reach are refused when the engine is made.
   auto near_walls = edited("wall_half_extent = 2.5", "wall_half_extent = 1.2");
-  EXPECT_THROW(Environment(near_walls, EngineKind::box2d, ContactMode::physical), core::InputError);
+  try {
+    Environment e(near_walls, EngineKind::box2d, ContactMode::physical);
+    ADD_FAILURE() << "walls within reach accepted";
+  } catch (const core::InputError& e) {
+    // 0 + 1.0 (the arm) + 0.6 (the long stick) + 2 x 0.05 (the sphere).
+    EXPECT_STREQ(e.what(),
+                 "box2d.wall_half_extent = 1.2 puts the walls within reach of a held stick (1.7)");
+  }
   EXPECT_NO_THROW(Environment(near_walls, EngineKind::box2d, ContactMode::kinematic));
 }
 
