@@ -22,8 +22,17 @@ constexpr char kVaries = 0;
 // The newest members of a bucket, scanned, before they become a tree.
 constexpr std::size_t kTail = 256;
 constexpr std::size_t kMergeFactor = 8;
-// Rows whose distances the tail scan computes at a time.
-constexpr std::size_t kChunk = 64;
+
+// The order of knn()'s answer: by squared distance, then index, a NaN
+// distance after every number.
+bool nearer(const Neighbour& a, const Neighbour& b) {
+  const bool a_nan = std::isnan(a.squared_distance), b_nan = std::isnan(b.squared_distance);
+  if (a_nan != b_nan) return b_nan;
+  if (!a_nan && a.squared_distance != b.squared_distance) {
+    return a.squared_distance < b.squared_distance;
+  }
+  return a.id < b.id;
+}
 
 // The k best (squared distance, point index) pairs, compared exactly:
 // whatever proposed a point, its distance is recomputed over all dims in
@@ -57,14 +66,10 @@ class Collector {
     // points last when it is short of k.
     if (std::isnan(d)) return;
     const Neighbour n{d, index};
-    auto less = [](const Neighbour& a, const Neighbour& b) {
-      return a.squared_distance < b.squared_distance ||
-             (a.squared_distance == b.squared_distance && a.id < b.id);
-    };
-    if (full() && !less(n, best_.back())) return;
+    if (full() && !nearer(n, best_.back())) return;
     // Buckets are disjoint and tree and tail never overlap: each point is
     // offered at most once per query, so no duplicate check is needed.
-    best_.insert(std::upper_bound(best_.begin(), best_.end(), n, less), n);
+    best_.insert(std::upper_bound(best_.begin(), best_.end(), n, nearer), n);
     if (best_.size() > k_) best_.pop_back();
   }
 
@@ -279,22 +284,11 @@ struct BucketedSearch::Bucket {
       Visitor visitor(*this, result, query, point, members.data() + run.start, constant);
       run.tree.search(scratch, visitor);
     }
-    // The tail as a leaf is scanned (TightKdTree::visit): distances in
-    // chunks, then the offers in order.
-    double limit = result.bound() - constant;
-    double s[kChunk];
-    for (std::size_t i = built; i < members.size();) {
-      const std::size_t n = std::min(members.size() - i, kChunk);
-      const double* c = tail.data() + (i - built) * nv;
-      squared_distances(scratch, c, n, nv, s);
-      for (std::size_t j = 0; j < n; ++j) {
-        if (s[j] < limit) {
-          result.offer(members[i + j], exact_distance(query, c + j * nv, point));
-          limit = result.bound() - constant;
-        }
-      }
-      i += n;
-    }
+    offer_rows_within(
+        scratch, tail.data(), members.size() - built, nv, [&] { return result.bound() - constant; },
+        [&](std::size_t j, const double* c) {
+          result.offer(members[built + j], exact_distance(query, c, point));
+        });
   }
 };
 
@@ -532,16 +526,7 @@ void BucketedSearch::complete_by_scan(const double* query, std::size_t k,
     point(i, p.data());
     out.push_back({squared_distance(q, p), i});
   }
-  // By (distance, index) with a NaN distance after every number: the order
-  // of the search's own results (no NaN among them), extended.
-  std::sort(out.begin(), out.end(), [](const Neighbour& a, const Neighbour& b) {
-    const bool a_nan = std::isnan(a.squared_distance), b_nan = std::isnan(b.squared_distance);
-    if (a_nan != b_nan) return b_nan;
-    if (!a_nan && a.squared_distance != b.squared_distance) {
-      return a.squared_distance < b.squared_distance;
-    }
-    return a.id < b.id;
-  });
+  std::sort(out.begin(), out.end(), nearer);
   if (out.size() > k) out.resize(k);
 }
 

@@ -28,4 +28,27 @@ void squared_distances_scalar(const double* q, const double* rows, std::size_t n
 // Whether squared_distances() runs the four-lane code on this machine.
 bool squared_distances_vectorised();
 
+// A scan of n rows: calls offer(i, row_i) for each row whose squared
+// distance is below limit(), in row order, limit() re-read after each
+// offer, so that every decision is the one a row-by-row loop makes. The
+// distances are computed first, kScanChunk rows at a time.
+inline constexpr std::size_t kScanChunk = 64;
+template <class Limit, class Offer>
+void offer_rows_within(const double* q, const double* rows, std::size_t n, std::size_t dims,
+                       Limit&& limit, Offer&& offer) {
+  double bound = limit();
+  double s[kScanChunk];
+  for (std::size_t i = 0; i < n; i += kScanChunk) {
+    const std::size_t m = n - i < kScanChunk ? n - i : kScanChunk;
+    const double* p = rows + i * dims;
+    squared_distances(q, p, m, dims, s);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (s[j] < bound) {
+        offer(i + j, p + j * dims);
+        bound = limit();
+      }
+    }
+  }
+}
+
 }  // namespace tooluse::learning

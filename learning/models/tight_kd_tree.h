@@ -30,7 +30,6 @@
 // and stick spaces) and -17 % (H0-GB), `BM_NearestIndexQuery`, with the
 // two lanes as scalar code; -45 % with them in vector registers
 // (docs/benchmarks.md, 2026-12-18).
-#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -130,25 +129,13 @@ class TightKdTree {
   void visit(std::uint32_t node, const double* q, Visitor& visitor) const {
     if (node & kLeaf) {
       const std::uint32_t leaf = node & ~kLeaf;
-      // The rows' distances first (learning/models/row_distances.h), then
-      // the offers in row order, each against the limit as the offers
-      // before it left it: the decisions of a row-by-row scan. A leaf of
-      // identical rows may exceed kLeafSize: in chunks.
-      double limit = visitor.limit();
-      double s[kLeafSize];
-      const std::uint32_t end = leaf_begin_[leaf + 1];
-      for (std::uint32_t i = leaf_begin_[leaf]; i < end;) {
-        const std::uint32_t n = std::min<std::uint32_t>(end - i, kLeafSize);
-        const double* p = points_.data() + std::size_t(i) * dims_;
-        squared_distances(q, p, n, dims_, s);
-        for (std::uint32_t j = 0; j < n; ++j) {
-          if (s[j] < limit) {
-            visitor.offer(i + j, p + std::size_t(j) * dims_);
-            limit = visitor.limit();
-          }
-        }
-        i += n;
-      }
+      const std::uint32_t begin = leaf_begin_[leaf];
+      offer_rows_within(
+          q, points_.data() + std::size_t(begin) * dims_, leaf_begin_[leaf + 1] - begin, dims_,
+          [&] { return visitor.limit(); },
+          [&](std::size_t j, const double* p) {
+            visitor.offer(begin + static_cast<std::uint32_t>(j), p);
+          });
       return;
     }
     // The nearer box first: it lowers the limit that prunes the other.
