@@ -125,7 +125,7 @@ void SaggRiac::sample_goal(Random& random, std::vector<double>& goal) {
 }
 
 void SaggRiac::append(std::span<const double> goal, std::span<const double> reached) {
-  goals_.insert(goals_.end(), goal.begin(), goal.end());
+  goals_.append(goal.data(), goal.size());
   competences_.push_back(sagg_competence(goal, reached));
 }
 

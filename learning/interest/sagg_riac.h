@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/realloc_buffer.h"
+
 #include "learning/interest/interest_model.h"
 #include "learning/models/space.h"
 
@@ -60,8 +62,13 @@ class SaggRiac final : public InterestModel {
   SpaceDef space_;
   SaggRiacParams params_;
   std::vector<Node> nodes_;
-  std::vector<double> goals_;        // flat, time order
-  std::vector<double> competences_;  // exp(-10 |g - r|)
+  // Every goal, flat, in time order, and its competence exp(-10 |g - r|).
+  // They grow for the whole trial (60 MB of H0-TR's 25-D goals at 300 000
+  // iterations), so in buffers that grow by moving their pages: a vector
+  // copies itself into new pages at each doubling, a page fault per 4 KiB
+  // (core/realloc_buffer.h).
+  core::ReallocBuffer<double> goals_;
+  core::ReallocBuffer<double> competences_;
 
   // What sample_goal() needs per leaf, in node order (the order it sums
   // and picks in), kept current so that a draw does not recompute every
