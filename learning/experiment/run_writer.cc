@@ -1,7 +1,7 @@
 #include "learning/experiment/run_writer.h"
 
 #include <charconv>
-#include <sstream>
+#include <ostream>
 
 #include "core/atomic_file.h"
 
@@ -17,16 +17,18 @@ namespace {
 
 const char* phase(bool bootstrap) { return bootstrap ? "bootstrap" : "main"; }
 
-void write_table(const std::filesystem::path& path, const std::string& text) {
-  core::write_file_atomically(path, text);
-}
-
 }  // namespace
 
+// Each table is streamed into its file rather than put together in memory
+// first: H1's tables at 300 000 iterations are 10 MB of text, and as
+// strings (a string stream grown by doubling, then copied out) they
+// touched 28 MB of fresh pages, 7 200 page faults, at the trial's peak of
+// memory (155 against 162 MB).
 void write_tables(const Trial& trial, const std::filesystem::path& dir) {
   const TrialTables& t = trial.tables();
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "exploration.csv");
+    std::ostream& s = file.stream();
     s << "iteration,space,cells,total,fraction\n";
     for (const ExplorationRow& row : t.exploration) {
       for (int k = 0; k < ExplorationMeasure::kSpaces; ++k) {
@@ -35,38 +37,42 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
           << '\n';
       }
     }
-    write_table(dir / "exploration.csv", s.str());
+    file.commit();
   }
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "behaviours.csv");
+    std::ostream& s = file.stream();
     s << "phase,iteration,hand,stick,object\n";
     for (const BehaviourRow& row : t.behaviours) {
       s << phase(row.bootstrap) << ',' << row.iteration << ',' << row.counts[0] << ','
         << row.counts[1] << ',' << row.counts[2] << '\n';
     }
-    write_table(dir / "behaviours.csv", s.str());
+    file.commit();
   }
   const std::vector<std::string> modules = trial.module_names();
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "interests.csv");
+    std::ostream& s = file.stream();
     s << "iteration,module,interest\n";
     for (const InterestRow& row : t.interests) {
       for (std::size_t k = 0; k < row.interests.size(); ++k) {
         s << row.iteration << ',' << modules[k] << ',' << format_number(row.interests[k]) << '\n';
       }
     }
-    write_table(dir / "interests.csv", s.str());
+    file.commit();
   }
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "babbling.csv");
+    std::ostream& s = file.stream();
     s << "iteration,module\n";
     for (std::size_t i = 0; i < t.babbling.size(); ++i) {
       s << i + 1 << ',' << (t.babbling[i] >= 0 ? modules[t.babbling[i]] : std::string()) << '\n';
     }
-    write_table(dir / "babbling.csv", s.str());
+    file.commit();
   }
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "tool_choices.csv");
+    std::ostream& s = file.stream();
     // The column names of the study's plane (S_Object: x, y), else 1-based.
     std::size_t dims = t.choices.empty() ? 2 : t.choices.front().point.size();
     s << "iteration,tool";
@@ -79,16 +85,17 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
       for (double v : row.point) s << ',' << format_number(v);
       s << '\n';
     }
-    write_table(dir / "tool_choices.csv", s.str());
+    file.commit();
   }
   {
-    std::ostringstream s;
+    core::AtomicFile file(dir / "sphere_positions.csv");
+    std::ostream& s = file.stream();
     s << "phase,iteration,x,y,box\n";
     for (const SpherePositionRow& row : t.sphere_positions) {
       s << phase(row.bootstrap) << ',' << row.iteration << ',' << format_number(row.x) << ','
         << format_number(row.y) << ',' << row.box << '\n';
     }
-    write_table(dir / "sphere_positions.csv", s.str());
+    file.commit();
   }
 }
 
