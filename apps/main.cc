@@ -11,6 +11,7 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/host.h"
+#include "core/realloc_buffer.h"
 #include "sim/profile.h"
 
 namespace {
@@ -51,14 +52,21 @@ int with_stdout_checked(int code, int write_errno = 0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Every block of 128 KiB or more is mapped on its own and unmapped when
-  // freed. glibc's default raises this threshold to the size of each large
-  // block freed (up to 32 MiB), after which a trial's large vectors (its
-  // models' data, the nearest-neighbour trees rebuilt as they merge) come
-  // from the heap, and the space they free stays resident, fragmented: the
-  // threshold alone took a 300 000-iteration H1 trial's peak from 326 to
-  // 270 MB (docs/benchmarks.md).
-  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+  // Every block of 2 MiB or more is mapped on its own and unmapped when
+  // freed; smaller ones come from the heap. glibc's default raises this
+  // threshold to the size of each large block freed (up to 32 MiB), after
+  // which a trial's large arrays (its models' data, the nearest-neighbour
+  // trees rebuilt as they merge) come from the heap, and the space they
+  // free stays resident, fragmented: a fixed threshold took a 300
+  // 000-iteration H1 trial's peak from 326 to 270 MB (docs/benchmarks.md,
+  // 2026-12-15). It was 128 KiB until the trials' long arrays all grew by
+  // moving their pages (core/realloc_buffer.h); then the blocks between
+  // 128 KiB and 2 MiB were mostly the merges' short-lived trees and
+  // scratch, each a fresh mapping whose every page was a fault (8.5 us on
+  // the project's VM) instead of heap space reused: at 2 MiB, H1 -6 % CPU
+  // with peak 155 -> 169 MB, every condition's peak below 180 MB
+  // (docs/benchmarks.md, 2026-12-22, afternoon).
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(tooluse::core::kOwnMappingBytes));
   use_installed_assets();
   CLI::App app{
       "tooluse — curiosity-driven development of tool use (Forestier & Oudeyer 2016):\n"

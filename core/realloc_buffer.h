@@ -1,9 +1,9 @@
 #pragma once
 // A growing array of trivially copyable values that grows with realloc.
 //
-// Why: `tooluse` has glibc map every block of 128 KiB or more on its own
-// (apps/main.cc), so that the trees and models a trial frees go back to the
-// system. A std::vector that grows then maps a new block, copies into it
+// Why: `tooluse` has glibc map every block of kOwnMappingBytes or more on
+// its own (apps/main.cc), so that the large trees and models a trial frees
+// go back to the system. A std::vector that grows then maps a new block, copies into it
 // (touching every page of it, each a page fault) and unmaps the old one: an
 // array that grows to n bytes by doubling touches about 2n bytes of fresh
 // pages and copies n. realloc of a mapped block is mremap, which moves the
@@ -18,6 +18,11 @@
 #include <utility>
 
 namespace tooluse::core {
+
+// The mmap threshold `tooluse` sets (apps/main.cc): blocks of this many
+// bytes or more are mapped on their own, and a ReallocBuffer that large
+// grows by moving its pages.
+inline constexpr std::size_t kOwnMappingBytes = std::size_t(2) << 20;
 
 template <class T>
 class ReallocBuffer {

@@ -194,8 +194,8 @@ struct BucketedSearch::Bucket {
     // newer neighbours reach 1/kMergeFactor of it, so the next merge finds
     // room and the largest rows are not moved again (only the smaller
     // trees' and the tail's are copied). Room not yet written is address
-    // space only where a block this large is its own mapping (`tooluse`
-    // sets the mmap threshold so, apps/main.cc): it costs no memory there,
+    // space only where a block is its own mapping (in `tooluse`, from
+    // core::kOwnMappingBytes up, apps/main.cc): it costs no memory there,
     // and growing such a block moves its pages instead of copying them
     // (core/realloc_buffer.h).
     if (rows.capacity() < needed) rows.reserve(needed + needed / 4);

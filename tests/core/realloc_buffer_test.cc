@@ -96,7 +96,7 @@ TEST(ReallocBuffer, GrowsAMappedBlockWithoutTouchingItsPagesAgain) {
   GTEST_SKIP() << "ASan's realloc copies";
 #endif
 #endif
-  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kOwnMappingBytes));
   const std::size_t n = std::size_t(64) << 20 >> 3;  // 64 MiB of doubles
   std::vector<double> chunk(512);
   std::iota(chunk.begin(), chunk.end(), 0.0);
