@@ -52,7 +52,7 @@ int with_stdout_checked(int code, int write_errno = 0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Every block of 2 MiB or more is mapped on its own and unmapped when
+  // Every block of 1 MiB or more is mapped on its own and unmapped when
   // freed; smaller ones come from the heap. glibc's default raises this
   // threshold to the size of each large block freed (up to 32 MiB), after
   // which a trial's large arrays (its models' data, the nearest-neighbour
@@ -61,11 +61,12 @@ int main(int argc, char** argv) {
   // 000-iteration H1 trial's peak from 326 to 270 MB (docs/benchmarks.md,
   // 2026-12-15). It was 128 KiB until the trials' long arrays all grew by
   // moving their pages (core/realloc_buffer.h); then the blocks between
-  // 128 KiB and 2 MiB were mostly the merges' short-lived trees and
+  // 128 KiB and 1 MiB were mostly the merges' short-lived trees and
   // scratch, each a fresh mapping whose every page was a fault (8.5 us on
-  // the project's VM) instead of heap space reused: at 2 MiB, H1 -6 % CPU
-  // with peak 155 -> 169 MB, every condition's peak below 180 MB
-  // (docs/benchmarks.md, 2026-12-22, afternoon).
+  // the project's VM) instead of heap space reused: H1 -5 % CPU. 2 MiB
+  // saved another 2 % but took the heaviest seeds' peaks to 192 MB, too
+  // near the 200 MB a trial may use; at 1 MiB, at most 180 MB (20 seeds;
+  // docs/benchmarks.md, 2026-12-23).
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(tooluse::core::kOwnMappingBytes));
   use_installed_assets();
   CLI::App app{

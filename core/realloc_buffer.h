@@ -3,10 +3,10 @@
 //
 // Why: `tooluse` has glibc map every block of kOwnMappingBytes or more on
 // its own (apps/main.cc), so that the large trees and models a trial frees
-// go back to the system. A std::vector that grows then maps a new block, copies into it
-// (touching every page of it, each a page fault) and unmaps the old one: an
-// array that grows to n bytes by doubling touches about 2n bytes of fresh
-// pages and copies n. realloc of a mapped block is mremap, which moves the
+// go back to the system. A std::vector that grows then maps a new block,
+// copies into it (touching every page of it, each a page fault) and unmaps
+// the old one: an array that grows to n bytes by doubling touches about 2n
+// bytes of fresh pages and copies n. realloc of a mapped block is mremap, which moves the
 // pages themselves: nothing is copied, and only the new part is touched.
 // The models' inputs, the index's rows and its per-point tables grow for a
 // whole trial, so this is most of a trial's page faults (docs/benchmarks.md).
@@ -22,7 +22,10 @@ namespace tooluse::core {
 // The mmap threshold `tooluse` sets (apps/main.cc): blocks of this many
 // bytes or more are mapped on their own, and a ReallocBuffer that large
 // grows by moving its pages.
-inline constexpr std::size_t kOwnMappingBytes = std::size_t(2) << 20;
+inline constexpr std::size_t kOwnMappingBytes = std::size_t(1) << 20;
+// glibc's mallopt refuses a threshold above 32 MiB (HEAP_MAX_SIZE / 2), and
+// `tooluse` would then keep glibc's sliding default without a word.
+static_assert(kOwnMappingBytes <= (std::size_t(32) << 20));
 
 template <class T>
 class ReallocBuffer {
