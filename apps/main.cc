@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
   // moving their pages (core/realloc_buffer.h); then the blocks between
   // 128 KiB and 1 MiB were mostly the merges' short-lived trees and
   // scratch, each a fresh mapping whose every page was a fault (8.5 us on
-  // the project's VM) instead of heap space reused: H1 -5 % CPU. 2 MiB
-  // saved another 2 % but took the heaviest seeds' peaks to 192 MB, too
-  // near the 200 MB a trial may use; at 1 MiB, at most 180 MB (20 seeds;
-  // docs/benchmarks.md, 2026-12-23).
+  // the project's VM) instead of heap space reused: H1 -7 % CPU. 2 MiB
+  // saved another 1-4 % but took the heaviest seeds' peaks to 192 MB, too
+  // near the 200 MB a trial may use; at 1 MiB, at most 180 MB (50 trials
+  // of five conditions; docs/benchmarks.md, 2026-12-23).
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(tooluse::core::kOwnMappingBytes));
   use_installed_assets();
   CLI::App app{

@@ -6,8 +6,9 @@
 // go back to the system. A std::vector that grows then maps a new block,
 // copies into it (touching every page of it, each a page fault) and unmaps
 // the old one: an array that grows to n bytes by doubling touches about 2n
-// bytes of fresh pages and copies n. realloc of a mapped block is mremap, which moves the
-// pages themselves: nothing is copied, and only the new part is touched.
+// bytes of fresh pages and copies n. realloc of a mapped block is mremap,
+// which moves the pages themselves: nothing is copied, and only the new
+// part is touched.
 // The models' inputs, the index's rows and its per-point tables grow for a
 // whole trial, so this is most of a trial's page faults (docs/benchmarks.md).
 #include <cstddef>

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/realloc_buffer.h"
-
 #include "learning/interest/interest_model.h"
 #include "learning/models/space.h"
 
