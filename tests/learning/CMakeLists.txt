@@ -20,6 +20,7 @@ tooluse_test(learning_tests
   experiment/behaviour_measure_test.cc
   experiment/trial_test.cc
   experiment/experiment_test.cc
+  experiment/run_writer_test.cc
 )
 target_link_libraries(learning_tests PRIVATE learning)
 
