@@ -57,11 +57,16 @@ std::unique_ptr<Trial> finished_trial(std::int64_t iterations) {
   return t;
 }
 
+// The tables of `t` in a fresh folder named after `name`.
+fs::path tables_in(const std::string& name, const Trial& t) {
+  const fs::path dir = fresh_dir(name);
+  write_tables(t, dir);
+  return dir;
+}
+
 TEST(RunWriter, WritesTheSixTablesWhole) {
   const auto trial = finished_trial(400);
-  const Trial& t = *trial;
-  const fs::path dir = fresh_dir("whole");
-  write_tables(t, dir);
+  const fs::path dir = tables_in("whole", *trial);
   const auto files = files_of(dir);
   ASSERT_EQ(files.size(), std::size(kTables));
   for (const char* name : kTables) {
@@ -80,9 +85,7 @@ TEST(RunWriter, WritesTheSixTablesWhole) {
 // in the folder is left whole and no temporary is left.
 TEST(RunWriter, AFailedWriteNamesTheFileAndLeavesTheFolderWhole) {
   const auto trial = finished_trial(400);
-  const Trial& t = *trial;
-  const fs::path dir = fresh_dir("fails");
-  write_tables(t, dir);
+  const fs::path dir = tables_in("fails", *trial);
   const auto before = files_of(dir);
   ASSERT_GT(before.at("babbling.csv").size(), 2000u);
 
@@ -94,7 +97,7 @@ TEST(RunWriter, AFailedWriteNamesTheFileAndLeavesTheFolderWhole) {
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
   try {
-    write_tables(t, dir);
+    write_tables(*trial, dir);
   } catch (const core::InputError& e) {
     message = e.what();
   }
