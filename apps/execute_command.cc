@@ -64,8 +64,9 @@ void write_outcomes(std::ostream& out, sim::Environment& env, const std::vector<
     text += '\n';
     if (text.size() >= kChunk) {
       out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      // A failed write (a full disk) ends it here, errno still the write's,
-      // for the caller's message (core/atomic_file.h).
+      // A failed write (a full disk) ends it here: no more movements are
+      // computed, and errno is still the write's for standard output's
+      // message (an AtomicFile keeps its own: core/atomic_file.h).
       if (!out) return;
       text.clear();
     }

@@ -10,36 +10,50 @@
 
 namespace tooluse::core {
 
-namespace {
-std::string reason() { return errno ? std::strerror(errno) : "write error"; }
-}  // namespace
+void AtomicFile::Buffer::record() {
+  if (first_errno_ == 0) first_errno_ = errno != 0 ? errno : EIO;
+}
+
+AtomicFile::Buffer::int_type AtomicFile::Buffer::overflow(int_type c) {
+  const int_type r = std::filebuf::overflow(c);
+  if (traits_type::eq_int_type(r, traits_type::eof())) record();  // its write(2) failed
+  return r;
+}
+
+std::streamsize AtomicFile::Buffer::xsputn(const char* s, std::streamsize n) {
+  const std::streamsize written = std::filebuf::xsputn(s, n);
+  if (written < n) record();
+  return written;
+}
 
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), tmp_(path_.string() + ".tmp-" + std::to_string(::getpid())) {
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) {
+  if (!buffer_.open(tmp_, std::ios::out | std::ios::binary | std::ios::trunc)) {
     throw InputError("cannot write '" + path_.string() + "': " + std::strerror(errno));
   }
-  errno = 0;
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) {
-    out_.close();
+    buffer_.close();
     std::error_code ignored;
     std::filesystem::remove(tmp_, ignored);
   }
 }
 
+void AtomicFile::fail() const {
+  const int e = buffer_.first_errno();
+  throw InputError("cannot write '" + path_.string() + "': " +
+                   (e != 0 ? std::strerror(e) : "write error"));
+}
+
 void AtomicFile::commit() {
-  // errno is the failed write's (a full disk: "No space left on device"):
-  // a failed stream does no more system calls, and the writers stop at
-  // their first failed write and come here (`tooluse execute`, which
-  // computes between its writes, returns at once: apps/execute_command.cc).
   out_.flush();
-  if (!out_) throw InputError("cannot write '" + path_.string() + "': " + reason());
-  out_.close();
-  if (!out_) throw InputError("cannot write '" + path_.string() + "': " + reason());
+  if (!out_ || buffer_.first_errno() != 0) fail();
+  if (!buffer_.close()) {
+    buffer_.record();  // the last flush's, or close(2)'s
+    fail();
+  }
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw InputError("cannot rename onto '" + path_.string() + "': " + ec.message());

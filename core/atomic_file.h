@@ -4,6 +4,7 @@
 // thrown on the way), the temporary is removed and <path> is untouched.
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 namespace tooluse::core {
@@ -24,9 +25,27 @@ class AtomicFile {
   const std::filesystem::path& temporary_path() const { return tmp_; }
 
  private:
+  // A file buffer that keeps the errno of its first failed write, so that
+  // whatever a writer does after it (formatting a number allocates) cannot
+  // change the reason commit() gives: "No space left on device".
+  class Buffer : public std::filebuf {
+   public:
+    int first_errno() const { return first_errno_; }
+    void record();
+
+   protected:
+    int_type overflow(int_type c) override;
+    std::streamsize xsputn(const char* s, std::streamsize n) override;
+
+   private:
+    int first_errno_ = 0;
+  };
+  [[noreturn]] void fail() const;
+
   std::filesystem::path path_;
   std::filesystem::path tmp_;
-  std::ofstream out_;
+  Buffer buffer_;
+  std::ostream out_{&buffer_};
   bool committed_ = false;
 };
 

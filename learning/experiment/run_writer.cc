@@ -23,9 +23,7 @@ const char* phase(bool bootstrap) { return bootstrap ? "bootstrap" : "main"; }
 // first: H1's tables at 300 000 iterations are 10 MB of text, and as
 // strings (a string stream grown by doubling, then copied out) they
 // touched 28 MB of fresh pages, 7 200 page faults, at the trial's peak of
-// memory (155 against 162 MB). A loop stops at its first failed write, so
-// that nothing after it (a number's formatting allocates) can change the
-// errno that AtomicFile::commit names: "No space left on device".
+// memory (155 against 162 MB).
 void write_tables(const Trial& trial, const std::filesystem::path& dir) {
   const TrialTables& t = trial.tables();
   {
@@ -38,7 +36,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
           << t.totals[k] << ',' << format_number(double(row.cells[k]) / double(t.totals[k]))
           << '\n';
       }
-      if (!s) break;  // a write failed: commit() names its errno
     }
     file.commit();
   }
@@ -49,7 +46,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
     for (const BehaviourRow& row : t.behaviours) {
       s << phase(row.bootstrap) << ',' << row.iteration << ',' << row.counts[0] << ','
         << row.counts[1] << ',' << row.counts[2] << '\n';
-      if (!s) break;
     }
     file.commit();
   }
@@ -62,7 +58,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
       for (std::size_t k = 0; k < row.interests.size(); ++k) {
         s << row.iteration << ',' << modules[k] << ',' << format_number(row.interests[k]) << '\n';
       }
-      if (!s) break;
     }
     file.commit();
   }
@@ -72,7 +67,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
     s << "iteration,module\n";
     for (std::size_t i = 0; i < t.babbling.size(); ++i) {
       s << i + 1 << ',' << (t.babbling[i] >= 0 ? modules[t.babbling[i]] : std::string()) << '\n';
-      if (!s) break;
     }
     file.commit();
   }
@@ -90,7 +84,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
       s << row.iteration << ',' << t.choice_names.at(row.choice);
       for (double v : row.point) s << ',' << format_number(v);
       s << '\n';
-      if (!s) break;
     }
     file.commit();
   }
@@ -101,7 +94,6 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
     for (const SpherePositionRow& row : t.sphere_positions) {
       s << phase(row.bootstrap) << ',' << row.iteration << ',' << format_number(row.x) << ','
         << format_number(row.y) << ',' << row.box << '\n';
-      if (!s) break;
     }
     file.commit();
   }
