@@ -105,20 +105,23 @@ void BM_NearestIndexQuery(benchmark::State& state, const char* condition, const 
 }
 
 // The scans' kernel alone (learning/models/row_distances.h): a leaf of 64
-// rows of `dims` values, in cache, against a query; the one-row-a-step loop
-// (`scalar`) and what squared_distances() runs on this machine (four AVX2
-// lanes where it has them; the label says which).
+// rows of `dims` values in blocks of four, in cache, against a query; the
+// one-row-a-step loop (`scalar`) and what squared_distances_below() runs on
+// this machine (four AVX2 lanes where it has them; the label says which).
 void BM_SquaredDistances(benchmark::State& state, bool scalar) {
   const auto dims = static_cast<std::size_t>(state.range(0));
   constexpr std::size_t kRows = 64;
   std::vector<double> rows(kRows * dims), query(dims, 2.0), out(kRows);
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = double(i % 97) / 97.0;
+  tooluse::learning::to_blocks(rows.data(), kRows, dims);
+  constexpr std::size_t kBlocks = kRows / tooluse::learning::kBlockRows;
   for (auto _ : state) {
     if (scalar) {
-      tooluse::learning::squared_distances_scalar(query.data(), rows.data(), kRows, dims,
-                                                  out.data());
+      benchmark::DoNotOptimize(tooluse::learning::squared_distances_below_scalar(
+          query.data(), rows.data(), kBlocks, dims, 1.0, out.data()));
     } else {
-      tooluse::learning::squared_distances(query.data(), rows.data(), kRows, dims, out.data());
+      benchmark::DoNotOptimize(tooluse::learning::squared_distances_below(
+          query.data(), rows.data(), kBlocks, dims, 1.0, out.data()));
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();

@@ -134,7 +134,8 @@ struct BucketedSearch::Bucket {
   // Trees over consecutive runs of members, oldest and largest first, each
   // more than kMergeFactor times the size of the next. They cover the first
   // `built` members; the varying dims of the others (fewer than kTail) are
-  // in `tail`, scanned.
+  // in `tail`, in blocks as the trees' rows are (learning/models/row_distances.h),
+  // scanned.
   struct Run {
     std::size_t start = 0;
     TightKdTree tree;
@@ -145,8 +146,13 @@ struct BucketedSearch::Bucket {
 
   // Appends a member; returns its position.
   std::uint32_t add(std::uint32_t index, const double* p) {
+    const std::size_t nv = varying.size(), t = members.size() - built;
     members.push_back(index);
-    for (int j : varying) tail.push_back(p[j]);
+    if (nv > 0) {
+      if (t % kBlockRows == 0) tail.resize(tail.size() + kBlockRows * nv, 0.0);
+      double* v = tail.data() + block_offset(t, nv);
+      for (std::size_t d = 0; d < nv; ++d) v[d * kBlockRows] = p[varying[d]];
+    }
     return static_cast<std::uint32_t>(members.size() - 1);
   }
 
@@ -155,13 +161,14 @@ struct BucketedSearch::Bucket {
     std::copy(pattern.begin(), pattern.end(), out);
     if (varying.empty()) return;
     const double* v = values(position);
-    for (std::size_t d = 0; d < varying.size(); ++d) out[varying[d]] = v[d];
+    for (std::size_t d = 0; d < varying.size(); ++d) out[varying[d]] = v[d * kBlockRows];
   }
 
-  // The varying values of the member at `position`.
+  // Where the varying values of the member at `position` start (stride
+  // kBlockRows).
   const double* values(std::size_t position) const {
     const std::size_t nv = varying.size();
-    if (position >= built) return tail.data() + (position - built) * nv;
+    if (position >= built) return tail.data() + block_offset(position - built, nv);
     std::size_t r = runs.size() - 1;
     while (runs[r].start > position) --r;
     return runs[r].tree.row(position - runs[r].start);
@@ -203,7 +210,8 @@ struct BucketedSearch::Bucket {
       const core::ReallocBuffer<double> merged = std::move(runs[r].tree).take_rows();
       rows.append(merged.data(), merged.size());
     }
-    rows.append(tail.data(), tail.size());
+    from_blocks(tail.data(), members.size() - built, nv);
+    rows.append(tail.data(), (members.size() - built) * nv);
     runs.resize(first);
     std::vector<std::uint32_t> order;
     TightKdTree tree(std::move(storage), nv, order);
@@ -232,9 +240,10 @@ struct BucketedSearch::Bucket {
 
   // The exact squared distance from `query` to the member whose varying
   // values are `values`: squared_distance() of the query and its point,
-  // summed over all dims in dim order. `point` holds `pattern`.
+  // summed over all dims in dim order (`values` with stride kBlockRows).
+  // `point` holds `pattern`.
   double exact_distance(const double* query, const double* values, double* point) const {
-    for (std::size_t d = 0; d < varying.size(); ++d) point[varying[d]] = values[d];
+    for (std::size_t d = 0; d < varying.size(); ++d) point[varying[d]] = values[d * kBlockRows];
     double s = 0;  // as squared_distance(), inlined
     for (std::size_t j = 0; j < pattern.size(); ++j) {
       const double diff = query[j] - point[j];
@@ -285,7 +294,8 @@ struct BucketedSearch::Bucket {
       run.tree.search(scratch, visitor);
     }
     offer_rows_within(
-        scratch, tail.data(), members.size() - built, nv, [&] { return result.bound() - constant; },
+        scratch, tail.data(), 0, members.size() - built, nv,
+        [&] { return result.bound() - constant; },
         [&](std::size_t j, const double* c) {
           result.offer(members[built + j], exact_distance(query, c, point));
         });

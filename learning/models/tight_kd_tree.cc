@@ -83,7 +83,18 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
       at = from;
     }
   }
+  rows.resize(blocked_size(n, dims), 0.0);
+  to_blocks(rows.data(), n, dims);
   points_ = std::move(rows);
+  size_ = n;
+}
+
+TightKdTree::Storage TightKdTree::take() && {
+  from_blocks(points_.data(), size_, dims_);
+  points_.resize(size_ * dims_, 0.0);
+  root_box_.clear();
+  size_ = 0;
+  return {std::move(points_), std::move(inner_), std::move(leaf_begin_)};
 }
 
 std::uint32_t TightKdTree::build(std::uint32_t begin, std::uint32_t end,

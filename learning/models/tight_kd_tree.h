@@ -69,21 +69,22 @@ class TightKdTree {
   // The same, over storage.rows; the other two arrays are room to reuse.
   TightKdTree(Storage storage, std::size_t dims, std::vector<std::uint32_t>& order);
 
-  std::size_t size() const { return dims_ ? points_.size() / dims_ : 0; }
-  // Slot s's values; the tree is their only copy.
-  const double* row(std::size_t slot) const { return points_.data() + slot * dims_; }
-  // Every row, in slot order, the tree left empty (merging trees moves their
-  // values rather than copying them).
-  core::ReallocBuffer<double> take_rows() && { return std::move(*this).take().rows; }
-  // Everything, the tree left empty.
-  Storage take() && {
-    root_box_.clear();
-    return {std::move(points_), std::move(inner_), std::move(leaf_begin_)};
+  std::size_t size() const { return size_; }
+  // Where slot s's values start, dim d at row(s)[d * kBlockRows]: the rows
+  // are kept in blocks of four (learning/models/row_distances.h), the
+  // leaves' scans' layout. The tree is their only copy.
+  const double* row(std::size_t slot) const {
+    return points_.data() + block_offset(slot, dims_);
   }
+  // Every row, in slot order, one after the other, the tree left empty
+  // (merging trees moves their values rather than copying them).
+  core::ReallocBuffer<double> take_rows() && { return std::move(*this).take().rows; }
+  // Everything, the tree left empty; the rows as take_rows() gives them.
+  Storage take() &&;
 
   // Calls visitor.offer(slot, coords) for every slot whose squared distance
   // to `query` (summed in dim order over the tree's dims) is below
-  // visitor.limit(), and maybe for others; `coords` are the slot's values.
+  // visitor.limit(), and maybe for others; `coords` is row(slot).
   // limit() may shrink as rows are offered; it is re-read.
   template <class Visitor>
   void search(const double* query, Visitor& visitor) const {
@@ -129,12 +130,11 @@ class TightKdTree {
   void visit(std::uint32_t node, const double* q, Visitor& visitor) const {
     if (node & kLeaf) {
       const std::uint32_t leaf = node & ~kLeaf;
-      const std::uint32_t begin = leaf_begin_[leaf];
       offer_rows_within(
-          q, points_.data() + std::size_t(begin) * dims_, leaf_begin_[leaf + 1] - begin, dims_,
+          q, points_.data(), leaf_begin_[leaf], leaf_begin_[leaf + 1], dims_,
           [&] { return visitor.limit(); },
-          [&](std::size_t j, const double* p) {
-            visitor.offer(begin + static_cast<std::uint32_t>(j), p);
+          [&](std::size_t slot, const double* p) {
+            visitor.offer(static_cast<std::uint32_t>(slot), p);
           });
       return;
     }
@@ -151,12 +151,13 @@ class TightKdTree {
   }
 
   std::size_t dims_ = 0;
+  std::size_t size_ = 0;                   // rows
   std::size_t stride_ = 0;                 // words per inner record
   core::ReallocBuffer<std::uint32_t> inner_;       // per inner node, see record()
   core::ReallocBuffer<std::uint32_t> leaf_begin_;  // per leaf, then the slot count
   std::vector<float> root_box_;            // lo[dims], hi[dims]; empty: no rows
   std::uint32_t root_ = 0;
-  core::ReallocBuffer<double> points_;     // rows in slot order
+  core::ReallocBuffer<double> points_;     // rows in slot order, in blocks
 };
 
 }  // namespace tooluse::learning

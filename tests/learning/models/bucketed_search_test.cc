@@ -338,7 +338,8 @@ std::set<std::uint32_t> offered_rows(const TightKdTree& tree, const std::vector<
 
 TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   Rng rng(3);
-  const std::size_t n = 5000, dims = 5;
+  // Not a multiple of the blocks' four rows: the last block is padded.
+  const std::size_t n = 4999, dims = 5;
   std::vector<double> coords(n * dims);
   // Clustered rows with repeated values, some rows identical.
   for (std::size_t i = 0; i < n; ++i) {
@@ -358,7 +359,7 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   std::size_t moved = 0;
   for (std::size_t s = 0; s < n; ++s) {
     for (std::size_t d = 0; d < dims; ++d) {
-      ASSERT_EQ(tree.row(s)[d], coords[order[s] * dims + d]) << "slot " << s;
+      ASSERT_EQ(tree.row(s)[d * kBlockRows], coords[order[s] * dims + d]) << "slot " << s;
     }
     moved += order[s] != s;
   }
@@ -386,7 +387,11 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   TightKdTree moved_out(rows_of(coords), dims, order);
   const tooluse::core::ReallocBuffer<double> rows = std::move(moved_out).take_rows();
   ASSERT_EQ(rows.size(), n * dims);
-  EXPECT_EQ(rows[dims * 7 + 2], coords[order[7] * dims + 2]);
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t d = 0; d < dims; ++d) {
+      ASSERT_EQ(rows[s * dims + d], coords[order[s] * dims + d]) << "slot " << s;
+    }
+  }
   Radius none{1e9, {}};
   moved_out.search(coords.data(), none);
   EXPECT_TRUE(none.rows.empty());
