@@ -19,7 +19,9 @@
 // reorder; in four lanes, four rows' chains advance together. With the
 // rows one after the other, as before 2026-12-24, each lane's value was a
 // load of its own and a shuffle into place: `BM_SquaredDistances` 1.1 ->
-// 0.6 ns a 6-D row in cache (docs/benchmarks.md, 2026-12-24).
+// 0.6 ns a 6-D row in cache, and in trials at 300 000 iterations, whose
+// scans also wait on memory, H1 -6 %, H0-GB -12 %, H0-TR -10 %
+// (docs/benchmarks.md, 2026-12-24).
 #include <bit>
 #include <cstddef>
 #include <cstdint>
