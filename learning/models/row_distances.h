@@ -51,7 +51,8 @@ void from_blocks(double* rows, std::size_t n, std::size_t dims);
 std::uint64_t squared_distances_below(const double* q, const double* blocks, std::size_t count,
                                       std::size_t dims, double bound, double* out);
 
-// The one-row-a-step loop, on every machine (tests compare the two).
+// The same in plain C++, each row's sum in its own variable, on every
+// machine (tests compare the two).
 std::uint64_t squared_distances_below_scalar(const double* q, const double* blocks,
                                              std::size_t count, std::size_t dims, double bound,
                                              double* out);
