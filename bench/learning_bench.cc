@@ -106,7 +106,7 @@ void BM_NearestIndexQuery(benchmark::State& state, const char* condition, const 
 
 // The scans' kernel alone (learning/models/row_distances.h): a leaf of 64
 // rows of `dims` values in blocks of four, in cache, against a query; the
-// one-row-a-step loop (`scalar`) and what squared_distances_below() runs on
+// plain C++ kernel (`scalar`) and what squared_distances_below() runs on
 // this machine (four AVX2 lanes where it has them; the label says which).
 void BM_SquaredDistances(benchmark::State& state, bool scalar) {
   const auto dims = static_cast<std::size_t>(state.range(0));

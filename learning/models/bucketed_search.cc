@@ -196,7 +196,8 @@ struct BucketedSearch::Bucket {
     TightKdTree::Storage storage;
     if (first < runs.size()) storage = std::move(runs[first].tree).take();
     core::ReallocBuffer<double>& rows = storage.rows;
-    const std::size_t needed = (members.size() - start) * nv;
+    // (The tree pads its last block of four rows: learning/models/row_distances.h.)
+    const std::size_t needed = blocked_size(members.size() - start, nv);
     // Room for the next merges too: this tree is merged again once its
     // newer neighbours reach 1/kMergeFactor of it, so the next merge finds
     // room and the largest rows are not moved again (only the smaller

@@ -79,6 +79,7 @@ namespace {
 __attribute__((target("avx2"))) std::uint64_t squared_distances_below_avx2(
     const double* q, const double* blocks, std::size_t count, std::size_t dims, double bound,
     double* out) {
+  assert(count * kBlockRows <= 64);
   const __m256d limit = _mm256_set1_pd(bound);
   std::uint64_t below = 0;
   for (std::size_t b = 0; b < count; ++b) {

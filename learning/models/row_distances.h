@@ -45,9 +45,9 @@ inline std::size_t blocked_size(std::size_t n, std::size_t dims) {
 void to_blocks(double* rows, std::size_t n, std::size_t dims);
 void from_blocks(double* rows, std::size_t n, std::size_t dims);
 
-// The squared distances of the 4 * blocks rows of `blocks` blocks (at most
-// 16) into out[0, 4 * blocks); bit r of the result is set when out[r] <
-// bound (false for a NaN).
+// The squared distances of the 4 * count rows of the `count` blocks at
+// `blocks` (count at most 16) into out[0, 4 * count); bit r of the result is
+// set when out[r] < bound (false for a NaN).
 std::uint64_t squared_distances_below(const double* q, const double* blocks, std::size_t count,
                                       std::size_t dims, double bound, double* out);
 
@@ -89,9 +89,11 @@ void offer_rows_within(const double* q, const double* rows, std::size_t begin, s
       if (s[j] < bound) {
         offer(base + std::size_t(j), rows + block_offset(base + std::size_t(j), dims));
         bound = limit();
-        // A limit above the one the rows were marked under (none of the
-        // search's, which only shrink; possible for a caller's): every row
-        // after this one is compared again.
+        // A limit above the one the rows were marked under (the search's
+        // only shrink, but for one step: from the largest double to
+        // infinity, when its k-th distance nears the largest double; a
+        // caller's may do anything): every row after this one is compared
+        // again.
         if (bound > marked_under) marked = in_range & (~std::uint64_t(0) << j << 1);
       }
     }

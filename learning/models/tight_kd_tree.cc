@@ -86,14 +86,13 @@ TightKdTree::TightKdTree(Storage storage, std::size_t dims, std::vector<std::uin
   rows.resize(blocked_size(n, dims), 0.0);
   to_blocks(rows.data(), n, dims);
   points_ = std::move(rows);
-  size_ = n;
 }
 
 TightKdTree::Storage TightKdTree::take() && {
-  from_blocks(points_.data(), size_, dims_);
-  points_.resize(size_ * dims_, 0.0);
+  const std::size_t n = size();
+  from_blocks(points_.data(), n, dims_);
+  points_.resize(n * dims_, 0.0);
   root_box_.clear();
-  size_ = 0;
   return {std::move(points_), std::move(inner_), std::move(leaf_begin_)};
 }
 

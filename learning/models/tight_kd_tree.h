@@ -69,7 +69,9 @@ class TightKdTree {
   // The same, over storage.rows; the other two arrays are room to reuse.
   TightKdTree(Storage storage, std::size_t dims, std::vector<std::uint32_t>& order);
 
-  std::size_t size() const { return size_; }
+  // (The last entry of leaf_begin_ is the slot count: a tree moved from,
+  // whose arrays are empty, has no rows.)
+  std::size_t size() const { return leaf_begin_.empty() ? 0 : leaf_begin_.back(); }
   // Where slot s's values start, dim d at row(s)[d * kBlockRows]: the rows
   // are kept in blocks of four (learning/models/row_distances.h), the
   // leaves' scans' layout. The tree is their only copy.
@@ -151,7 +153,6 @@ class TightKdTree {
   }
 
   std::size_t dims_ = 0;
-  std::size_t size_ = 0;                   // rows
   std::size_t stride_ = 0;                 // words per inner record
   core::ReallocBuffer<std::uint32_t> inner_;       // per inner node, see record()
   core::ReallocBuffer<std::uint32_t> leaf_begin_;  // per leaf, then the slot count

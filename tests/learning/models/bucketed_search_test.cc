@@ -395,6 +395,18 @@ TEST(TightKdTree, OffersEveryRowWithinTheLimitAndKeepsTheRowsInSlotOrder) {
   Radius none{1e9, {}};
   moved_out.search(coords.data(), none);
   EXPECT_TRUE(none.rows.empty());
+  EXPECT_EQ(moved_out.size(), 0u);
+  // A tree moved from has no rows either, and gives none; nor has a tree
+  // built over none.
+  TightKdTree source(rows_of(coords), dims, order);
+  const TightKdTree target(std::move(source));
+  EXPECT_EQ(target.size(), n);
+  EXPECT_EQ(source.size(), 0u);
+  EXPECT_EQ(std::move(source).take_rows().size(), 0u);
+  TightKdTree empty(tooluse::core::ReallocBuffer<double>{}, dims, order);
+  EXPECT_EQ(empty.size(), 0u);
+  EXPECT_TRUE(order.empty());
+  EXPECT_EQ(std::move(empty).take_rows().size(), 0u);
 }
 
 // Brute force: the rows of `coords` within r2 of q (distances summed in

@@ -1,6 +1,6 @@
 // The nearest-neighbour scans' distances (learning/models/row_distances.h):
-// blocks keep the rows bit for bit, four lanes give the one-row-a-step sums
-// bit for bit, both are the sum in dim order written out, and a scan offers
+// blocks keep the rows bit for bit, the four lanes and the plain C++ kernel
+// both give the sum in dim order written out, bit for bit, and a scan offers
 // what a row-by-row loop would.
 #include "learning/models/row_distances.h"
 
@@ -81,7 +81,9 @@ TEST(RowDistances, BlocksHoldTheRowsAndGiveThemBack) {
         }
       }
       for (std::size_t i = n; i < b.size() / dims; ++i) {
-        EXPECT_EQ(b[block_offset(i, dims)], 0.0) << "padding";
+        for (std::size_t d = 0; d < dims; ++d) {
+          EXPECT_EQ(b[block_offset(i, dims) + d * kBlockRows], 0.0) << "padding, dim " << d;
+        }
       }
       from_blocks(b.data(), n, dims);
       for (std::size_t i = 0; i < n * dims; ++i) {
@@ -118,15 +120,18 @@ TEST(RowDistances, FourLanesGiveTheBitsOfTheSumInDimOrder) {
       ASSERT_EQ((below >> i) & 1, std::uint64_t(sum < bound)) << t << ": row " << i;
       ASSERT_EQ((scalar_below >> i) & 1, std::uint64_t(sum < bound)) << t << ": row " << i;
     }
-    if (n < 64) EXPECT_EQ(below >> n, 0u) << "bits past the rows";
+    if (n < 64) {
+      EXPECT_EQ(below >> n, 0u) << "bits past the rows";
+    }
     EXPECT_EQ(out[n], -1.0);
     EXPECT_EQ(scalar[n], -2.0);
   }
 }
 
 // The scan makes the decisions of a row-by-row loop that re-reads the limit
-// after each offer: with limits that shrink (the search's), that grow, that
-// are NaN, over any range of rows.
+// after each offer: with limits that shrink (the search's), that grow (by a
+// factor, from the largest double to infinity), that are 0, negative or
+// NaN, over any range of rows.
 TEST(RowDistances, AScanOffersWhatARowByRowLoopOffers) {
   Rng rng(11);
   for (int t = 0; t < 3000; ++t) {
@@ -138,12 +143,19 @@ TEST(RowDistances, AScanOffersWhatARowByRowLoopOffers) {
     const std::vector<double> b = blocked(rows, n, dims);
     // The limit after each offer: a fixed sequence, drawn per test.
     std::vector<double> limits(end - begin + 1);
-    double l = double(rng() % 40);
+    constexpr double kMax = std::numeric_limits<double>::max();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double l = t % 5 == 0 ? kMax : double(rng() % 40);
     for (double& v : limits) {
-      const int kind = int(rng() % 10);
-      l = kind == 0 ? l * 4 : kind == 1 ? std::numeric_limits<double>::quiet_NaN()
-                                         : (std::isnan(l) ? 30.0 : l * 0.9);
       v = l;
+      const int kind = int(rng() % 40);
+      l = kind < 24  ? l * 0.9
+          : kind < 28 ? l * 4
+          : kind < 30 ? (l == kMax ? kInf : kMax)
+          : kind < 31 ? std::numeric_limits<double>::quiet_NaN()
+          : kind < 32 ? 0.0
+          : kind < 33 ? -1.0
+                      : l;
     }
     std::vector<std::size_t> expected, offered;
     std::size_t k = 0;
