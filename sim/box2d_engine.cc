@@ -538,20 +538,23 @@ class Box2dEngine final : public Engine {
 
 }  // namespace
 
+std::string walls_within_reach(const EnvironmentDef& env) {
+  double longest = 0;
+  for (const StickDef& s : env.sticks) longest = std::max(longest, s.length);
+  const double reach = std::abs(env.arm.base.x) + std::abs(env.arm.base.y) + env.arm.reach() +
+                       longest + 2 * env.box2d.sphere_radius;
+  if (env.box2d.wall_half_extent > reach) return {};
+  // Shortest form (std::to_string printed 300 digits for an arm of 1e300).
+  std::ostringstream m;
+  m << env.box2d.wall_half_extent << " puts the walls within reach of a held stick (" << reach
+    << ")";
+  return m.str();
+}
+
 std::unique_ptr<Engine> make_box2d_engine(const EnvironmentDef& env, ContactMode contact) {
   if (contact == ContactMode::physical) {
-    // A held stick must never reach a wall: pinned between an infinite mass
-    // and a static wall the sphere would be pushed through one of them.
-    double longest = 0;
-    for (const StickDef& s : env.sticks) longest = std::max(longest, s.length);
-    const double reach = std::abs(env.arm.base.x) + std::abs(env.arm.base.y) + env.arm.reach() +
-                         longest + 2 * env.box2d.sphere_radius;
-    if (env.box2d.wall_half_extent <= reach) {
-      // Shortest form (std::to_string printed 300 digits for an arm of 1e300).
-      std::ostringstream m;
-      m << "box2d.wall_half_extent = " << env.box2d.wall_half_extent
-        << " puts the walls within reach of a held stick (" << reach << ")";
-      throw core::InputError(m.str());
+    if (const std::string why = walls_within_reach(env); !why.empty()) {
+      throw core::InputError("box2d.wall_half_extent = " + why);
     }
   }
   return std::make_unique<Box2dEngine>(env, contact);

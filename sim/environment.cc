@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "sim/analytic_engine.h"
+#include "core/toml_reader.h"
 #include "sim/box2d_engine.h"
 
 namespace tooluse::sim {
@@ -41,6 +42,16 @@ Environment::Environment(std::shared_ptr<const Profile> profile, EngineKind engi
     engine_ = std::make_unique<AnalyticEngine>(profile_->environment);
   } else {
     if (!contact_) contact_ = ContactMode::kinematic;
+    if (*contact_ == ContactMode::physical && profile_->document) {
+      // The same check as make_box2d_engine's, named where the value is:
+      // the profile's file and line.
+      if (const std::string why = walls_within_reach(profile_->environment); !why.empty()) {
+        core::TableReader(*profile_->document, profile_->source, "")
+            .table("environment")
+            .table("box2d")
+            .fail("wall_half_extent", why + " under physical contact");
+      }
+    }
     engine_ = make_box2d_engine(profile_->environment, *contact_);
   }
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "sim/box2d_engine.h"
 #include "sim/environment.h"
 #include "sim/kinematics.h"
 
@@ -718,11 +719,24 @@ TEST(Box2dEngine, SettingsAreValidated) {
   EXPECT_THROW(edited("wall_half_extent = 2.5", "wall_half_extent = 0.01"), core::InputError);
   // Walls a held stick could reach are refused when the engine is made.
   auto near_walls = edited("wall_half_extent = 2.5", "wall_half_extent = 1.2");
+  // The error names the profile's file and the line of the value.
+  const std::string before = text.str().substr(0, text.str().find("wall_half_extent = 2.5"));
+  const auto line = 1 + std::count(before.begin(), before.end(), '\n');
   try {
     Environment e(near_walls, EngineKind::box2d, ContactMode::physical);
     ADD_FAILURE() << "walls within reach accepted";
   } catch (const core::InputError& e) {
     // 0 + 1.0 (the arm) + 0.6 (the long stick) + 2 x 0.05 (the sphere).
+    EXPECT_EQ(std::string(e.what()),
+              "edited.toml:" + std::to_string(line) +
+                  ": environment.box2d.wall_half_extent: 1.2 puts the walls within reach of a "
+                  "held stick (1.7) under physical contact");
+  }
+  // The library's own check, for an environment built without a file.
+  try {
+    make_box2d_engine(near_walls->environment, ContactMode::physical);
+    ADD_FAILURE() << "walls within reach accepted by make_box2d_engine";
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "box2d.wall_half_extent = 1.2 puts the walls within reach of a held stick (1.7)");
   }
