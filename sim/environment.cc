@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "sim/analytic_engine.h"
 #include "core/toml_reader.h"
+#include "sim/analytic_engine.h"
 #include "sim/box2d_engine.h"
 
 namespace tooluse::sim {
