@@ -8,6 +8,7 @@ add_library(sim STATIC
   sensory.cc
   outcome.cc
   engine_kind.cc
+  catch_bound.cc
   analytic_engine.cc
   box2d_engine.cc
   environment.cc

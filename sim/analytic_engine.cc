@@ -1,10 +1,20 @@
 #include "sim/analytic_engine.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace tooluse::sim {
 
-AnalyticEngine::AnalyticEngine(const EnvironmentDef& env) : env_(env), layout_(env) {}
+AnalyticEngine::AnalyticEngine(const EnvironmentDef& env)
+    : env_(env), layout_(env), catch_bound_(env) {}
+
+void AnalyticEngine::move_stick(int i, const ArmPose& pose, SceneState& s,
+                                std::array<Vec2, kSticks>& ends) const {
+  StickState& st = s.sticks[i];
+  st.handle = pose.hand();
+  st.angle = pose.hand_angle;
+  ends[i] = far_end(st.handle, st.angle, env_.sticks[i].length);
+}
 
 void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, Outcome& out) {
   const int steps = static_cast<int>(commands.size());
@@ -28,6 +38,18 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
   }
   if (steps > 0) sampled[steps - 1] = 1;
 
+  // A step at which a stick is only carried skips the trigonometry when
+  // catch_bound_ shows that no held far end can catch the sphere (or the
+  // sphere is already caught): the held sticks' state then lags behind the
+  // arm. The next computed step with a stick held overwrites it; a release
+  // is the one step that reads it (the stick stays where the step before
+  // left it), so the lagging step's pose is computed there, the same call
+  // on the same angles. Observed steps and the last one are never skipped,
+  // and recording every state turns skipping off.
+  const bool may_skip = !record_states && catch_bound_.usable();
+  bool lagging = false;
+  JointAngles lag_joints{};
+
   double previous_gripper = 0;  // the state before step 0: no grasp or release at step 0
   ArmPose pose{};
   for (int t = 0; t < steps; ++t) {
@@ -35,29 +57,56 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
     const double gripper = std::clamp(commands[t][kJoints], -1.0, 1.0) >= 0 ? 1.0 : -1.0;
     const double change = (previous_gripper - gripper) / 2;  // +1 closes now, -1 opens now
     const bool any_held = s.sticks[0].held || s.sticks[1].held;
-    const bool need_hand = sampled[t] || change == 1 || (any_held && change == 0);
+    const bool carried = any_held && change == 0;
+
+    if (lagging && change == -1) {
+      pose = arm_pose(env_.arm, lag_joints);
+      for (int i = 0; i < kSticks; ++i) {
+        if (s.sticks[i].held) move_stick(i, pose, s, ends);
+      }
+      if (s.sphere_caught_by != 0) s.sphere = ends[s.sphere_caught_by - 1];
+      lagging = false;
+    }
+    if (may_skip && carried && !sampled[t]) {
+      const std::array<bool, kSticks> held{s.sticks[0].held, s.sticks[1].held};
+      if (s.sphere_caught_by != 0 || catch_bound_.outside(s.joints, held, s.sphere)) {
+        lagging = true;
+        lag_joints = s.joints;
+        // A free sphere may still meet a stick that is not held (exactly
+        // as below, the held ones known to be out of reach).
+        if (s.sphere_caught_by == 0) {
+          for (int i = 0; i < kSticks; ++i) {
+            if (!held[i] && squared_norm(ends[i] - s.sphere) < catch2) {
+              s.sphere = ends[i];
+              s.sphere_caught_by = i + 1;
+              break;
+            }
+          }
+        }
+        s.gripper = gripper;
+        previous_gripper = gripper;
+        continue;
+      }
+    }
+
+    const bool need_hand = sampled[t] || change == 1 || carried;
     if (need_hand) pose = arm_pose(env_.arm, s.joints);
     const Vec2 hand = pose.hand();
 
     for (int i = 0; i < kSticks; ++i) {
       StickState& st = s.sticks[i];
-      bool moved = false;
       if (!st.held) {
         if (change == 1 && squared_norm(hand - st.handle) < tol2) {
           st.held = true;
-          moved = true;
+          move_stick(i, pose, s, ends);
         }
       } else if (change == 0) {
-        moved = true;
+        move_stick(i, pose, s, ends);
       } else {
         st.held = false;  // released: it stays where it was at the previous step
       }
-      if (moved) {
-        st.handle = hand;
-        st.angle = pose.hand_angle;
-        ends[i] = far_end(st.handle, st.angle, env_.sticks[i].length);
-      }
     }
+    if (carried) lagging = false;
 
     // The sphere: caught by a far end within the catch radius, then carried.
     if (s.sphere_caught_by == 1 ||
@@ -76,6 +125,7 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
     if (sampled[t]) observations_[t] = {hand, gripper, ends};
     if (record_states) out.states.push_back(s);
   }
+  assert(!lagging);  // the last step is observed, hence computed
 
   assemble_sensory(env_, layout_, observations_, s.sphere, out.sensory);
   // The last step is always observed, so `pose` is already the final

@@ -3,6 +3,7 @@
 // and the fastest path.
 #include <array>
 
+#include "sim/catch_bound.h"
 #include "sim/engine.h"
 #include "sim/sensory.h"
 
@@ -15,8 +16,12 @@ class AnalyticEngine final : public Engine {
   void run(const CommandTrajectory& commands, bool record_states, Outcome& out) override;
 
  private:
+  // Stick i follows the hand of `pose` (it is held): its handle, angle and far end.
+  void move_stick(int i, const ArmPose& pose, SceneState& s, std::array<Vec2, kSticks>& ends) const;
+
   const EnvironmentDef& env_;
   SensoryLayout layout_;
+  CatchBound catch_bound_;
   std::vector<StepObservation> observations_;  // filled at the sampled steps only
   std::vector<char> sampled_;
 };

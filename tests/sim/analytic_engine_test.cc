@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "arm_ik.h"
 #include "sim/environment.h"
 
@@ -231,6 +233,67 @@ TEST_F(Analytic, OutOfRangeCommandsAndMotorValuesAreClipped) {
   EXPECT_EQ(paper.execute_commands(wild).sensory, paper.execute_commands(clipped).sensory);
   std::vector<double> big(12, 4.0), one(12, 1.0);
   EXPECT_EQ(paper.execute(big).sensory, paper.execute(one).sensory);
+}
+
+// Steps at which a stick is only carried skip the pose when the sphere is
+// out of every held stick's reach (sim/catch_bound.h); recording the states
+// computes every step. Both must give the same outcome, bit for bit, in
+// movements that grasp, carry, catch, release and grasp again.
+TEST_F(Analytic, SkippedCarriedStepsChangeNothing) {
+  const EnvironmentDef& e = env();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> joint(-1, 1), unit(0, 1);
+  std::vector<JointAngles> anchors;
+  for (int i = 0; i < kSticks; ++i) {
+    anchors.push_back(solve_arm(e.arm, e.sticks[i].handle, i == 0 ? -0.75 : -0.25,
+                                e.arm.link_lengths[2]));
+    anchors.push_back(solve_arm(e.arm, e.sphere.rest, 0.5, e.arm.link_lengths[2] + e.sticks[i].length));
+  }
+  int held_movements = 0, catches = 0, releases_while_held = 0;
+  for (int n = 0; n < 3000; ++n) {
+    // Five steps open at a stick's handle, five closed (a grasp), then four
+    // straight paths in joint space to waypoints, often the stick's reach of
+    // the sphere, with the gripper drawn per path (open: a release).
+    CommandTrajectory rows;
+    JointAngles from = anchors[2 * (n % kSticks)];
+    for (int k = 0; k < 10; ++k) rows.push_back({from[0], from[1], from[2], k < 5 ? kOpen : kClosed});
+    for (int seg = 0; seg < 4; ++seg) {
+      JointAngles to{joint(rng), joint(rng), joint(rng)};
+      if (unit(rng) < 0.4) to = anchors[2 * (n % kSticks) + 1];
+      for (double& v : to) v = std::clamp(v + 0.05 * (unit(rng) - 0.5), -1.0, 1.0);
+      const double gripper = unit(rng) < 0.7 ? kClosed : kOpen;
+      for (int k = 0; k < 10; ++k) {
+        const double f = (k + 1) / 10.0;
+        rows.push_back({from[0] + f * (to[0] - from[0]), from[1] + f * (to[1] - from[1]),
+                        from[2] + f * (to[2] - from[2]), gripper});
+      }
+      from = to;
+    }
+    const Outcome fast = paper.execute_commands(rows);
+    const Outcome every = paper.execute_commands(rows, true);
+    ASSERT_EQ(fast.sensory, every.sensory) << "movement " << n;
+    ASSERT_EQ(fast.final.hand, every.final.hand);
+    ASSERT_EQ(fast.final.stick_ends[0], every.final.stick_ends[0]);
+    ASSERT_EQ(fast.final.stick_ends[1], every.final.stick_ends[1]);
+    ASSERT_EQ(fast.final.sphere, every.final.sphere);
+    ASSERT_EQ(fast.final.held, every.final.held);
+    ASSERT_EQ(fast.final.box, every.final.box);
+    bool held = false;
+    for (std::size_t t = 1; t < every.states.size(); ++t) {
+      const SceneState& before = every.states[t - 1];
+      const SceneState& now = every.states[t];
+      for (int i = 0; i < kSticks; ++i) {
+        held = held || now.sticks[i].held;
+        if (before.sticks[i].held && !now.sticks[i].held) ++releases_while_held;
+      }
+      if (before.sphere_caught_by == 0 && now.sphere_caught_by != 0) ++catches;
+    }
+    held_movements += held;
+  }
+  // The cases the skipping must get right, each seen many times.
+  EXPECT_GT(held_movements, 1500);
+  EXPECT_GT(catches, 200);
+  EXPECT_GT(releases_while_held, 1000);
 }
 
 }  // namespace
