@@ -8,6 +8,7 @@
 #include <random>
 
 #include "bench/random_motors.h"
+#include "bench/tool_motors.h"
 #include "sim/environment.h"
 
 namespace {
@@ -15,23 +16,8 @@ namespace {
 using namespace tooluse::sim;
 
 using tooluse::bench::random_motors;
+using tooluse::bench::tool_motors;
 
-// Random motor vectors with which the analytic engine grasps a stick.
-std::vector<std::vector<double>> tool_motors(const std::shared_ptr<const Profile>& profile, int n) {
-  Environment analytic(profile, EngineKind::analytic);
-  std::vector<std::vector<double>> found;
-  Outcome o;
-  for (unsigned seed = 3; static_cast<int>(found.size()) < n; ++seed) {
-    for (const auto& m : random_motors(4096, analytic.motor_dims(), seed)) {
-      analytic.execute(m, true, o);
-      bool grasped = false;
-      for (const SceneState& s : o.states)
-        grasped = grasped || s.sticks[0].held || s.sticks[1].held;
-      if (grasped && static_cast<int>(found.size()) < n) found.push_back(m);
-    }
-  }
-  return found;
-}
 
 void BM_Box2d(benchmark::State& state, const char* profile_name, ContactMode contact, bool tools) {
   auto profile = load_profile(profile_name);
