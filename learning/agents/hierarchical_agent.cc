@@ -88,8 +88,18 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   modules_[k].interest->sample_goal(random, out.goal);
   point_ = out.goal;
   int m = k;
+  // Below the babbling module, each point asked for is an input the module
+  // above stored, without noise; when the module below learnt from the
+  // same trial, its index of that value is the link (learn()), and its
+  // inverse needs no lookup: the same answer and draws as inverse(point_).
+  std::uint32_t link = NearestNeighbourModel::kNoLink;
   while (true) {
-    modules_[m].model.inverse(point_, random, next_);
+    const NearestNeighbourModel& model = modules_[m].model;
+    std::uint32_t pair = NearestNeighbourModel::kNoPair;
+    if (link == NearestNeighbourModel::kNoLink ||
+        !model.inverse_of_value(link, random, next_, pair)) {
+      pair = model.inverse(point_, random, next_);
+    }
     const std::vector<int>& from = producers(m);
     if (from.empty()) break;  // m's input is the motor space: next_ is the command
     if (from.size() > 1) {
@@ -97,6 +107,9 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
                                    params_.choice_ties, candidates_[m], next_, random);
       out.choice_point = next_;
     }
+    link = from.size() == 1 && pair != NearestNeighbourModel::kNoPair && !model.explores()
+               ? model.input_link(pair)
+               : NearestNeighbourModel::kNoLink;
     m = below(m, out);
     point_.swap(next_);
   }
@@ -149,8 +162,18 @@ void HierarchicalAgent::learn(const Production& p, std::span<const double> senso
   for (int k = 0; k < modules(); ++k) {
     if (!(learners_ & (1u << k))) continue;
     Module& mod = modules_[k];
-    mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
-                     mod.output().values(p.motor, sensory, scratch_b_));
+    pairs_[k] = mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
+                                 mod.output().values(p.motor, sensory, scratch_b_));
+  }
+  // A learner whose input one module produces, and which that module also
+  // learnt from this trial as its output, links its new pair to that
+  // module's index of the value (produce()).
+  for (int k = 0; k < modules(); ++k) {
+    if (!(learners_ & (1u << k))) continue;
+    const std::vector<int>& from = producers(k);
+    if (from.size() == 1 && (learners_ & (1u << from[0]))) {
+      modules_[k].model.link_input(pairs_[k], modules_[from[0]].model.output_value(pairs_[from[0]]));
+    }
   }
 }
 

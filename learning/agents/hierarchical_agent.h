@@ -5,6 +5,7 @@
 // goal is inverted down the graph to a motor command: a module's input is
 // the output of the module below it, and where several modules produce that
 // space the condition's choice rule picks one (in the study, the tool).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -60,6 +61,7 @@ class HierarchicalAgent final : public Agent {
   std::uint32_t learners_ = 0;
   std::vector<double> interests_scratch_;
   std::vector<double> point_, next_;
+  std::array<std::uint32_t, kMaxModules> pairs_{};  // learn(): each learner's new pair
   mutable std::vector<double> scratch_a_, scratch_b_;  // gathered spaces' values
 };
 

@@ -42,6 +42,12 @@ class NearestIndex {
   // The nearest distinct point: its index among the distinct points (in
   // first-seen order) and its squared distance. Requires size() > 0.
   Neighbour nearest_distinct(std::span<const double> query) const;
+  // deduplicate: the distinct point that insertion `id` is a copy of (its
+  // own index if it was the first).
+  std::uint32_t distinct_of(std::uint32_t id) const { return distinct_of_[id]; }
+  // Whether nearest_distinct() answers a query equal to a stored point from
+  // the hash: then that point is its answer, at distance 0 (below).
+  bool hash_answers() const { return deduplicate_ && hash_answers_; }
   // The ids of every copy of distinct point `d`, ascending. Without
   // keep_copies, only the first.
   std::span<const std::uint32_t> copies(std::uint32_t d) const;

@@ -19,11 +19,12 @@ NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bo
   assert(xs_->dims() == input_.size);
 }
 
-void NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y) {
+std::uint32_t NearestNeighbourModel::update(std::span<const double> x,
+                                            std::span<const double> y) {
   assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
   const std::uint32_t row = xs_->add(x);
   if (xs_->shared()) x_rows_.push_back(row);
-  ys_index_.add(y);
+  return ys_index_.add(y);
 }
 
 std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_query) const {
@@ -32,14 +33,34 @@ std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_que
   return y(xs_index_.nearest(x_query).id);
 }
 
-void NearestNeighbourModel::inverse(std::span<const double> goal, Random& random,
-                                    std::vector<double>& out) const {
+std::uint32_t NearestNeighbourModel::inverse(std::span<const double> goal, Random& random,
+                                             std::vector<double>& out) const {
   if (size() == 0) {
     random.uniform_in(input_.bounds, out);
-    return;
+    return kNoPair;
   }
   const Neighbour n = ys_index_.nearest_distinct(goal);
-  std::span<const double> best = x(ties_.choose(ys_index_.copies(n.id), size(), n.id));
+  const std::uint32_t pair = ties_.choose(ys_index_.copies(n.id), size(), n.id);
+  take_input(pair, random, out);
+  return pair;
+}
+
+bool NearestNeighbourModel::inverse_of_value(std::uint32_t value, Random& random,
+                                             std::vector<double>& out,
+                                             std::uint32_t& pair) const {
+  // inverse() of a stored value: nearest_distinct() finds it in the hash
+  // when hash_answers(), and otherwise searches; only the first is sure to
+  // give `value` back.
+  if (!ys_index_.hash_answers()) return false;
+  assert(value < ys_index_.distinct());
+  pair = ties_.choose(ys_index_.copies(value), size(), value);
+  take_input(pair, random, out);
+  return true;
+}
+
+void NearestNeighbourModel::take_input(std::uint32_t pair, Random& random,
+                                       std::vector<double>& out) const {
+  std::span<const double> best = x(pair);
   out.assign(best.begin(), best.end());
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {

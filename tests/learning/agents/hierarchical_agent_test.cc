@@ -105,5 +105,43 @@ TEST(HierarchicalAgent, ProducesAMotorCommandInBoundsDownTheChain) {
   EXPECT_EQ(f.agent->module(0).model.size(), 600u);  // mod1 learns from every trial
 }
 
+// A module whose input one module produces links each pair it learns to
+// that module's copy of the value, when both learnt from the trial
+// (HierarchicalAgent::learn): the link must name the same values, or the
+// inverses down the chain would take another command.
+TEST(HierarchicalAgent, LinksNameTheProducersCopyOfEachInput) {
+  for (LearningRule rule : {LearningRule::informative, LearningRule::chain, LearningRule::all}) {
+    Fixture f(rule);
+    Random r(4);
+    Production p;
+    sim::Outcome o;
+    for (int i = 0; i < 800; ++i) {
+      f.agent->produce(i < 100, r, p);
+      f.env.execute(p.motor, false, o);
+      f.agent->perceive(p, o.sensory, i < 100, r);
+    }
+    int linked = 0;
+    for (int k = 0; k < f.agent->modules(); ++k) {
+      const NearestNeighbourModel& model = f.agent->module(k).model;
+      const std::vector<int>& from = f.agent->producers(k);
+      for (std::uint32_t pair = 0; pair < model.size(); ++pair) {
+        const std::uint32_t link = model.input_link(pair);
+        if (link == NearestNeighbourModel::kNoLink) continue;
+        ASSERT_EQ(from.size(), 1u) << "mod" << k + 1 << ": one producer, or no link";
+        const NearestNeighbourModel& producer = f.agent->module(from[0]).model;
+        Random unused(0);
+        std::vector<double> x;
+        std::uint32_t producer_pair = NearestNeighbourModel::kNoPair;
+        ASSERT_TRUE(producer.inverse_of_value(link, unused, x, producer_pair));
+        const std::span<const double> input = model.x(pair);
+        ASSERT_EQ(producer.y(producer_pair), std::vector<double>(input.begin(), input.end()))
+            << "mod" << k + 1 << " pair " << pair;
+        ++linked;
+      }
+    }
+    EXPECT_GT(linked, 1000) << to_string(rule);
+  }
+}
+
 }  // namespace
 }  // namespace tooluse::learning

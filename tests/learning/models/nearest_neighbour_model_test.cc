@@ -1,6 +1,7 @@
 #include "learning/models/nearest_neighbour_model.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -147,6 +148,62 @@ TEST(NearestNeighbourModel, NoiseMayLeaveTheBoundsWhenOnlyTheExecutionClips) {
     }
   }
   EXPECT_NEAR(outside / 2400.0, 0.5, 0.05);
+}
+
+
+// A value the model stored, asked for by its index: what inverse() of the
+// value gives, noise draws included, under both tie rules.
+TEST(NearestNeighbourModel, InverseOfAStoredValueIsTheInverseOfThatValue) {
+  for (NeighbourTies rule : {NeighbourTies::oldest, NeighbourTies::rebuild}) {
+    NearestNeighbourModel m(box("motor", 4, -1, 1, true), box("hand", 2, -1, 1), true,
+                            {rule, 9});
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<std::vector<double>> ys;
+    std::vector<std::uint32_t> values;
+    for (int i = 0; i < 1500; ++i) {
+      // Many copies of a few values, and distinct ones.
+      const std::vector<double> y = i % 2 ? std::vector<double>{0.5 * (i % 5), -0.25}
+                                          : std::vector<double>{u(rng), u(rng)};
+      const std::uint32_t pair = m.update(std::vector<double>{u(rng), u(rng), u(rng), u(rng)}, y);
+      EXPECT_EQ(pair, static_cast<std::uint32_t>(i));
+      ys.push_back(y);
+      values.push_back(m.output_value(pair));
+    }
+    for (int i = 0; i < 1500; i += 7) {
+      Random a(i), b(i);
+      std::vector<double> by_value, by_search;
+      std::uint32_t pair = NearestNeighbourModel::kNoPair;
+      ASSERT_TRUE(m.inverse_of_value(values[i], a, by_value, pair));
+      EXPECT_EQ(pair, m.inverse(ys[i], b, by_search)) << "pair " << i;
+      EXPECT_EQ(by_value, by_search);
+      EXPECT_EQ(a.uniform01(), b.uniform01()) << "the same draws";
+    }
+  }
+}
+
+// A stored value of magnitude below 2^-480 ends the hash's answers
+// (NearestIndex), and with them the shortcut: the caller must search.
+TEST(NearestNeighbourModel, NoInverseOfAValueOnceTheHashCannotAnswer) {
+  NearestNeighbourModel m(box("a", 1, -1, 1), box("b", 1, -1, 1), false);
+  const std::uint32_t first = m.update(std::vector<double>{0.5}, std::vector<double>{0.25});
+  Random r(1);
+  std::vector<double> x;
+  std::uint32_t pair = NearestNeighbourModel::kNoPair;
+  EXPECT_TRUE(m.inverse_of_value(m.output_value(first), r, x, pair));
+  EXPECT_EQ(x, std::vector<double>{0.5});
+  m.update(std::vector<double>{0.75}, std::vector<double>{1e-200});
+  EXPECT_FALSE(m.inverse_of_value(m.output_value(first), r, x, pair));
+}
+
+TEST(NearestNeighbourModel, LinksAreKeptPerPairAndNoneByDefault) {
+  NearestNeighbourModel m(box("a", 1, -1, 1), box("b", 1, -1, 1), false);
+  for (int i = 0; i < 5; ++i) m.update(std::vector<double>{0.1 * i}, std::vector<double>{0.0});
+  EXPECT_EQ(m.input_link(3), NearestNeighbourModel::kNoLink);
+  m.link_input(3, 42);
+  EXPECT_EQ(m.input_link(3), 42u);
+  EXPECT_EQ(m.input_link(1), NearestNeighbourModel::kNoLink);
+  EXPECT_EQ(m.input_link(4), NearestNeighbourModel::kNoLink);
 }
 
 }  // namespace
