@@ -33,7 +33,7 @@ void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   }
   out.babbling = 0;
   module_.interest->sample_goal(random, out.goal);
-  module_.model.inverse(out.goal, random, out.motor);
+  module_.model.inverse(out.goal, random, out.motor, /*drawn=*/true);
 }
 
 void FlatAgent::learn(const Production& p, std::span<const double> sensory) {

@@ -98,7 +98,7 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
     std::uint32_t pair = NearestNeighbourModel::kNoPair;
     if (link == NearestNeighbourModel::kNoLink ||
         !model.inverse_of_value(link, random, next_, pair)) {
-      pair = model.inverse(point_, random, next_);
+      pair = model.inverse(point_, random, next_, /*drawn=*/m == k);  // k's goal is drawn
     }
     const std::vector<int>& from = producers(m);
     if (from.empty()) break;  // m's input is the motor space: next_ is the command

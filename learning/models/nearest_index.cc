@@ -95,7 +95,8 @@ Neighbour NearestIndex::nearest(std::span<const double> query) const {
   return n;
 }
 
-Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
+Neighbour NearestIndex::nearest_distinct(std::span<const double> query,
+                                         bool may_be_stored) const {
   assert(count_ > 0 && static_cast<int>(query.size()) == dims_);
   // A query equal to a stored point has it as its nearest: at distance 0
   // (every term (q - p)^2 is exactly 0) and alone there, since the points
@@ -106,7 +107,7 @@ Neighbour NearestIndex::nearest_distinct(std::span<const double> query) const {
   // babbling one is asked for a point its producer stored, which it stored
   // too (H1's mod1 is given hand values that mod2 and mod5 learnt, mod1
   // having learnt every one).
-  if (deduplicate_ && hash_answers_) {
+  if (may_be_stored && deduplicate_ && hash_answers_) {
     std::size_t at = 0;
     if (const auto d = probe(query, static_cast<std::uint32_t>(hash_point(query)), at)) {
       return {0.0, *d};

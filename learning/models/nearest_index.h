@@ -41,7 +41,10 @@ class NearestIndex {
   Neighbour nearest(std::span<const double> query) const;
   // The nearest distinct point: its index among the distinct points (in
   // first-seen order) and its squared distance. Requires size() > 0.
-  Neighbour nearest_distinct(std::span<const double> query) const;
+  // `may_be_stored`: whether the query may be one of the points, so that
+  // the hash is worth a look first; false for a goal drawn at random (a
+  // wasted cache miss a query otherwise). The answer is the same either way.
+  Neighbour nearest_distinct(std::span<const double> query, bool may_be_stored = true) const;
   // deduplicate: the distinct point that insertion `id` is a copy of (its
   // own index if it was the first).
   std::uint32_t distinct_of(std::uint32_t id) const { return distinct_of_[id]; }

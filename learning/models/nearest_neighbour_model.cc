@@ -34,12 +34,12 @@ std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_que
 }
 
 std::uint32_t NearestNeighbourModel::inverse(std::span<const double> goal, Random& random,
-                                             std::vector<double>& out) const {
+                                             std::vector<double>& out, bool drawn) const {
   if (size() == 0) {
     random.uniform_in(input_.bounds, out);
     return kNoPair;
   }
-  const Neighbour n = ys_index_.nearest_distinct(goal);
+  const Neighbour n = ys_index_.nearest_distinct(goal, /*may_be_stored=*/!drawn);
   const std::uint32_t pair = ties_.choose(ys_index_.copies(n.id), size(), n.id);
   take_input(pair, random, out);
   return pair;

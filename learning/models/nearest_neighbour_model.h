@@ -42,7 +42,11 @@ class NearestNeighbourModel {
   // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j)
   // per dim in explore mode, clipped to the input bounds unless !clip_noise.
   // Returns the id of the pair whose x was taken, kNoPair for an empty model.
-  std::uint32_t inverse(std::span<const double> goal, Random& random, std::vector<double>& x) const;
+  // `drawn`: the goal was drawn at random, not taken from a store, so the
+  // index does not look for it among its points first (the same answer:
+  // NearestIndex::nearest_distinct).
+  std::uint32_t inverse(std::span<const double> goal, Random& random, std::vector<double>& x,
+                        bool drawn = false) const;
   static constexpr std::uint32_t kNoPair = ~std::uint32_t(0);
 
   // A hierarchy's shortcut (HierarchicalAgent): a module below is asked for
