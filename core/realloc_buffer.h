@@ -11,12 +11,17 @@
 // part is touched.
 // The models' inputs, the index's rows and its per-point tables grow for a
 // whole trial, so this is most of a trial's page faults (docs/benchmarks.md).
+// Blocks of kHugeBlockBytes or more are mapped here directly instead, in
+// 2 MiB-aligned mappings for transparent huge pages, and grown by moving
+// their pages too (core/huge_block.h).
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <new>
 #include <type_traits>
 #include <utility>
+
+#include "core/huge_block.h"
 
 namespace tooluse::core {
 
@@ -35,7 +40,7 @@ class ReallocBuffer {
  public:
   ReallocBuffer() = default;
   ReallocBuffer(std::size_t n, const T& value) { assign(n, value); }
-  ~ReallocBuffer() { std::free(data_); }
+  ~ReallocBuffer() { release(); }
   ReallocBuffer(const ReallocBuffer& o) { append(o.data_, o.size_); }
   ReallocBuffer& operator=(const ReallocBuffer& o) {
     if (this != &o) {
@@ -50,7 +55,7 @@ class ReallocBuffer {
         capacity_(std::exchange(o.capacity_, 0)) {}
   ReallocBuffer& operator=(ReallocBuffer&& o) noexcept {
     if (this != &o) {
-      std::free(data_);
+      release();
       data_ = std::exchange(o.data_, nullptr);
       size_ = std::exchange(o.size_, 0);
       capacity_ = std::exchange(o.capacity_, 0);
@@ -75,8 +80,19 @@ class ReallocBuffer {
   // Room for n values in all (never shrinks).
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
-    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
-    void* p = std::realloc(data_, n * sizeof(T));
+    if (n > std::size_t(-1) / sizeof(T) - kHugePageBytes) throw std::bad_alloc();
+    void* p = nullptr;
+    if (!huge(n)) {
+      p = std::realloc(data_, n * sizeof(T));
+    } else if (huge(capacity_)) {
+      p = grow_huge_block(data_, capacity_ * sizeof(T), n * sizeof(T));
+    } else {
+      p = map_huge_block(n * sizeof(T));
+      if (p != nullptr) {
+        if (size_ > 0) std::memcpy(p, data_, size_ * sizeof(T));
+        std::free(data_);
+      }
+    }
     if (p == nullptr) throw std::bad_alloc();
     data_ = static_cast<T*>(p);
     capacity_ = n;
@@ -116,6 +132,19 @@ class ReallocBuffer {
   void grow(std::size_t at_least) {
     std::size_t n = capacity_ < 8 ? 16 : 2 * capacity_;
     reserve(n < at_least ? at_least : n);
+  }
+
+  // Blocks of kHugeBlockBytes or more are mapped by core/huge_block.h,
+  // smaller ones by malloc: the capacity says which.
+  static bool huge(std::size_t capacity) {
+    return kHugeBlocks && capacity * sizeof(T) >= kHugeBlockBytes;
+  }
+  void release() {
+    if (huge(capacity_)) {
+      unmap_huge_block(data_, capacity_ * sizeof(T));
+    } else {
+      std::free(data_);
+    }
   }
 
   T* data_ = nullptr;

@@ -16,6 +16,7 @@ tooluse_test(core_tests
   core/subprocess_test.cc
   core/folder_lock_test.cc
   core/realloc_buffer_test.cc
+  core/huge_block_test.cc
 )
 target_link_libraries(core_tests PRIVATE core)
 
