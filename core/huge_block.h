@@ -1,7 +1,7 @@
 #pragma once
 // Large blocks in their own mappings, aligned to 2 MiB and advised for
-// transparent huge pages (core::ReallocBuffer's blocks of kHugeBlockBytes
-// or more).
+// transparent huge pages (core::ReallocBuffer's blocks of kHugeBlockBytes,
+// 8 MiB, or more).
 //
 // Why: a page fault costs about 9 us a 4 KiB page on the project's VM, and
 // 0.23 us a 4 KiB page inside a 2 MiB huge page (BM_FreshPages). A trial's
@@ -9,8 +9,10 @@
 // its system time (H1: 49 000 faults, 0.5 s of 5.3). In 2 MiB-aligned
 // mappings advised MADV_HUGEPAGE, grown by moving the pages to a new
 // aligned place (mremap with MREMAP_FIXED, which keeps huge pages whole),
-// H1 takes 4-5 % less CPU, its faults 49 000 -> 29 000, and its peak 20 MB
-// more, each store's last huge page being partly empty (docs/benchmarks.md,
+// H1 takes 2-3 % less CPU with blocks of 8 MiB or more. Each store's last
+// huge page is partly empty: from 2 MiB up, H1 took 4-5 % less but its
+// peak rose by 20 MB, to 207 MB on seed 0, beyond the 200 MB a trial may
+// take; from 8 MiB up its peak rises by 2-9 MB (docs/benchmarks.md,
 // 2026-12-24). Where transparent huge pages are off ("never"), the advice
 // does nothing and the blocks behave as before.
 #include <cstddef>
@@ -18,7 +20,7 @@
 namespace tooluse::core {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
-inline constexpr std::size_t kHugeBlockBytes = kHugePageBytes;
+inline constexpr std::size_t kHugeBlockBytes = std::size_t(8) << 20;
 
 // AddressSanitizer checks the blocks of its own allocator only, so a
 // sanitized build keeps every block in malloc's (tests keep their checks).
