@@ -80,7 +80,9 @@ class ReallocBuffer {
   // Room for n values in all (never shrinks).
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
-    if (n > std::size_t(-1) / sizeof(T) - kHugePageBytes) throw std::bad_alloc();
+    // (Half the address space at most: a huge block's mapping adds up to
+    // 4 MiB of alignment to its size, which must not wrap around.)
+    if (n > std::size_t(-1) / 2 / sizeof(T)) throw std::bad_alloc();
     void* p = nullptr;
     if (!huge(n)) {
       p = std::realloc(data_, n * sizeof(T));

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <new>
 
 #include "core/realloc_buffer.h"
 
@@ -50,6 +51,17 @@ TEST(HugeBlock, ReallocBufferMovesIntoAndGrowsHugeBlocks) {
   EXPECT_EQ(small.size(), n);
   moved = ReallocBuffer<std::uint64_t>(4, 1);  // a moved-from buffer takes a small one
   EXPECT_EQ(moved[3], 1u);
+}
+
+// Sizes whose mapping, alignment included, would wrap around the address
+// space are refused before any mapping is made.
+TEST(HugeBlock, AbsurdSizesAreRefused) {
+  ReallocBuffer<double> b;
+  EXPECT_THROW(b.reserve(std::size_t(-1) / sizeof(double)), std::bad_alloc);
+  EXPECT_THROW(b.reserve(std::size_t(-1) / 2 / sizeof(double) + 1), std::bad_alloc);
+  ReallocBuffer<unsigned char> bytes;
+  EXPECT_THROW(bytes.reserve(std::size_t(-1) - 1), std::bad_alloc);
+  EXPECT_TRUE(b.empty());
 }
 
 }  // namespace
