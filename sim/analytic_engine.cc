@@ -16,6 +16,22 @@ void AnalyticEngine::move_stick(int i, const ArmPose& pose, SceneState& s,
   ends[i] = far_end(st.handle, st.angle, env_.sticks[i].length);
 }
 
+void AnalyticEngine::sphere_step(const std::array<bool, kSticks>& out_of_reach, double catch2,
+                                 SceneState& s, const std::array<Vec2, kSticks>& ends) {
+  // Caught by a far end within the catch radius, then carried.
+  const auto near = [&](int i) {
+    return !out_of_reach[i] && squared_norm(ends[i] - s.sphere) < catch2;
+  };
+  if (s.sphere_caught_by == 1 || (s.sphere_caught_by != 2 && near(0))) {
+    s.sphere = ends[0];
+    s.sphere_caught_by = 1;
+  }
+  if (s.sphere_caught_by == 2 || (s.sphere_caught_by != 1 && near(1))) {
+    s.sphere = ends[1];
+    s.sphere_caught_by = 2;
+  }
+}
+
 void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, Outcome& out) {
   const int steps = static_cast<int>(commands.size());
   observations_.resize(steps);
@@ -64,25 +80,17 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
       for (int i = 0; i < kSticks; ++i) {
         if (s.sticks[i].held) move_stick(i, pose, s, ends);
       }
-      if (s.sphere_caught_by != 0) s.sphere = ends[s.sphere_caught_by - 1];
-      lagging = false;
+      lagging = false;  // (a carried sphere follows below, as at every step)
     }
     if (may_skip && carried && !sampled[t]) {
       const std::array<bool, kSticks> held{s.sticks[0].held, s.sticks[1].held};
       if (s.sphere_caught_by != 0 || catch_bound_.outside(s.joints, held, s.sphere)) {
         lagging = true;
         lag_joints = s.joints;
-        // A free sphere may still meet a stick that is not held (exactly
-        // as below, the held ones known to be out of reach).
-        if (s.sphere_caught_by == 0) {
-          for (int i = 0; i < kSticks; ++i) {
-            if (!held[i] && squared_norm(ends[i] - s.sphere) < catch2) {
-              s.sphere = ends[i];
-              s.sphere_caught_by = i + 1;
-              break;
-            }
-          }
-        }
+        // The held sticks are out of reach; a stick not held may still
+        // meet a free sphere. (A sphere carried by a held stick takes its
+        // lagging end, as it did at the step before.)
+        sphere_step(held, catch2, s, ends);
         s.gripper = gripper;
         previous_gripper = gripper;
         continue;
@@ -108,17 +116,7 @@ void AnalyticEngine::run(const CommandTrajectory& commands, bool record_states, 
     }
     if (carried) lagging = false;
 
-    // The sphere: caught by a far end within the catch radius, then carried.
-    if (s.sphere_caught_by == 1 ||
-        (s.sphere_caught_by != 2 && squared_norm(ends[0] - s.sphere) < catch2)) {
-      s.sphere = ends[0];
-      s.sphere_caught_by = 1;
-    }
-    if (s.sphere_caught_by == 2 ||
-        (s.sphere_caught_by != 1 && squared_norm(ends[1] - s.sphere) < catch2)) {
-      s.sphere = ends[1];
-      s.sphere_caught_by = 2;
-    }
+    sphere_step({false, false}, catch2, s, ends);
 
     s.gripper = gripper;
     previous_gripper = gripper;

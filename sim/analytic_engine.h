@@ -16,6 +16,11 @@ class AnalyticEngine final : public Engine {
   void run(const CommandTrajectory& commands, bool record_states, Outcome& out) override;
 
  private:
+  // The sphere at a step: caught by the first far end within the catch
+  // radius (those of sticks marked out of reach are not tested), then
+  // carried on it.
+  static void sphere_step(const std::array<bool, kSticks>& out_of_reach, double catch2,
+                          SceneState& s, const std::array<Vec2, kSticks>& ends);
   // Stick i follows the hand of `pose` (it is held): its handle, angle and far end.
   void move_stick(int i, const ArmPose& pose, SceneState& s, std::array<Vec2, kSticks>& ends) const;
 
