@@ -46,11 +46,26 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
                           params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs));
   }
   // The modules a choice picks among, per module whose input several produce
-  // (modules_ is complete: the pointers stay valid).
+  // (modules_ is complete: the pointers stay valid). A module whose input
+  // one module produces reads its inputs from that one's outputs.
   candidates_.resize(modules_.size());
   for (std::size_t k = 0; k < modules_.size(); ++k) {
     for (int j : g.producers[k]) candidates_[k].push_back(&modules_[j]);
+    if (g.producers[k].size() == 1) {
+      modules_[k].model.read_inputs_from(modules_[g.producers[k][0]].model);
+    }
   }
+  // learn() updates producers before the modules that read them: depth
+  // first over the producers, in file order otherwise (the graph has no
+  // cycle: load_module_graph).
+  std::vector<bool> placed(modules_.size(), false);
+  auto place = [&](auto&& self, int k) -> void {
+    if (placed[k]) return;
+    placed[k] = true;
+    for (int j : g.producers[k]) self(self, j);
+    learn_order_.push_back(k);
+  };
+  for (int k = 0; k < modules(); ++k) place(place, k);
 }
 
 std::vector<std::string> HierarchicalAgent::module_names() const {
@@ -158,22 +173,19 @@ void HierarchicalAgent::learn(const Production& p, std::span<const double> senso
                               bool bootstrap) {
   learners_ = learner_mask(p, sensory, bootstrap);
   // Nearest-neighbour models draw nothing, so the order of the updates does
-  // not matter: file order.
-  for (int k = 0; k < modules(); ++k) {
+  // not matter to what they learn: producers first (learn_order_), so that
+  // a learner whose input one module produces, and which that module also
+  // learnt from this trial as its output, can name that module's pair. Its
+  // input is then read from there, and the link is produce()'s shortcut.
+  for (const int k : learn_order_) {
     if (!(learners_ & (1u << k))) continue;
     Module& mod = modules_[k];
-    pairs_[k] = mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
-                                 mod.output().values(p.motor, sensory, scratch_b_));
-  }
-  // A learner whose input one module produces, and which that module also
-  // learnt from this trial as its output, links its new pair to that
-  // module's index of the value (produce()).
-  for (int k = 0; k < modules(); ++k) {
-    if (!(learners_ & (1u << k))) continue;
     const std::vector<int>& from = producers(k);
-    if (from.size() == 1 && (learners_ & (1u << from[0]))) {
-      modules_[k].model.link_input(pairs_[k], modules_[from[0]].model.output_value(pairs_[from[0]]));
-    }
+    const std::uint32_t producer_pair = from.size() == 1 && (learners_ & (1u << from[0]))
+                                            ? pairs_[from[0]]
+                                            : NearestNeighbourModel::kNoPair;
+    pairs_[k] = mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
+                                 mod.output().values(p.motor, sensory, scratch_b_), producer_pair);
   }
 }
 

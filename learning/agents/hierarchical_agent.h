@@ -62,6 +62,7 @@ class HierarchicalAgent final : public Agent {
   std::vector<double> interests_scratch_;
   std::vector<double> point_, next_;
   std::array<std::uint32_t, kMaxModules> pairs_{};  // learn(): each learner's new pair
+  std::vector<int> learn_order_;  // every module, each after its producers
   mutable std::vector<double> scratch_a_, scratch_b_;  // gathered spaces' values
 };
 

@@ -7,7 +7,9 @@
 // A shared store keeps a value only when it differs, bit for bit, from the
 // row it stored last, and each model keeps the row numbers of its pairs.
 // Models that share nothing keep their values here too, one row per pair,
-// with no row numbers.
+// with no row numbers. (Since 2026-12-24 a model whose input one module
+// produces reads the values that module stored in the same trial from it,
+// NearestNeighbourModel::read_inputs_from(); such a store keeps the rest.)
 #include <cstdint>
 #include <span>
 

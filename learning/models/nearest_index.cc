@@ -143,6 +143,11 @@ std::vector<double> NearestIndex::point(std::uint32_t id) const {
   return p;
 }
 
+void NearestIndex::distinct_point(std::uint32_t d, double* out) const {
+  assert(d < first_id_.size());
+  search_->point(d, out);
+}
+
 void NearestIndex::knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const {
   out.clear();
   if (count_ == 0 || k <= 0) return;

@@ -57,6 +57,8 @@ class NearestIndex {
   // The point added as `id` (for a copy, the value of its first insertion,
   // which equals it), put together from the search's store.
   std::vector<double> point(std::uint32_t id) const;
+  // Distinct point d's values, bit for bit as first added, into out[0, dims).
+  void distinct_point(std::uint32_t d, double* out) const;
   // The k nearest, ordered by (distance, id); fewer if fewer are indexed.
   // With deduplication a distinct point appears once, under its first id.
   void knn(std::span<const double> query, int k, std::vector<Neighbour>& out) const;

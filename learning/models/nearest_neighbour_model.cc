@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 namespace tooluse::learning {
 
@@ -19,17 +20,61 @@ NearestNeighbourModel::NearestNeighbourModel(SpaceDef input, SpaceDef output, bo
   assert(xs_->dims() == input_.size);
 }
 
-std::uint32_t NearestNeighbourModel::update(std::span<const double> x,
-                                            std::span<const double> y) {
+void NearestNeighbourModel::read_inputs_from(const NearestNeighbourModel& producer) {
+  assert(size() == 0 && producer.output().size == input_.size && &producer != this);
+  producer_ = &producer;
+}
+
+std::uint32_t NearestNeighbourModel::update(std::span<const double> x, std::span<const double> y,
+                                            std::uint32_t producer_pair) {
   assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
+  assert(producer_pair == kNoPair || producer_);
+  const std::uint32_t pair = ys_index_.add(y);
+  if (producer_pair != kNoPair) {
+    // The producer keeps the first copy of each distinct value: equal to x,
+    // but maybe not bit for bit (0.0 and -0.0 are one value there), and a
+    // model gives back exactly the input it was given.
+    const std::uint32_t value = producer_->output_value(producer_pair);
+    producer_->output_of_value(value, produced_);
+    assert(value < kFromProducer);
+    if (std::memcmp(produced_.data(), x.data(), x.size_bytes()) == 0) {
+      x_rows_.push_back(kFromProducer | value);
+      return pair;
+    }
+  }
   const std::uint32_t row = xs_->add(x);
-  if (xs_->shared()) x_rows_.push_back(row);
-  return ys_index_.add(y);
+  assert(row < kFromProducer);
+  if (xs_->shared() || producer_) x_rows_.push_back(row);
+  return pair;
+}
+
+void NearestNeighbourModel::input_of(std::uint32_t pair, std::vector<double>& out) const {
+  if (!xs_->shared() && !producer_) {
+    const std::span<const double> row = xs_->row(pair);
+    out.assign(row.begin(), row.end());
+    return;
+  }
+  const std::uint32_t r = x_rows_[pair];
+  if (r & kFromProducer) {
+    producer_->output_of_value(r & ~kFromProducer, out);
+    return;
+  }
+  const std::span<const double> row = xs_->row(r);
+  out.assign(row.begin(), row.end());
+}
+
+void NearestNeighbourModel::output_of_value(std::uint32_t value, std::vector<double>& out) const {
+  out.resize(static_cast<std::size_t>(output_.size));
+  ys_index_.distinct_point(value, out.data());
 }
 
 std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_query) const {
   assert(size() > 0);
-  while (xs_index_.size() < size()) xs_index_.add(x(xs_index_.size()));
+  std::vector<double> xi;
+  while (xs_index_.size() < size()) {
+    input_of(static_cast<std::uint32_t>(xs_index_.size()), xi);
+    xs_index_.add(xi);
+  }
   return y(xs_index_.nearest(x_query).id);
 }
 
@@ -60,8 +105,7 @@ bool NearestNeighbourModel::inverse_of_value(std::uint32_t value, Random& random
 
 void NearestNeighbourModel::take_input(std::uint32_t pair, Random& random,
                                        std::vector<double>& out) const {
-  std::span<const double> best = x(pair);
-  out.assign(best.begin(), best.end());
+  input_of(pair, out);
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {
     const sim::Interval& b = input_.bounds[j];

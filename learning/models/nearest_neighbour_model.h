@@ -32,7 +32,11 @@ class NearestNeighbourModel {
                         std::shared_ptr<InputRows> inputs = nullptr);
 
   // Stores a pair; returns its id (the number of pairs stored before it).
-  std::uint32_t update(std::span<const double> x, std::span<const double> y);
+  // `producer_pair`: in a model that reads its inputs from a producer
+  // (read_inputs_from()), the producer's pair of the same trial, whose
+  // output is this x; kNoPair when the producer did not learn from it.
+  std::uint32_t update(std::span<const double> x, std::span<const double> y,
+                       std::uint32_t producer_pair = kNoPair);
   std::size_t size() const { return ys_index_.size(); }
 
   // The y of the nearest stored x. Requires size() > 0. The x index is
@@ -58,17 +62,24 @@ class NearestNeighbourModel {
   std::uint32_t output_value(std::uint32_t pair) const { return ys_index_.distinct_of(pair); }
   bool inverse_of_value(std::uint32_t value, Random& random, std::vector<double>& x,
                         std::uint32_t& pair) const;
-  // Per pair, a value index of the module that produces this model's
-  // inputs (the producer's output_value() of the same trial), or kNoLink.
+  // Distinct output `value`'s values, bit for bit as first stored, into out.
+  void output_of_value(std::uint32_t value, std::vector<double>& out) const;
+
+  // A hierarchy's inputs (HierarchicalAgent): the module whose outputs are
+  // this model's inputs, when a single one is. Each pair whose x that
+  // module stored, bit for bit, as its output of the same trial is then
+  // read from it rather than kept twice: H1's mod2 and mod5 take their hand
+  // values from mod1, mod3 and mod6 their stick values from mod2 and mod5
+  // (28 MB of H1's 177 at 300 000 iterations). Set before the first update.
+  void read_inputs_from(const NearestNeighbourModel& producer);
+  // Per pair, the producer's value index of its input (the producer's
+  // output_value() of the same trial), or kNoLink: the pairs whose x is
+  // read from the producer.
   static constexpr std::uint32_t kNoLink = ~std::uint32_t(0);
-  // (Kept only by models that are given links: the others' inputs are
-  // motor commands, whose producer is no module.)
-  void link_input(std::uint32_t pair, std::uint32_t producer_value) {
-    if (links_.size() <= pair) links_.resize(std::size_t(pair) + 1, kNoLink);
-    links_[pair] = producer_value;
-  }
   std::uint32_t input_link(std::uint32_t pair) const {
-    return pair < links_.size() ? links_[pair] : kNoLink;
+    if (!producer_) return kNoLink;
+    const std::uint32_t r = x_rows_[pair];
+    return r & kFromProducer ? r & ~kFromProducer : kNoLink;
   }
   // Distance from `point` to the nearest stored y; nullopt when empty.
   std::optional<double> nearest_output_distance(std::span<const double> point) const;
@@ -76,10 +87,11 @@ class NearestNeighbourModel {
   const SpaceDef& input() const { return input_; }
   const SpaceDef& output() const { return output_; }
   bool explores() const { return explore_; }
-  // A view into the store of inputs, which a model sharing it may grow:
-  // copy it before another model's update().
-  std::span<const double> x(std::size_t i) const {
-    return xs_->row(xs_->shared() ? x_rows_[i] : static_cast<std::uint32_t>(i));
+  // Pair i's input, put together from where it is kept.
+  std::vector<double> x(std::size_t i) const {
+    std::vector<double> out;
+    input_of(static_cast<std::uint32_t>(i), out);
+    return out;
   }
   std::vector<double> y(std::size_t i) const {
     return ys_index_.point(static_cast<std::uint32_t>(i));
@@ -94,8 +106,14 @@ class NearestNeighbourModel {
   TieBreaker ties_;
   bool clip_noise_;
   std::shared_ptr<InputRows> xs_;
-  core::ReallocBuffer<std::uint32_t> x_rows_;  // a shared store: each pair's row
-  core::ReallocBuffer<std::uint32_t> links_;   // per pair up to the last linked, see link_input()
+  const NearestNeighbourModel* producer_ = nullptr;  // read_inputs_from()
+  // Where each pair's input is, when xs_ is shared or there is a producer
+  // (otherwise pair i is row i of xs_): a row of xs_, or kFromProducer | the
+  // producer's value index.
+  static constexpr std::uint32_t kFromProducer = 1u << 31;
+  core::ReallocBuffer<std::uint32_t> x_rows_;
+  void input_of(std::uint32_t pair, std::vector<double>& out) const;
+  mutable std::vector<double> produced_;  // update()'s room for the producer's value
   // inverse()'s end: the x of pair `pair`, plus the noise.
   void take_input(std::uint32_t pair, Random& random, std::vector<double>& out) const;
   // The outputs: the index keeps each distinct value once (and which one

@@ -1,11 +1,19 @@
 #include "learning/agents/hierarchical_agent.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim/environment.h"
 
 namespace tooluse::learning {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct Fixture {
   explicit Fixture(LearningRule rule, const char* profile = "paper")
@@ -133,14 +141,72 @@ TEST(HierarchicalAgent, LinksNameTheProducersCopyOfEachInput) {
         std::vector<double> x;
         std::uint32_t producer_pair = NearestNeighbourModel::kNoPair;
         ASSERT_TRUE(producer.inverse_of_value(link, unused, x, producer_pair));
-        const std::span<const double> input = model.x(pair);
-        ASSERT_EQ(producer.y(producer_pair), std::vector<double>(input.begin(), input.end()))
-            << "mod" << k + 1 << " pair " << pair;
+        ASSERT_EQ(producer.y(producer_pair), model.x(pair)) << "mod" << k + 1 << " pair " << pair;
         ++linked;
       }
     }
     EXPECT_GT(linked, 1000) << to_string(rule);
   }
+}
+
+// Each pair gives back the input it was learnt from, bit for bit, however
+// the file orders the modules: learn() updates each producer before the
+// modules that read their inputs from it, so with the modules listed users
+// first the inputs are still read from the producers (linked), not kept.
+TEST(HierarchicalAgent, InputsComeBackAsLearntWhateverTheFileOrder) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("reversed_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "reversed.toml";
+  {
+    std::ofstream out(file);
+    out << "description = \"the study's six modules, users first\"\n\n";
+    for (const char* m : {"mod6 stick2 object", "mod5 hand stick2", "mod4 object boxes",
+                          "mod3 stick1 object", "mod2 hand stick1", "mod1 motor hand"}) {
+      std::istringstream words(m);
+      std::string name, input, output;
+      words >> name >> input >> output;
+      out << "[[module]]\nname = \"" << name << "\"\ninput = \"" << input
+          << "\"\noutput = \"" << output << "\"\n"
+          << (name == "mod1" ? "noise = true\n" : "") << "\n";
+    }
+  }
+  sim::Environment env(sim::load_profile("paper"), sim::EngineKind::analytic);
+  LearningParams params;
+  const std::vector<double> rest = env.execute(std::vector<double>(env.motor_dims(), 0.0)).sensory;
+  Condition c = condition("H1");
+  c.graph = load_module_graph(file.string());
+  fs::remove_all(dir);
+  HierarchicalAgent agent(c, params, env.motor_dims(), env.layout(), rest, 1);
+  ASSERT_EQ(agent.module(5).name, "mod1");
+  Random r(5);
+  Production p;
+  sim::Outcome o;
+  // Per module, the input of each pair it learnt.
+  std::vector<std::vector<std::vector<double>>> inputs(6);
+  std::vector<double> scratch;
+  for (int i = 0; i < 800; ++i) {
+    agent.produce(i < 100, r, p);
+    env.execute(p.motor, false, o);
+    agent.perceive(p, o.sensory, i < 100, r);
+    for (int k = 0; k < 6; ++k) {
+      if (!(agent.learners() & (1u << k))) continue;
+      const std::span<const double> v = agent.module(k).input().values(p.motor, o.sensory, scratch);
+      inputs[k].emplace_back(v.begin(), v.end());
+    }
+  }
+  int linked = 0;
+  for (int k = 0; k < 6; ++k) {
+    const NearestNeighbourModel& model = agent.module(k).model;
+    ASSERT_EQ(model.size(), inputs[k].size());
+    for (std::uint32_t pair = 0; pair < model.size(); ++pair) {
+      const std::vector<double> x = model.x(pair);
+      ASSERT_EQ(x.size(), inputs[k][pair].size());
+      ASSERT_EQ(std::memcmp(x.data(), inputs[k][pair].data(), x.size() * sizeof(double)), 0)
+          << agent.module(k).name << " pair " << pair;
+      linked += model.input_link(pair) != NearestNeighbourModel::kNoLink;
+    }
+  }
+  EXPECT_GT(linked, 1600) << "mod2 and mod5 read their 700 hand values from mod1";
 }
 
 }  // namespace

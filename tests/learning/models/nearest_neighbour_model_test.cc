@@ -1,6 +1,7 @@
 #include "learning/models/nearest_neighbour_model.h"
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -196,14 +197,62 @@ TEST(NearestNeighbourModel, NoInverseOfAValueOnceTheHashCannotAnswer) {
   EXPECT_FALSE(m.inverse_of_value(m.output_value(first), r, x, pair));
 }
 
-TEST(NearestNeighbourModel, LinksAreKeptPerPairAndNoneByDefault) {
+TEST(NearestNeighbourModel, NoLinksWithoutAProducer) {
   NearestNeighbourModel m(box("a", 1, -1, 1), box("b", 1, -1, 1), false);
   for (int i = 0; i < 5; ++i) m.update(std::vector<double>{0.1 * i}, std::vector<double>{0.0});
-  EXPECT_EQ(m.input_link(3), NearestNeighbourModel::kNoLink);
-  m.link_input(3, 42);
-  EXPECT_EQ(m.input_link(3), 42u);
-  EXPECT_EQ(m.input_link(1), NearestNeighbourModel::kNoLink);
-  EXPECT_EQ(m.input_link(4), NearestNeighbourModel::kNoLink);
+  for (std::uint32_t pair = 0; pair < 5; ++pair) {
+    EXPECT_EQ(m.input_link(pair), NearestNeighbourModel::kNoLink);
+    EXPECT_EQ(m.x(pair), std::vector<double>{0.1 * pair});
+  }
+}
+
+// A model that reads its inputs from a producer (HierarchicalAgent: mod2
+// from mod1) keeps no copy of an input the producer stored bit for bit in
+// the same trial, links it, and gives it back exactly; any other input it
+// keeps itself, unlinked: one the producer did not learn, and one the
+// producer holds only as an earlier copy of another sign of zero.
+TEST(NearestNeighbourModel, InputsReadFromTheProducerComeBackBitForBit) {
+  NearestNeighbourModel producer(box("m", 1, -1, 1), box("hand", 2, -1, 1), false);
+  NearestNeighbourModel user(box("hand", 2, -1, 1), box("stick", 1, -1, 1), false);
+  user.read_inputs_from(producer);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::vector<double>> inputs;
+  for (int t = 0; t < 300; ++t) {
+    std::vector<double> hand = {u(rng), u(rng)};
+    if (t == 200) hand = {0.0, 0.5};
+    if (t == 250) hand = {-0.0, 0.5};  // a copy of t = 200's value for the producer
+    std::uint32_t producer_pair = NearestNeighbourModel::kNoPair;
+    if (t % 7 != 3) producer_pair = producer.update(std::vector<double>{u(rng)}, hand);
+    const std::uint32_t pair = user.update(hand, std::vector<double>{u(rng)}, producer_pair);
+    ASSERT_EQ(pair, inputs.size());
+    inputs.push_back(hand);
+  }
+  int linked = 0;
+  for (std::uint32_t pair = 0; pair < inputs.size(); ++pair) {
+    const std::vector<double> x = user.x(pair);
+    ASSERT_EQ(x.size(), 2u);
+    ASSERT_EQ(std::memcmp(x.data(), inputs[pair].data(), sizeof(double) * 2), 0) << pair;
+    const std::uint32_t link = user.input_link(pair);
+    const bool learnt = pair % 7 != 3;
+    if (pair == 250 || !learnt) {
+      EXPECT_EQ(link, NearestNeighbourModel::kNoLink) << pair;
+      continue;
+    }
+    ASSERT_NE(link, NearestNeighbourModel::kNoLink) << pair;
+    std::vector<double> value;
+    producer.output_of_value(link, value);
+    EXPECT_EQ(value, inputs[pair]) << pair;
+    ++linked;
+  }
+  EXPECT_EQ(linked, 300 - 43 - 1);
+  EXPECT_TRUE(std::signbit(user.x(250)[0]));
+  EXPECT_FALSE(std::signbit(user.x(200)[0]));
+  // The inverse reads the same inputs.
+  Random r(1);
+  std::vector<double> x;
+  user.inverse(std::vector<double>{0.3}, r, x);
+  EXPECT_EQ(x.size(), 2u);
 }
 
 }  // namespace
