@@ -1,7 +1,7 @@
 #pragma once
 // Large blocks in their own mappings, aligned to 2 MiB and advised for
 // transparent huge pages (core::ReallocBuffer's blocks of kHugeBlockBytes,
-// 8 MiB, or more).
+// 2 MiB, or more).
 //
 // Why: a page fault costs about 9 us a 4 KiB page on the project's VM, and
 // 0.23 us a 4 KiB page inside a 2 MiB huge page (BM_FreshPages). A trial's
@@ -12,15 +12,18 @@
 // H1 takes 2-3 % less CPU with blocks of 8 MiB or more. Each store's last
 // huge page is partly empty: from 2 MiB up, H1 took 4-5 % less but its
 // peak rose by 20 MB, to 207 MB on seed 0, beyond the 200 MB a trial may
-// take; from 8 MiB up its peak rises by 2-9 MB (docs/benchmarks.md,
-// 2026-12-24). Where transparent huge pages are off ("never"), the advice
-// does nothing and the blocks behave as before.
+// take, so the threshold was 8 MiB at first. Once the hierarchy's models
+// read their inputs from their producers (31 MB less), 2 MiB became
+// affordable: H1 -2.6 % against 8 MiB, peak +10 MB (1 MiB: no faster,
+// +23 MB). docs/benchmarks.md, 2026-12-24. Where transparent huge pages
+// are off ("never"), the advice does nothing and the blocks behave as
+// before.
 #include <cstddef>
 
 namespace tooluse::core {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
-inline constexpr std::size_t kHugeBlockBytes = std::size_t(8) << 20;
+inline constexpr std::size_t kHugeBlockBytes = std::size_t(2) << 20;
 
 // AddressSanitizer checks the blocks of its own allocator only, so a
 // sanitized build keeps every block in malloc's (tests keep their checks).
