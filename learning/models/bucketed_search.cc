@@ -142,7 +142,7 @@ struct BucketedSearch::Bucket {
   };
   std::vector<Run> runs;
   std::size_t built = 0;
-  std::vector<double> tail;
+  core::ReallocBuffer<double> tail;
 
   // Appends a member; returns its position.
   std::uint32_t add(std::uint32_t index, const double* p) {
@@ -191,10 +191,21 @@ struct BucketedSearch::Bucket {
       start = runs[--first].start;
     }
     const std::size_t nv = varying.size();
+    const std::size_t t = members.size() - built;
     // The values of positions [start, end) in position order: each merged
-    // tree's in its slot order, then the tail's.
+    // tree's in its slot order, then the tail's. With no tree to merge,
+    // the tail's own block becomes the new tree's rows: after examine()
+    // the tail holds every member of the bucket, and copying it would keep
+    // both (the copy's block, and the tail's, whose room a vector kept:
+    // 46 MB of H0-TR's peak at 300 000 iterations before 2026-12-24).
     TightKdTree::Storage storage;
-    if (first < runs.size()) storage = std::move(runs[first].tree).take();
+    if (first < runs.size()) {
+      storage = std::move(runs[first].tree).take();
+    } else {
+      from_blocks(tail.data(), t, nv);
+      tail.resize(t * nv, 0.0);
+      storage.rows = std::move(tail);
+    }
     core::ReallocBuffer<double>& rows = storage.rows;
     // (The tree pads its last block of four rows: learning/models/row_distances.h.)
     const std::size_t needed = blocked_size(members.size() - start, nv);
@@ -207,12 +218,14 @@ struct BucketedSearch::Bucket {
     // and growing such a block moves its pages instead of copying them
     // (core/realloc_buffer.h).
     if (rows.capacity() < needed) rows.reserve(needed + needed / 4);
-    for (std::size_t r = first + 1; r < runs.size(); ++r) {
-      const core::ReallocBuffer<double> merged = std::move(runs[r].tree).take_rows();
-      rows.append(merged.data(), merged.size());
+    if (first < runs.size()) {
+      for (std::size_t r = first + 1; r < runs.size(); ++r) {
+        const core::ReallocBuffer<double> merged = std::move(runs[r].tree).take_rows();
+        rows.append(merged.data(), merged.size());
+      }
+      from_blocks(tail.data(), t, nv);
+      rows.append(tail.data(), t * nv);
     }
-    from_blocks(tail.data(), members.size() - built, nv);
-    rows.append(tail.data(), (members.size() - built) * nv);
     runs.resize(first);
     std::vector<std::uint32_t> order;
     TightKdTree tree(std::move(storage), nv, order);
@@ -447,22 +460,43 @@ bool BucketedSearch::examine() {
   }
   if (values_ == values) return false;  // same keys: the buckets stand
 
-  // Every point anew, read from the buckets as they were.
+  // Every point anew, read from the buckets as they were, one tree at a
+  // time, each freed once read: the index is never held twice (reading the
+  // points in index order, as before 2026-12-24, kept every old bucket to
+  // the end: H0-TR's peak was its 25-D index twice over at 262 144 points).
   std::vector<std::unique_ptr<Bucket>> old_buckets;
   old_buckets.swap(buckets_);
   box_lo_.clear();
   box_hi_.clear();
   box_stride_ = 0;
-  core::ReallocBuffer<Place> old_places(n, Place{});
-  std::swap(old_places, places_);
   bucket_of_key_.clear();
   std::vector<double> p(dims);
-  for (std::size_t i = 0; i < n; ++i) {
-    old_buckets[old_places[i].bucket]->put(old_places[i].position, p.data());
-    place(static_cast<std::uint32_t>(i), p.data());
+  for (std::unique_ptr<Bucket>& old : old_buckets) {
+    Bucket& o = *old;
+    for (std::size_t r = 0; r <= o.runs.size(); ++r) {
+      const std::size_t begin = r < o.runs.size() ? o.runs[r].start : o.built;
+      const std::size_t end =
+          r + 1 < o.runs.size() ? o.runs[r + 1].start : (r < o.runs.size() ? o.built : o.members.size());
+      for (std::size_t position = begin; position < end; ++position) {
+        o.put(position, p.data());
+        place(o.members[position], p.data());
+      }
+      if (r < o.runs.size()) o.runs[r].tree = TightKdTree();  // its storage freed
+    }
+    old.reset();
   }
   old_buckets.clear();
-  for (auto& b : buckets_) b->grow_trees(places_);
+  for (auto& b : buckets_) {
+    // Members of a bucket without varying dims are its oldest first
+    // (Bucket::search takes the first k): by index again.
+    if (b->varying.empty()) {
+      std::sort(b->members.begin(), b->members.end());
+      for (std::size_t i = 0; i < b->members.size(); ++i) {
+        places_[b->members[i]].position = static_cast<std::uint32_t>(i);
+      }
+    }
+    b->grow_trees(places_);
+  }
   return true;
 }
 

@@ -544,6 +544,41 @@ TEST(BoxDistance, TwoLanesEqualTheScalarSumsBitForBit) {
 // The search is the points' only store: every point comes back bit for
 // bit, through examinations that re-key the buckets and tree merges,
 // signed zeros (a -0.0 where 0.0 is frequent) and NaN included.
+// Copies of a point that becomes frequent only later, after the first of
+// them are in a tree (in its slot order), make a bucket without varying
+// dims when the keys are re-examined: its members must be oldest first
+// again, since a search there offers the first k (and the re-placement
+// reads the old buckets tree by tree, not in index order).
+TEST(BucketedSearch, CopiesKeyedAtALaterExaminationAreTakenOldestFirst) {
+  Rng rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  BucketedSearch search(2);
+  std::vector<double> pts;
+  const int n = 12000;
+  for (int i = 0; i < n; ++i) {
+    // Up to 4 096 points the copy is rare (1 in 200, never frequent), then
+    // every other point: frequent at the examination of 8 192 points.
+    const bool copy = i < 4096 ? rng() % 200 == 0 : rng() % 2 == 0;
+    const double p[2] = {0.5, copy ? 0.25 : u(rng)};
+    pts.insert(pts.end(), p, p + 2);
+    search.add(p);
+  }
+  EXPECT_EQ(search.stats().fewest_varying_dims, 0) << "the copies make a bucket of their own";
+  const double q[2] = {0.5, 0.25};
+  std::vector<Neighbour> got;
+  search.knn(q, 40, got);
+  std::vector<std::uint32_t> oldest;
+  for (int i = 0; i < n && oldest.size() < 40; ++i) {
+    if (pts[2 * i + 1] == 0.25) oldest.push_back(static_cast<std::uint32_t>(i));
+  }
+  ASSERT_EQ(got.size(), 40u);
+  for (std::size_t r = 0; r < got.size(); ++r) {
+    EXPECT_EQ(got[r].squared_distance, 0.0);
+    EXPECT_EQ(got[r].id, oldest[r]) << "rank " << r;
+  }
+  EXPECT_LT(oldest[19], 4096u) << "some copies were in a tree before the examination";
+}
+
 TEST(BucketedSearch, GivesEveryPointBackBitForBit) {
   Rng rng(12);
   const int dims = 4;
