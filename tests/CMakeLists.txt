@@ -1,7 +1,7 @@
 include(GoogleTest)
 # One test binary per layer; the files mirror the sources.
 function(tooluse_test name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/tests/temp_folder.cc)
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE TOOLUSE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              TOOLUSE_BIN="$<TARGET_FILE:tooluse>"

@@ -53,6 +53,7 @@ inline CliResult run_tooluse(const std::string& args, const std::string& stdin_t
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(base + ".out");
   r.err = slurp(base + ".err");
+  for (const char* ext : {".in", ".out", ".err"}) std::filesystem::remove(base + ext);
   return r;
 }
 
@@ -68,6 +69,7 @@ inline CliResult run_tooluse_into(const std::string& args, const std::string& st
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = slurp(base + ".err");
+  std::filesystem::remove(base + ".err");
   return r;
 }
 

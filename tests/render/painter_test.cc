@@ -65,6 +65,7 @@ TEST_F(PainterTest, RestSceneReadBackWithLibpng) {
                     ("painter_rest_" + std::to_string(::getpid()) + ".png");
   save_png(painted, path);
   const Image im = read_png(path);
+  std::filesystem::remove(path);  // nothing left behind in the temp folder
   ASSERT_EQ(im.width, 800);
   ASSERT_EQ(im.height, 800);
 

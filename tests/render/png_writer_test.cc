@@ -43,6 +43,7 @@ TEST(Png, RoundTripsAndFlipsBottomUpRowsOnce) {
       const fs::path path = temp("roundtrip.png");
       save_png(im, path, options);
       const Image back = read_png(path);
+      fs::remove(path);  // nothing left behind in the temp folder
       ASSERT_EQ(back.width, 37);
       ASSERT_EQ(back.height, 23);
       EXPECT_FALSE(back.bottom_up);
@@ -82,6 +83,7 @@ TEST(Png, MalformedImagesAndFilesAreErrors) {
   const fs::path junk = temp("junk.png");
   std::ofstream(junk) << "not a png at all";
   EXPECT_THROW(read_png(junk), core::InputError);
+  fs::remove(junk);
   EXPECT_THROW(read_png(temp("missing.png")), core::InputError);
 }
 
