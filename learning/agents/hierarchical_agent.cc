@@ -107,24 +107,37 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   // above stored, without noise; when the module below learnt from the
   // same trial, its index of that value is the link (learn()), and its
   // inverse needs no lookup: the same answer and draws as inverse(point_).
+  // Nor does the module above then need to put that input together (a few
+  // cache misses in the producer's index): it is the value the link names,
+  // bit for bit (NearestNeighbourModel::update()), and only where the link
+  // does not serve is it read (no draw is skipped: a module without noise
+  // draws nothing for its input).
   std::uint32_t link = NearestNeighbourModel::kNoLink;
+  bool asked = true;  // point_ holds the value asked for (else only `link` names it)
   while (true) {
     const NearestNeighbourModel& model = modules_[m].model;
     std::uint32_t pair = NearestNeighbourModel::kNoPair;
-    if (link == NearestNeighbourModel::kNoLink ||
-        !model.inverse_of_value(link, random, next_, pair)) {
-      pair = model.inverse(point_, random, next_, /*drawn=*/m == k);  // k's goal is drawn
+    if (link == NearestNeighbourModel::kNoLink || !model.inverse_pair_of_value(link, pair)) {
+      if (!asked) model.output_of_value(link, point_);
+      pair = model.inverse_pair(point_, /*drawn=*/m == k);  // k's goal is drawn
     }
     const std::vector<int>& from = producers(m);
+    link = from.size() == 1 && pair != NearestNeighbourModel::kNoPair && !model.explores()
+               ? model.input_link(pair)
+               : NearestNeighbourModel::kNoLink;
+    if (link != NearestNeighbourModel::kNoLink) {
+      asked = false;
+      m = from[0];
+      continue;
+    }
+    model.take_input(pair, random, next_);
     if (from.empty()) break;  // m's input is the motor space: next_ is the command
     if (from.size() > 1) {
       out.choice = choose_producer(condition_.choice, condition_.choice_epsilon,
                                    params_.choice_ties, candidates_[m], next_, random);
       out.choice_point = next_;
     }
-    link = from.size() == 1 && pair != NearestNeighbourModel::kNoPair && !model.explores()
-               ? model.input_link(pair)
-               : NearestNeighbourModel::kNoLink;
+    asked = true;
     m = below(m, out);
     point_.swap(next_);
   }

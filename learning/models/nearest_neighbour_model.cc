@@ -80,31 +80,43 @@ std::vector<double> NearestNeighbourModel::forward(std::span<const double> x_que
 
 std::uint32_t NearestNeighbourModel::inverse(std::span<const double> goal, Random& random,
                                              std::vector<double>& out, bool drawn) const {
-  if (size() == 0) {
-    random.uniform_in(input_.bounds, out);
-    return kNoPair;
-  }
-  const Neighbour n = ys_index_.nearest_distinct(goal, /*may_be_stored=*/!drawn);
-  const std::uint32_t pair = ties_.choose(ys_index_.copies(n.id), size(), n.id);
+  const std::uint32_t pair = inverse_pair(goal, drawn);
   take_input(pair, random, out);
   return pair;
+}
+
+std::uint32_t NearestNeighbourModel::inverse_pair(std::span<const double> goal,
+                                                  bool drawn) const {
+  if (size() == 0) return kNoPair;
+  const Neighbour n = ys_index_.nearest_distinct(goal, /*may_be_stored=*/!drawn);
+  return ties_.choose(ys_index_.copies(n.id), size(), n.id);
 }
 
 bool NearestNeighbourModel::inverse_of_value(std::uint32_t value, Random& random,
                                              std::vector<double>& out,
                                              std::uint32_t& pair) const {
+  if (!inverse_pair_of_value(value, pair)) return false;
+  take_input(pair, random, out);
+  return true;
+}
+
+bool NearestNeighbourModel::inverse_pair_of_value(std::uint32_t value,
+                                                  std::uint32_t& pair) const {
   // inverse() of a stored value: nearest_distinct() finds it in the hash
   // when hash_answers(), and otherwise searches; only the first is sure to
   // give `value` back.
   if (!ys_index_.hash_answers()) return false;
   assert(value < ys_index_.distinct());
   pair = ties_.choose(ys_index_.copies(value), size(), value);
-  take_input(pair, random, out);
   return true;
 }
 
 void NearestNeighbourModel::take_input(std::uint32_t pair, Random& random,
                                        std::vector<double>& out) const {
+  if (pair == kNoPair) {
+    random.uniform_in(input_.bounds, out);
+    return;
+  }
   input_of(pair, out);
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {

@@ -52,6 +52,12 @@ class NearestNeighbourModel {
   std::uint32_t inverse(std::span<const double> goal, Random& random, std::vector<double>& x,
                         bool drawn = false) const;
   static constexpr std::uint32_t kNoPair = ~std::uint32_t(0);
+  // inverse() in its two steps: the pair whose x it takes (kNoPair for an
+  // empty model; draws nothing), then that x with the noise (or, for
+  // kNoPair, the uniform input). A hierarchy takes the x only where it is
+  // needed (HierarchicalAgent::produce()).
+  std::uint32_t inverse_pair(std::span<const double> goal, bool drawn = false) const;
+  void take_input(std::uint32_t pair, Random& random, std::vector<double>& out) const;
 
   // A hierarchy's shortcut (HierarchicalAgent): a module below is asked for
   // an input that the module above stored, which this model stored as an
@@ -62,6 +68,8 @@ class NearestNeighbourModel {
   std::uint32_t output_value(std::uint32_t pair) const { return ys_index_.distinct_of(pair); }
   bool inverse_of_value(std::uint32_t value, Random& random, std::vector<double>& x,
                         std::uint32_t& pair) const;
+  // Its first step: the pair, without the x (draws nothing).
+  bool inverse_pair_of_value(std::uint32_t value, std::uint32_t& pair) const;
   // Distinct output `value`'s values, bit for bit as first stored, into out.
   void output_of_value(std::uint32_t value, std::vector<double>& out) const;
 
@@ -114,8 +122,6 @@ class NearestNeighbourModel {
   core::ReallocBuffer<std::uint32_t> x_rows_;
   void input_of(std::uint32_t pair, std::vector<double>& out) const;
   mutable std::vector<double> produced_;  // update()'s room for the producer's value
-  // inverse()'s end: the x of pair `pair`, plus the noise.
-  void take_input(std::uint32_t pair, Random& random, std::vector<double>& out) const;
   // The outputs: the index keeps each distinct value once (and which one
   // each pair has), so the model keeps no copy of its own.
   NearestIndex ys_index_;
