@@ -4,7 +4,8 @@
 // temp_directory_path(), one name per process, and a run of the suite left
 // about 800 of them in /tmp. Both read the environment (TEST_TMPDIR,
 // TMPDIR), set here before the first test; `tooluse` processes a test
-// starts inherit it.
+// starts inherit it. TOOLUSE_TEST_SHARED_TMPDIR keeps the system's folder,
+// for what must outlive a killed process (FaultInjection's tmpfs mount).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -29,8 +30,10 @@ class TempFolder final : public ::testing::Environment {
       folder_.clear();
       return;
     }
-    // Reachable by a test that drops root's rights (FolderLock's).
+    // Writable by a run that drops root's rights (FaultInjection's, as
+    // nobody, writes its log here).
     fs::permissions(folder_, fs::perms::all, ec);
+    ::setenv("TOOLUSE_TEST_SHARED_TMPDIR", base.c_str(), 1);
     ::setenv("TEST_TMPDIR", folder_.c_str(), 1);
     ::setenv("TMPDIR", folder_.c_str(), 1);
   }

@@ -127,8 +127,10 @@ struct BucketedSearch::Bucket {
   std::vector<double> pattern;
   // Point indices by position. Positions are oldest first by run; inside a
   // run they follow its tree's slots, and a tree's slot s is the member at
-  // position start + s; the tail's are in insertion order. Without varying
-  // dims (no trees) they stay ascending.
+  // position start + s; the tail's are in the order of placement (insertion,
+  // or examine()'s re-placement). Without varying dims (no trees) they are
+  // ascending (examine() sorts them back). Only that case's search depends
+  // on the order.
   core::ReallocBuffer<std::uint32_t> members;
   // (Its bounding box is the search's, BucketedSearch::box_lo_.)
   // Trees over consecutive runs of members, oldest and largest first, each

@@ -78,7 +78,8 @@ class NearestNeighbourModel {
   // module stored, bit for bit, as its output of the same trial is then
   // read from it rather than kept twice: H1's mod2 and mod5 take their hand
   // values from mod1, mod3 and mod6 their stick values from mod2 and mod5
-  // (28 MB of H1's 177 at 300 000 iterations). Set before the first update.
+  // (31 MB of H1's peak of 176 MB at 300 000 iterations). Set before the
+  // first update.
   void read_inputs_from(const NearestNeighbourModel& producer);
   // Per pair, the producer's value index of its input (the producer's
   // output_value() of the same trial), or kNoLink: the pairs whose x is

@@ -18,6 +18,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <thread>
@@ -69,15 +70,21 @@ std::vector<std::string> temporaries(const fs::path& root) {
   return found;
 }
 
-// A tmpfs of `kib` KiB mounted on a fresh folder while it lives.
+// A tmpfs of `kib` KiB mounted on a fresh folder while it lives. The folder
+// is at a fixed place in the system's temporary folder, not in this
+// process's own (tests/temp_folder.cc), so that the next run unmounts what a
+// killed test left mounted.
 class SmallDisk {
  public:
-  explicit SmallDisk(const std::string& name)
-      : dir_((umount2(stale(name).c_str(), MNT_DETACH), fresh(name))) {  // a killed test's
+  explicit SmallDisk(const std::string& name) : dir_(place(name)) {
+    umount2(dir_.c_str(), MNT_DETACH);  // a killed test's
+    fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   ~SmallDisk() {
     if (mounted_) umount2(dir_.c_str(), MNT_DETACH);
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
   }
   // "" when mounted, else why not.
   std::string mount_size(long kib) {
@@ -92,8 +99,10 @@ class SmallDisk {
   const fs::path& dir() const { return dir_; }
 
  private:
-  static fs::path stale(const std::string& name) {
-    return fs::path(::testing::TempDir()) / ("fault_" + name);
+  static fs::path place(const std::string& name) {
+    const char* shared = std::getenv("TOOLUSE_TEST_SHARED_TMPDIR");
+    return fs::path(shared != nullptr && *shared != '\0' ? shared : ::testing::TempDir()) /
+           ("tooluse_fault_" + name);
   }
   fs::path dir_;
   bool mounted_ = false;

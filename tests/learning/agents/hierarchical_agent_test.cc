@@ -114,24 +114,36 @@ TEST(HierarchicalAgent, ProducesAMotorCommandInBoundsDownTheChain) {
 }
 
 // A module whose input one module produces links each pair it learns to
-// that module's copy of the value, when both learnt from the trial
-// (HierarchicalAgent::learn): the link must name the same values, or the
-// inverses down the chain would take another command.
+// that module's copy of the value, when both learnt from the trial and the
+// copy is the input bit for bit (NearestNeighbourModel::update()): the
+// producer's pair that an inverse of the link takes must have the trial's
+// input as its output, or the inverses down the chain would take another
+// command. Under each learning rule; the inputs are recorded as learnt, not
+// read back from the models.
 TEST(HierarchicalAgent, LinksNameTheProducersCopyOfEachInput) {
   for (LearningRule rule : {LearningRule::informative, LearningRule::chain, LearningRule::all}) {
     Fixture f(rule);
     Random r(4);
     Production p;
     sim::Outcome o;
+    std::vector<std::vector<std::vector<double>>> inputs(f.agent->modules());
+    std::vector<double> scratch;
     for (int i = 0; i < 800; ++i) {
       f.agent->produce(i < 100, r, p);
       f.env.execute(p.motor, false, o);
       f.agent->perceive(p, o.sensory, i < 100, r);
+      for (int k = 0; k < f.agent->modules(); ++k) {
+        if (!(f.agent->learners() & (1u << k))) continue;
+        const std::span<const double> v =
+            f.agent->module(k).input().values(p.motor, o.sensory, scratch);
+        inputs[k].emplace_back(v.begin(), v.end());
+      }
     }
     int linked = 0;
     for (int k = 0; k < f.agent->modules(); ++k) {
       const NearestNeighbourModel& model = f.agent->module(k).model;
       const std::vector<int>& from = f.agent->producers(k);
+      ASSERT_EQ(model.size(), inputs[k].size());
       for (std::uint32_t pair = 0; pair < model.size(); ++pair) {
         const std::uint32_t link = model.input_link(pair);
         if (link == NearestNeighbourModel::kNoLink) continue;
@@ -141,7 +153,7 @@ TEST(HierarchicalAgent, LinksNameTheProducersCopyOfEachInput) {
         std::vector<double> x;
         std::uint32_t producer_pair = NearestNeighbourModel::kNoPair;
         ASSERT_TRUE(producer.inverse_of_value(link, unused, x, producer_pair));
-        ASSERT_EQ(producer.y(producer_pair), model.x(pair)) << "mod" << k + 1 << " pair " << pair;
+        ASSERT_EQ(producer.y(producer_pair), inputs[k][pair]) << "mod" << k + 1 << " pair " << pair;
         ++linked;
       }
     }

@@ -541,9 +541,6 @@ TEST(BoxDistance, TwoLanesEqualTheScalarSumsBitForBit) {
   }
 }
 
-// The search is the points' only store: every point comes back bit for
-// bit, through examinations that re-key the buckets and tree merges,
-// signed zeros (a -0.0 where 0.0 is frequent) and NaN included.
 // Copies of a point that becomes frequent only later, after the first of
 // them are in a tree (in its slot order), make a bucket without varying
 // dims when the keys are re-examined: its members must be oldest first
@@ -579,6 +576,9 @@ TEST(BucketedSearch, CopiesKeyedAtALaterExaminationAreTakenOldestFirst) {
   EXPECT_LT(oldest[19], 4096u) << "some copies were in a tree before the examination";
 }
 
+// The search is the points' only store: every point comes back bit for
+// bit, through examinations that re-key the buckets and tree merges,
+// signed zeros (a -0.0 where 0.0 is frequent) and NaN included.
 TEST(BucketedSearch, GivesEveryPointBackBitForBit) {
   Rng rng(12);
   const int dims = 4;

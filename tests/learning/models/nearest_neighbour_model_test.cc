@@ -248,11 +248,14 @@ TEST(NearestNeighbourModel, InputsReadFromTheProducerComeBackBitForBit) {
   EXPECT_EQ(linked, 300 - 43 - 1);
   EXPECT_TRUE(std::signbit(user.x(250)[0]));
   EXPECT_FALSE(std::signbit(user.x(200)[0]));
-  // The inverse reads the same inputs.
-  Random r(1);
-  std::vector<double> x;
-  user.inverse(std::vector<double>{0.3}, r, x);
-  EXPECT_EQ(x.size(), 2u);
+  // An inverse takes the same inputs: at a stored output, that pair's (the
+  // outputs are distinct draws: no other pair is as near).
+  for (std::uint32_t pair : {0u, 3u, 200u, 250u, 299u}) {
+    Random r(1);
+    std::vector<double> x;
+    ASSERT_EQ(user.inverse(user.y(pair), r, x), pair);
+    EXPECT_EQ(std::memcmp(x.data(), inputs[pair].data(), sizeof(double) * 2), 0) << pair;
+  }
 }
 
 }  // namespace
