@@ -30,6 +30,7 @@ std::uint32_t NearestNeighbourModel::update(std::span<const double> x, std::span
   assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
   assert(producer_pair == kNoPair || producer_);
   const std::uint32_t pair = ys_index_.add(y);
+  assert(pair < kFromProducer);  // input_of() reads the flag off any pair
   if (producer_pair != kNoPair) {
     // The producer keeps the first copy of each distinct value: equal to x,
     // but maybe not bit for bit (0.0 and -0.0 are one value there), and a
@@ -49,12 +50,7 @@ std::uint32_t NearestNeighbourModel::update(std::span<const double> x, std::span
 }
 
 void NearestNeighbourModel::input_of(std::uint32_t pair, std::vector<double>& out) const {
-  if (!xs_->shared() && !producer_) {
-    const std::span<const double> row = xs_->row(pair);
-    out.assign(row.begin(), row.end());
-    return;
-  }
-  const std::uint32_t r = x_rows_[pair];
+  const std::uint32_t r = xs_->shared() || producer_ ? x_rows_[pair] : pair;
   if (r & kFromProducer) {
     producer_->output_of_value(r & ~kFromProducer, out);
     return;

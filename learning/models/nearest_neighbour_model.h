@@ -122,7 +122,7 @@ class NearestNeighbourModel {
   static constexpr std::uint32_t kFromProducer = 1u << 31;
   core::ReallocBuffer<std::uint32_t> x_rows_;
   void input_of(std::uint32_t pair, std::vector<double>& out) const;
-  mutable std::vector<double> produced_;  // update()'s room for the producer's value
+  std::vector<double> produced_;  // update()'s room for the producer's value
   // The outputs: the index keeps each distinct value once (and which one
   // each pair has), so the model keeps no copy of its own.
   NearestIndex ys_index_;

@@ -31,6 +31,29 @@ struct Fixture {
 
 constexpr std::uint32_t bit(int module_number) { return 1u << (module_number - 1); }
 
+// 800 trials (100 of bootstrap) from seed `seed`; per module, the input of
+// each pair it learnt, as given to it (not read back from the model).
+std::vector<std::vector<std::vector<double>>> learn_recording_inputs(HierarchicalAgent& agent,
+                                                                     sim::Environment& env,
+                                                                     std::uint64_t seed) {
+  Random r(seed);
+  Production p;
+  sim::Outcome o;
+  std::vector<std::vector<std::vector<double>>> inputs(agent.modules());
+  std::vector<double> scratch;
+  for (int i = 0; i < 800; ++i) {
+    agent.produce(i < 100, r, p);
+    env.execute(p.motor, false, o);
+    agent.perceive(p, o.sensory, i < 100, r);
+    for (int k = 0; k < agent.modules(); ++k) {
+      if (!(agent.learners() & (1u << k))) continue;
+      const std::span<const double> v = agent.module(k).input().values(p.motor, o.sensory, scratch);
+      inputs[k].emplace_back(v.begin(), v.end());
+    }
+  }
+  return inputs;
+}
+
 TEST(HierarchicalAgent, ChainRuleLearnsTheProductionChainAndItsUsers) {
   Fixture f(LearningRule::chain);
   Production p;
@@ -123,22 +146,7 @@ TEST(HierarchicalAgent, ProducesAMotorCommandInBoundsDownTheChain) {
 TEST(HierarchicalAgent, LinksNameTheProducersCopyOfEachInput) {
   for (LearningRule rule : {LearningRule::informative, LearningRule::chain, LearningRule::all}) {
     Fixture f(rule);
-    Random r(4);
-    Production p;
-    sim::Outcome o;
-    std::vector<std::vector<std::vector<double>>> inputs(f.agent->modules());
-    std::vector<double> scratch;
-    for (int i = 0; i < 800; ++i) {
-      f.agent->produce(i < 100, r, p);
-      f.env.execute(p.motor, false, o);
-      f.agent->perceive(p, o.sensory, i < 100, r);
-      for (int k = 0; k < f.agent->modules(); ++k) {
-        if (!(f.agent->learners() & (1u << k))) continue;
-        const std::span<const double> v =
-            f.agent->module(k).input().values(p.motor, o.sensory, scratch);
-        inputs[k].emplace_back(v.begin(), v.end());
-      }
-    }
+    const auto inputs = learn_recording_inputs(*f.agent, f.env, 4);
     int linked = 0;
     for (int k = 0; k < f.agent->modules(); ++k) {
       const NearestNeighbourModel& model = f.agent->module(k).model;
@@ -190,22 +198,7 @@ TEST(HierarchicalAgent, InputsComeBackAsLearntWhateverTheFileOrder) {
   fs::remove_all(dir);
   HierarchicalAgent agent(c, params, env.motor_dims(), env.layout(), rest, 1);
   ASSERT_EQ(agent.module(5).name, "mod1");
-  Random r(5);
-  Production p;
-  sim::Outcome o;
-  // Per module, the input of each pair it learnt.
-  std::vector<std::vector<std::vector<double>>> inputs(6);
-  std::vector<double> scratch;
-  for (int i = 0; i < 800; ++i) {
-    agent.produce(i < 100, r, p);
-    env.execute(p.motor, false, o);
-    agent.perceive(p, o.sensory, i < 100, r);
-    for (int k = 0; k < 6; ++k) {
-      if (!(agent.learners() & (1u << k))) continue;
-      const std::span<const double> v = agent.module(k).input().values(p.motor, o.sensory, scratch);
-      inputs[k].emplace_back(v.begin(), v.end());
-    }
-  }
+  const auto inputs = learn_recording_inputs(agent, env, 5);
   int linked = 0;
   for (int k = 0; k < 6; ++k) {
     const NearestNeighbourModel& model = agent.module(k).model;
