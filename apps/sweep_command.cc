@@ -190,8 +190,9 @@ void run_sweep(SweepCommandOptions& o) {
 
   std::vector<std::unique_ptr<TrialState>> states;
   for (std::size_t i = 0; i < plan.size(); ++i) states.push_back(std::make_unique<TrialState>());
-  const std::int64_t per_trial = s.iterations + learning::Trial::kBootstrap;
-  SweepProgress progress(per_trial * static_cast<std::int64_t>(plan.size()));
+  std::int64_t all_iterations = 0;
+  for (const PlannedTrial& t : plan) all_iterations += t.total;
+  SweepProgress progress(all_iterations);
   const std::string started = core::utc_now_iso();
   const auto t0 = Clock::now();
   std::mutex manifest_mutex;
@@ -213,13 +214,14 @@ void run_sweep(SweepCommandOptions& o) {
   std::atomic<int> ended{0}, failed{0};
   auto tick = [&](bool force) {
     std::int64_t done = 0, fresh = 0, remaining = 0;
-    for (const auto& st : states) {
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const TrialState* st = states[i].get();
       const std::int64_t d = st->done.load(), from = st->start.load();
       done += d;
       if (from >= 0) fresh += d - from;
       const TrialStatus status = st->status.load();
       if (status == TrialStatus::pending || status == TrialStatus::running) {
-        remaining += per_trial - d;
+        remaining += plan[i].total - d;
       }
     }
     progress.tick(done, fresh, remaining, ended, static_cast<int>(plan.size()), failed, force);
@@ -248,13 +250,13 @@ void run_sweep(SweepCommandOptions& o) {
       try {
         learning::RunResult r = learning::run_experiment(run);
         if (r.already_complete) {
-          st.start = per_trial;
-          st.done = per_trial;
+          st.start = plan[i].total;
+          st.done = plan[i].total;
           publish(st, TrialStatus::skipped, "", 0, 0);
         } else {
           std::int64_t unset = -1;
           st.start.compare_exchange_strong(unset, r.resumed_from);
-          st.done = per_trial;
+          st.done = plan[i].total;
           publish(st, TrialStatus::finished, "", r.seconds, r.iterations_per_second);
           std::string msg = "sweep: " + plan[i].folder.string() + " finished in " +
                             SweepProgress::duration(r.seconds) + " (" +

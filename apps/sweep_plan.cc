@@ -68,9 +68,11 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   // A trial of each condition is built (profile, engine, contact, interest,
   // rule resolved) before anything is written: a typo is refused here, not
   // by every trial later, and never recorded in a manifest.
+  std::vector<std::int64_t> totals;
   for (const std::string& c : s.conditions) {
     learning::RunOptions r = run_options(s, {c, 0, s.seed_base, s.out});
     const learning::Trial check(r.trial);
+    totals.push_back(check.total());
   }
 
   const fs::path manifest = s.out / kManifestName;
@@ -111,7 +113,7 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
       char name[32];
       std::snprintf(name, sizeof name, "trial-%02d", k);
       plan.push_back({s.conditions[i], k, s.seed_base + static_cast<std::uint64_t>(k),
-                      s.out / names[i] / name});
+                      s.out / names[i] / name, totals[i]});
     }
   }
   return plan;

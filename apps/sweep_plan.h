@@ -35,6 +35,7 @@ struct PlannedTrial {
   int trial = 0;                   // 0-based
   std::uint64_t seed = 0;          // seed_base + trial
   std::filesystem::path folder;    // out/<condition name>/trial-<kk> (a file: its stem)
+  std::int64_t total = 0;          // its iterations, the condition's bootstrap included
 };
 
 // Validates the settings (conditions, trials >= 1, iterations >= 1, and that

@@ -5,9 +5,10 @@ add_library(core STATIC
   folder_lock.cc
   huge_block.cc
   host.cc
+  nearest_name.cc
   subprocess.cc
   toml_canonical.cc
   toml_reader.cc
 )
 target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(core PUBLIC tomlplusplus::tomlplusplus)
+target_link_libraries(core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

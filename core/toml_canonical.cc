@@ -106,7 +106,29 @@ std::map<std::string, std::string> parse_lines(const std::string& text) {
   return lines;
 }
 
+nlohmann::json json_value(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = n.as_floating_point()) return f->get();
+  if (const auto* b = n.as_boolean()) return b->get();
+  if (const auto* s = n.as_string()) return s->get();
+  if (const auto* a = n.as_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t k = 0; k < a->size(); ++k) out.push_back(json_value(*a->get(k)));
+    return out;
+  }
+  if (const auto* t = n.as_table()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : *t) out[std::string(key.str())] = json_value(value);
+    return out;
+  }
+  std::ostringstream o;
+  n.visit([&](const auto& v) { o << v; });
+  return o.str();
+}
+
 }  // namespace
+
+nlohmann::json canonical_json(const toml::table& document) { return json_value(document); }
 
 std::string canonical_toml(const toml::table& document) {
   std::string out;

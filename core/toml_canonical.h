@@ -6,6 +6,7 @@
 // any value that a reader could see differently does. A resume snapshot
 // records it, so that a profile edited between a run and its resume is
 // refused with the keys that changed (docs/reliability.md).
+#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include <string>
@@ -14,6 +15,11 @@
 namespace tooluse::core {
 
 std::string canonical_toml(const toml::table& document);
+
+// The same values as a JSON object (tables as objects, every number a
+// double, dates and times as TOML spells them): what a run folder records of
+// its profile, so that the folder alone says which environment it ran.
+nlohmann::json canonical_json(const toml::table& document);
 
 // The lines of `before` and `after` (two canonical texts) that differ, as
 // "key: was X, now Y" / "key: added (Y)" / "key: removed (was X)", in key

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/nearest_name.h"
 
 namespace tooluse::core {
 
@@ -89,7 +90,10 @@ void TableReader::fail(std::string_view key, const std::string& message) const {
   throw InputError(msg.str());
 }
 
-bool TableReader::has(std::string_view key) const { return table_->contains(key); }
+bool TableReader::has(std::string_view key) const {
+  if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.emplace_back(key);
+  return table_->contains(key);
+}
 
 const toml::node& TableReader::require(std::string_view key) {
   const toml::node* n = table_->get(key);
@@ -237,13 +241,13 @@ std::int64_t TableReader::integer_in(std::string_view key, std::int64_t lo, std:
   return v;
 }
 
-void TableReader::finish() const {
-  // Report the first unknown key in file order (the table itself is sorted by name).
+std::pair<std::string, int> TableReader::first_unknown(
+    const std::vector<std::string>& known) const {
   int first_line = 0;
   std::string first_key;
-  for (auto&& [k, v] : *table_) {
+  for (auto&& [k, v] : *table_) {  // the table itself is sorted by name
     std::string_view key = k.str();
-    if (std::find(read_.begin(), read_.end(), key) != read_.end()) continue;
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
     int line = k.source().begin.line > 0 ? static_cast<int>(k.source().begin.line)
                                          : static_cast<int>(v.source().begin.line);
     if (first_key.empty() || line < first_line) {
@@ -251,11 +255,28 @@ void TableReader::finish() const {
       first_key = key;
     }
   }
-  if (!first_key.empty()) {
-    std::ostringstream msg;
-    msg << file_ << ":" << first_line << ": " << dotted(first_key) << ": unknown key";
-    throw InputError(msg.str());
-  }
+  return {first_key, first_line};
+}
+
+void TableReader::fail_unknown(const std::string& key, int line,
+                               const std::vector<std::string>& known) const {
+  std::ostringstream msg;
+  msg << file_ << ":" << line << ": " << dotted(key) << ": unknown key" << did_you_mean(key, known);
+  throw InputError(msg.str());
+}
+
+void TableReader::finish() const {
+  const auto [key, line] = first_unknown(read_);
+  if (key.empty()) return;
+  std::vector<std::string> known = read_;
+  known.insert(known.end(), asked_.begin(), asked_.end());
+  fail_unknown(key, line, known);
+}
+
+void TableReader::expect_keys(std::initializer_list<std::string_view> keys) const {
+  const std::vector<std::string> known(keys.begin(), keys.end());
+  const auto [key, line] = first_unknown(known);
+  if (!key.empty()) fail_unknown(key, line, known);
 }
 
 }  // namespace tooluse::core

@@ -5,9 +5,11 @@
 #include <toml++/toml.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace tooluse::core {
@@ -46,8 +48,13 @@ class TableReader {
   // Throws InputError("file:line: prefix.key: message"); the line is the key's
   // if it exists, else the table's.
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
-  // Rejects every key of the table that was not read.
+  // Rejects every key of the table that was not read (the first in file
+  // order), suggesting the nearest key that was read or asked for.
   void finish() const;
+  // Rejects, before anything is read, a key that is none of `known`, with
+  // the nearest suggested: where a table's checks would otherwise speak of
+  // a key it lacks first ("give one of a and b") when one is only misspelt.
+  void expect_keys(std::initializer_list<std::string_view> known) const;
   // The line of `key` if it exists, else the table's (for later messages).
   int line(std::string_view key) const { return line_of(key); }
 
@@ -63,7 +70,13 @@ class TableReader {
   const toml::table* table_;
   std::string file_;
   std::string prefix_;
+  // The first key (in file order) not among `known`, or "" and 0.
+  std::pair<std::string, int> first_unknown(const std::vector<std::string>& known) const;
+  [[noreturn]] void fail_unknown(const std::string& key, int line,
+                                 const std::vector<std::string>& known) const;
+
   std::vector<std::string> read_;
+  mutable std::vector<std::string> asked_;  // has(): keys looked for, for suggestions
 };
 
 }  // namespace tooluse::core

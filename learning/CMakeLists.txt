@@ -27,10 +27,13 @@ add_library(learning STATIC
   agents/module_choice.cc
   agents/producer_choice.cc
   agents/module_graph.cc
+  agents/condition_learning.cc
   agents/condition.cc
   agents/flat_agent.cc
   agents/hierarchical_agent.cc
   experiment/exploration_measure.cc
+  experiment/space_grid.cc
+  experiment/goal_space_grids.cc
   experiment/behaviour_measure.cc
   experiment/trial.cc
   experiment/run_writer.cc

@@ -133,6 +133,10 @@ Condition load_condition(const std::string& path) {
   }
   auto doc = core::TableReader::parse_file(path);
   core::TableReader t(*doc, path, "");
+  // A misspelt key first: the checks below would otherwise speak of the key
+  // it was meant to be as missing.
+  t.expect_keys({"description", "architecture", "goals", "module_choice", "epsilon", "choice",
+                 "choice_epsilon", "equals", "learning"});
   Condition c;
   c.file = path;
   c.name = fs::path(path).stem().string();
@@ -170,24 +174,21 @@ Condition load_condition(const std::string& path) {
     if (t.has("epsilon")) c.module_epsilon = epsilon_at(t, "epsilon");
     c.choice = g.choice;
     c.choice_epsilon = g.choice_epsilon;
+    for (const char* k : {"choice", "choice_epsilon"}) {
+      if (t.has(k) && g.choice_space().empty()) {
+        t.fail(k, "no space of '" + g.file +
+                      "' is produced by several modules, so there is nothing to choose");
+      }
+    }
     if (t.has("choice")) c.choice = read_or_fail(t, "choice", parse_producer_choice);
     if (t.has("choice_epsilon")) c.choice_epsilon = epsilon_at(t, "choice_epsilon");
   }
   if (t.has("equals")) c.equals = t.string("equals");
   if (t.has("learning")) {
     core::TableReader l = t.table("learning");
-    if (l.has("rule")) c.learning_rule = read_or_fail(l, "rule", [](const std::string& s) {
-      parse_learning_rule(s);
-      return s;
-    });
-    if (l.has("interest")) c.interest = read_or_fail(l, "interest", [](const std::string& s) {
-      parse_interest_measure(s);
-      return s;
-    });
-    if (l.has("interest_window")) {
-      c.interest_window = static_cast<int>(l.integer_in("interest_window", 1, 100000000));
-    }
-    l.finish();
+    c.learning = read_condition_learning(l, c.kind == AgentKind::hierarchical,
+                                         c.kind == AgentKind::flat &&
+                                             c.flat_goals == FlatGoals::sagg_riac);
   }
   t.finish();
   return c;

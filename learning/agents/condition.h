@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "learning/agents/condition_learning.h"
 #include "learning/agents/module_choice.h"
 #include "learning/agents/module_graph.h"
 #include "learning/agents/producer_choice.h"
@@ -46,11 +47,10 @@ struct Condition {
   // architecture's [choice], or the condition's `choice`).
   ProducerChoice choice = ProducerChoice::interest;
   double choice_epsilon = kProducerEpsilon;
-  // The condition's own learning defaults over the profile's ("" / unset:
-  // the profile's); run and sweep options still win over them.
-  std::string learning_rule;
-  std::string interest;
-  std::optional<int> interest_window;
+  // The file's [learning] table: its own rule, measure and window over the
+  // profile's (run and sweep options still win over the rule and measure),
+  // and the learners' knobs.
+  ConditionLearning learning;
   bool authors = false;  // one of the authors' eight (--conditions authors)
   std::string equals;    // a built-in with the same semantics (identical CSV files), or ""
 };

@@ -9,18 +9,23 @@ namespace tooluse::learning {
 
 namespace {
 
-std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s) {
-  if (goals == FlatGoals::sagg_riac) return std::make_unique<SaggRiac>(s);
+std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s,
+                                             const SaggRiacParams& sagg_riac) {
+  if (goals == FlatGoals::sagg_riac) return std::make_unique<SaggRiac>(s, sagg_riac);
   return std::make_unique<RandomInterest>(s);
 }
 
 }  // namespace
 
 FlatAgent::FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties,
-                     bool clip_noise, bool noise)
+                     bool clip_noise, bool noise, double noise_fraction,
+                     SaggRiacParams sagg_riac)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
-      module_("flat", motor_, space, flat_interest(goals, space), ties, clip_noise, noise) {}
+      module_("flat", motor_, space, flat_interest(goals, space, sagg_riac), ties, clip_noise,
+              noise) {
+  module_.model.set_noise_fraction(noise_fraction);
+}
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   out.babbling = -1;

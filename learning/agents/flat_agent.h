@@ -7,6 +7,7 @@
 #include "learning/agents/agent.h"
 #include "learning/agents/condition.h"
 #include "learning/agents/module.h"
+#include "learning/interest/sagg_riac.h"
 #include "sim/sensory.h"
 
 namespace tooluse::learning {
@@ -14,9 +15,12 @@ namespace tooluse::learning {
 class FlatAgent final : public Agent {
  public:
   // `space`: the module's output space (Condition::flat_space, resolved);
-  // `ties`, `clip_noise`, `noise`: its model's rules (NearestNeighbourModel).
+  // `ties`, `clip_noise`, `noise`, `noise_fraction`: its model's rules
+  // (NearestNeighbourModel); `sagg_riac`: the tree's parameters for
+  // FlatGoals::sagg_riac.
   FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties, bool clip_noise,
-            bool noise = true);
+            bool noise = true, double noise_fraction = NearestNeighbourModel::kNoiseFraction,
+            SaggRiacParams sagg_riac = {});
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

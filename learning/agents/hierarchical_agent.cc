@@ -39,11 +39,13 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
       if (!store) store = std::make_shared<InputRows>(in.size, /*shared=*/true);
       inputs = store;
     }
-    auto interest = std::make_unique<ProgressInterest>(out, params_.interest, params_.window(),
-                                                       params_.competence_floor);
+    auto interest = std::make_unique<ProgressInterest>(
+        out, params_.interest, params_.window(), params_.competence_floor,
+        params_.deviation_neighbours, params_.local_interest_neighbours);
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
                           params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs));
+    modules_.back().model.set_noise_fraction(params_.exploration_noise);
   }
   // The modules a choice picks among, per module whose input several produce
   // (modules_ is complete: the pointers stay valid). A module whose input

@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "learning/agents/choice_ties.h"
-#include "learning/models/neighbour_ties.h"
 #include "learning/interest/progress_interest.h"
+#include "learning/interest/sagg_riac.h"
+#include "learning/models/neighbour_ties.h"
 #include "sim/profile.h"
 
 namespace tooluse::learning {
@@ -46,6 +47,13 @@ struct LearningParams {
   // (SPEC §6): sample steps of the profile, or its last step (the final
   // position).
   std::vector<int> exploration_steps;
+  // The learners' own knobs: a condition file's [learning] table sets them
+  // (condition_learning.h); these defaults are the study's.
+  double exploration_noise = 0.01;      // sigma of the motor noise, a fraction of each dim's range
+  int bootstrap_iterations = 100;       // random motor commands before the condition
+  int deviation_neighbours = ProgressInterest::kDeviationNeighbours;  // k of `deviation`
+  int local_interest_neighbours = ProgressInterest::kLocalNeighbours;  // k of the local interest
+  SaggRiacParams sagg_riac;             // the goals of a flat `sagg-riac` condition
   int window() const {
     return interest == InterestMeasure::progress ? progress_window : deviation_window;
   }

@@ -131,6 +131,34 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
     }
     spaces.finish();
   }
+  if (root.has("grids")) {
+    core::TableReader grids = root.table("grids");
+    for (auto&& [key, node] : grids.raw()) {
+      const std::string name(key.str());
+      core::TableReader t = grids.table(name);
+      DeclaredGrid d{name, {}, {}, grids.line(name)};
+      if (!t.has("cells")) t.fail("cells", "missing: the cells per dimension (one count, or one each)");
+      if (t.raw().get("cells")->is_integer()) {
+        d.cells.push_back(static_cast<int>(t.integer_in("cells", 1, 1000000)));
+      } else {
+        for (std::int64_t c : t.integers("cells")) {
+          if (c < 1 || c > 1000000) {
+            t.fail("cells", "each count must be in 1..1000000, got " + std::to_string(c));
+          }
+          d.cells.push_back(static_cast<int>(c));
+        }
+      }
+      if (t.has("bounds")) {
+        for (const auto& row : t.number_rows("bounds", 2)) {
+          if (!(row[0] < row[1])) t.fail("bounds", "each [min, max] needs min < max");
+          d.bounds.emplace_back(row[0], row[1]);
+        }
+      }
+      t.finish();
+      g->grids.push_back(std::move(d));
+    }
+    grids.finish();
+  }
   std::set<std::string> names;
   std::vector<core::TableReader> module_tables = root.tables("module");
   if (module_tables.empty() || module_tables.size() > kMaxModules) {
@@ -171,6 +199,11 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
   }
   root.finish();
   derive_producers(*g);
+  if (root.has("choice") && g->choice_space().empty()) {
+    fail_at(*g, g->choice_line, "choice",
+            "no space is produced by several modules here, so there is nothing to choose; "
+            "remove [choice]");
+  }
   return g;
 }
 

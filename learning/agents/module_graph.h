@@ -15,6 +15,7 @@
 // the learner, not of the environment.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,17 @@ namespace tooluse::learning {
 struct DeclaredSpace {
   std::string name;
   std::vector<int> columns;  // 1-based, ascending, distinct
+  int line = 0;
+};
+
+// An exploration grid the file declares for a space ([grids.<space>]): the
+// cells per dimension (one count for every dimension, or one each) and,
+// optionally, its bounds (default: the space's). Checked against the layout
+// where the grids are made (learning/experiment/goal_space_grids.h).
+struct DeclaredGrid {
+  std::string space;
+  std::vector<int> cells;
+  std::vector<std::pair<double, double>> bounds;  // empty: the space's own
   int line = 0;
 };
 
@@ -46,6 +58,7 @@ struct ModuleGraph {
   std::string file;  // where it was read (for messages)
   std::string description;
   std::vector<DeclaredSpace> spaces;
+  std::vector<DeclaredGrid> grids;
   std::vector<ModuleSpec> modules;  // in file order: the order of module choice and CSV columns
   ProducerChoice choice = ProducerChoice::interest;  // among several producers of a space
   double choice_epsilon = kProducerEpsilon;

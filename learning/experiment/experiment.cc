@@ -33,25 +33,45 @@ namespace {
 // key ("seed: was 1, now 43"), so that a user sees which argument to change
 // without comparing two long lines. A key the folder lacks is one added by
 // a later tooluse; a folder with only such differences was started by an
-// earlier version, which is said.
-std::string config_differences(const nlohmann::json& old, const nlohmann::json& now) {
-  if (!old.is_object() || !now.is_object()) return "was " + old.dump() + ", now " + now.dump();
-  std::vector<std::string> changed;
-  bool only_added = true;
+// earlier version, which is said. Nested objects by their dotted paths
+// ("profile_values.environment.arm.grasp_tolerance: was 0.1, now 0.2");
+// `only_added` is cleared by any difference but a key `now` adds.
+// A value as a message shows it: numbers in their shortest exact form (1,
+// not 1.0: a profile's 1.0 and 1 read alike).
+// Long objects and arrays (a profile's values) are elided.
+std::string shown(const nlohmann::json& v) {
+  if (v.is_number_float()) return format_number(v.get<double>());
+  std::string text = v.dump();
+  if (text.size() > 80 && v.is_structured()) text = v.is_object() ? "{...}" : "[...]";
+  return text;
+}
+
+void differences(const nlohmann::json& old, const nlohmann::json& now, const std::string& path,
+                 std::vector<std::string>& changed, bool& only_added) {
   for (const auto& [key, value] : now.items()) {
+    const std::string at = path + key;
     if (!old.contains(key)) {
-      changed.push_back(key + ": absent, now " + value.dump());
+      changed.push_back(at + ": absent, now " + shown(value));
+    } else if (old[key].is_object() && value.is_object()) {
+      differences(old[key], value, at + ".", changed, only_added);
     } else if (old[key] != value) {
-      changed.push_back(key + ": was " + old[key].dump() + ", now " + value.dump());
+      changed.push_back(at + ": was " + shown(old[key]) + ", now " + shown(value));
       only_added = false;
     }
   }
   for (const auto& [key, value] : old.items()) {
     if (!now.contains(key)) {
-      changed.push_back(key + ": was " + value.dump() + ", now absent");
+      changed.push_back(path + key + ": was " + shown(value) + ", now absent");
       only_added = false;
     }
   }
+}
+
+std::string config_differences(const nlohmann::json& old, const nlohmann::json& now) {
+  if (!old.is_object() || !now.is_object()) return "was " + old.dump() + ", now " + now.dump();
+  std::vector<std::string> changed;
+  bool only_added = true;
+  differences(old, now, "", changed, only_added);
   std::string list;
   for (std::size_t k = 0; k < changed.size() && k < 8; ++k) list += (k ? "; " : "") + changed[k];
   if (changed.size() > 8) list += "; and " + std::to_string(changed.size() - 8) + " more";
@@ -60,6 +80,15 @@ std::string config_differences(const nlohmann::json& old, const nlohmann::json& 
             "keys: finish it with that version, or start over in a new folder)";
   }
   return list;
+}
+
+// Two configurations that differ in the profile's values alone: the same
+// arguments, with a profile file edited in between.
+bool only_profile_values_differ(nlohmann::json old, nlohmann::json now) {
+  if (!old.is_object() || !now.is_object() || !old.contains("profile_values")) return false;
+  old.erase("profile_values");
+  now.erase("profile_values");
+  return old == now;
 }
 
 nlohmann::json read_json(const fs::path& p) {
@@ -148,6 +177,18 @@ RunResult run_experiment(const RunOptions& options) {
     }
     const nlohmann::json old = read_json(config_path);
     if (old != config) {
+      const sim::Profile& profile = trial.environment().profile();
+      if (only_profile_values_differ(old, config)) {
+        const std::string list = config_differences(old["profile_values"], config["profile_values"]);
+        throw core::InputError(
+            run_finished(out)
+                ? "the run in '" + out.string() + "' finished with other values of the profile '" +
+                      profile.name + "' (" + profile.source + "): " + list +
+                      "; it was edited since: restore it, or use a new folder"
+                : "cannot resume in '" + out.string() + "': the profile '" + profile.name +
+                      "' (" + profile.source + ") differs from the one the run started with: " +
+                      list + "; restore it, or start the run over in a new folder");
+      }
       throw core::InputError("cannot resume in '" + out.string() +
                              "': its config.json differs from these arguments: " +
                              config_differences(old, config));
@@ -189,7 +230,7 @@ RunResult run_experiment(const RunOptions& options) {
   while (!trial.finished()) {
     trial.step();
     checkpoint.append(trial.last());
-    const std::int64_t main_done = trial.completed() - Trial::kBootstrap;
+    const std::int64_t main_done = trial.completed() - trial.bootstrap();
     if (options.checkpoint_every > 0 && main_done > 0 &&
         main_done % options.checkpoint_every == 0 && !trial.finished()) {
       checkpoint.snapshot(trial);

@@ -36,6 +36,12 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
           << t.totals[k] << ',' << format_number(double(row.cells[k]) / double(t.totals[k]))
           << '\n';
       }
+      // The condition's other goal spaces after the study's five.
+      for (std::size_t k = 0; k < t.goal_spaces.size(); ++k) {
+        s << row.iteration << ',' << t.goal_spaces[k] << ',' << row.goal_cells[k] << ','
+          << t.goal_totals[k] << ','
+          << format_number(double(row.goal_cells[k]) / double(t.goal_totals[k])) << '\n';
+      }
     }
     file.commit();
   }

@@ -1,10 +1,12 @@
 #include "learning/experiment/trial.h"
 
 #include <cmath>
+#include <cstdio>
 #include <istream>
 #include <ostream>
 
 #include "core/error.h"
+#include "core/toml_canonical.h"
 #include "learning/agents/flat_agent.h"
 #include "learning/agents/hierarchical_agent.h"
 
@@ -29,14 +31,33 @@ void read_pod(std::istream& in, void* p, std::size_t n) {
 // under the run's options; `rules` is completed with the values in force.
 LearningParams resolve_params(const sim::Profile& profile, const Condition& condition,
                               RuleOptions& rules) {
-  if (rules.learning_rule.empty()) rules.learning_rule = condition.learning_rule;
-  if (rules.interest.empty()) rules.interest = condition.interest;
+  if (rules.learning_rule.empty()) rules.learning_rule = condition.learning.rule;
+  if (rules.interest.empty()) rules.interest = condition.learning.interest;
   LearningParams p = resolve_learning_params(profile, rules);
-  if (condition.interest_window) {
-    (p.interest == InterestMeasure::progress ? p.progress_window : p.deviation_window) =
-        *condition.interest_window;
-  }
+  apply_knobs(condition.learning, p);
   return p;
+}
+
+// The run's options as config.json records them: null where unset.
+nlohmann::json options_json(const RuleOptions& o) {
+  auto text = [](const std::string& v) { return v.empty() ? nlohmann::json() : nlohmann::json(v); };
+  return {{"learning_rule", text(o.learning_rule)},
+          {"interest", text(o.interest)},
+          {"neighbour_ties", text(o.neighbour_ties)},
+          {"choice_ties", text(o.choice_ties)},
+          {"motor_clip", text(o.motor_clip)},
+          {"competence_floor",
+           o.competence_floor ? nlohmann::json(*o.competence_floor) : nlohmann::json()}};
+}
+
+// FNV-1a 64 of a JSON value's compact text (keys sorted), in hex.
+std::string json_fingerprint(const nlohmann::json& j) {
+  const std::string text = j.dump();
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + hex;
 }
 
 }  // namespace
@@ -56,6 +77,7 @@ void validate(const TrialConfig& c) {
 
 Trial::Trial(const TrialConfig& config)
     : config_(config),
+      given_rules_(config.rules),
       condition_((validate(config), learning::condition(config.condition))),
       env_(sim::load_profile(config.profile), sim::parse_engine_kind(config.engine),
            contact_of(config)),
@@ -74,7 +96,8 @@ Trial::Trial(const TrialConfig& config)
         condition_.flat_goals,
         resolve_space(g, env_.layout(), env_.motor_dims(), condition_.flat_space, m.line),
         env_.motor_dims(), TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
-        params_.motor_clip == MotorClip::inverse, m.noise);
+        params_.motor_clip == MotorClip::inverse, m.noise, params_.exploration_noise,
+        params_.sagg_riac);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
                                                  env_.layout(), rest_sensory_, config_.seed);
@@ -87,17 +110,30 @@ Trial::Trial(const TrialConfig& config)
     }
   }
   for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) tables_.totals[s] = exploration_.total(s);
+  goal_grids_ = goal_space_grids(condition_, env_.layout(), env_.motor_dims());
+  for (const GoalSpaceGrid& g : goal_grids_) {
+    tables_.goal_spaces.push_back(g.space.name);
+    tables_.goal_totals.push_back(g.grid.total());
+  }
 }
 
 nlohmann::json Trial::resolved_json() const {
   nlohmann::json j;
   const bool hierarchical = condition_.kind == AgentKind::hierarchical;
   const bool chooses = hierarchical && !condition_.graph->choice_space().empty();
-  j["profile"] = env_.profile().name;
+  const bool sagg = !hierarchical && condition_.flat_goals == FlatGoals::sagg_riac;
+  const sim::Profile& profile = env_.profile();
+  j["profile"] = profile.name;
+  // Every value of the profile, so that the folder alone says which
+  // environment and learning defaults ran (two files of one name differ).
+  j["profile_values"] = core::canonical_json(*profile.document);
   j["condition"] = condition_.name;
   j["condition_description"] = condition_.description;
   j["engine"] = std::string(sim::to_string(env_.engine()));
   j["contact"] = config_.contact.empty() ? nlohmann::json() : nlohmann::json(config_.contact);
+  // The rules in force, then the run's options as given: with the profile's
+  // values they are the setting a sweep's flags chose, apart from what the
+  // condition's own [learning] keys decide.
   j["learning_rule"] = config_.rules.learning_rule;
   j["interest"] = config_.rules.interest;
   j["interest_window"] = params_.window();
@@ -108,6 +144,7 @@ nlohmann::json Trial::resolved_json() const {
   j["neighbour_ties"] = config_.rules.neighbour_ties;
   j["choice_ties"] = config_.rules.choice_ties;
   j["motor_clip"] = config_.rules.motor_clip;
+  j["rule_options"] = options_json(given_rules_);
   j["exploration_steps"] = params_.exploration_steps;
   j["goal_space"] = hierarchical ? nlohmann::json() : nlohmann::json(condition_.flat_space);
   j["module_choice"] = hierarchical
@@ -115,29 +152,56 @@ nlohmann::json Trial::resolved_json() const {
                            : nlohmann::json();
   j["tool_choice"] =
       chooses ? nlohmann::json(std::string(to_string(condition_.choice))) : nlohmann::json();
-  if (!condition_.builtin) {
-    // A condition from a user's file: what ran, resolved, so that the run
-    // folder alone says it (the built-ins' names say it, and their
-    // config.json keeps the keys it always had).
-    j["condition_file"] = condition_.file;
-    static const char* goals[] = {"motor-babbling", "random", "sagg-riac"};
-    j["goals"] = hierarchical ? nlohmann::json()
-                              : nlohmann::json(goals[static_cast<int>(condition_.flat_goals)]);
-    j["architecture"] = to_json(*condition_.graph, env_.layout(), env_.motor_dims());
-    j["module_epsilon"] = hierarchical ? nlohmann::json(condition_.module_epsilon) : nlohmann::json();
-    j["choice_epsilon"] = chooses ? nlohmann::json(condition_.choice_epsilon) : nlohmann::json();
-  }
-  j["bootstrap_iterations"] = kBootstrap;
+  // What ran, resolved, for a built-in as for a user's file: the folder
+  // alone says it, and the report tells two conditions of one name apart.
+  if (!condition_.builtin) j["condition_file"] = condition_.file;
+  static const char* goals[] = {"motor-babbling", "random", "sagg-riac"};
+  j["goals"] = hierarchical ? nlohmann::json()
+                            : nlohmann::json(goals[static_cast<int>(condition_.flat_goals)]);
+  j["architecture"] = to_json(*condition_.graph, env_.layout(), env_.motor_dims());
+  j["module_epsilon"] = hierarchical ? nlohmann::json(condition_.module_epsilon) : nlohmann::json();
+  j["choice_epsilon"] = chooses ? nlohmann::json(condition_.choice_epsilon) : nlohmann::json();
+  j["condition_learning"] = to_json(condition_.learning);
+  // The learners' knobs in force (docs/experiments.md): null where the
+  // condition has no such part.
+  j["exploration_noise"] = params_.exploration_noise;
+  j["deviation_neighbours"] =
+      hierarchical ? nlohmann::json(params_.deviation_neighbours) : nlohmann::json();
+  j["local_interest_neighbours"] =
+      hierarchical ? nlohmann::json(params_.local_interest_neighbours) : nlohmann::json();
+  j["sagg_riac"] = sagg ? nlohmann::json{{"split_size", params_.sagg_riac.max_goals_per_leaf},
+                                         {"max_depth", params_.sagg_riac.max_depth},
+                                         {"progress_window", params_.sagg_riac.progress_goals},
+                                         {"split_candidates",
+                                          params_.sagg_riac.random_split_values},
+                                         {"temperature", params_.sagg_riac.temperature}}
+                        : nlohmann::json();
+  j["bootstrap_iterations"] = bootstrap();
+  j["exploration_grids"] = to_json(goal_grids_);
+  j["condition_fingerprint"] = condition_fingerprint(j);
   j["iterations"] = config_.iterations;
   j["seed"] = config_.seed;
   j["measure_every"] = config_.measure_every;
   return j;
 }
 
+std::string condition_fingerprint(const nlohmann::json& config) {
+  nlohmann::json c = nlohmann::json::object();
+  const nlohmann::json& arch = config.at("architecture");
+  c["modules"] = arch.at("modules");
+  c["choice_space"] = arch.at("choice_space");
+  for (const char* key : kConditionKeys) c[key] = config.at(key);
+  const nlohmann::json& own = config.at("condition_learning");
+  for (const char* key : {"rule", "interest", "interest_window"}) {
+    c[key] = own.contains(key) ? own[key] : nlohmann::json();
+  }
+  return json_fingerprint(c);
+}
+
 void Trial::step() {
   IterationRecord& r = record_;
-  r.bootstrap = completed_ < kBootstrap;
-  r.iteration = r.bootstrap ? completed_ + 1 : completed_ - kBootstrap + 1;
+  r.bootstrap = completed_ < bootstrap();
+  r.iteration = r.bootstrap ? completed_ + 1 : completed_ - bootstrap() + 1;
   agent_->produce(r.bootstrap, random_, r.production);
   env_.execute(r.production.motor, false, outcome_);
   r.sensory = outcome_.sensory;
@@ -147,9 +211,9 @@ void Trial::step() {
 }
 
 void Trial::replay(const IterationRecord& r) {
-  const bool bootstrap = completed_ < kBootstrap;
-  const std::int64_t iteration = bootstrap ? completed_ + 1 : completed_ - kBootstrap + 1;
-  if (r.bootstrap != bootstrap || r.iteration != iteration) {
+  const bool in_bootstrap = completed_ < bootstrap();
+  const std::int64_t iteration = in_bootstrap ? completed_ + 1 : completed_ - bootstrap() + 1;
+  if (r.bootstrap != in_bootstrap || r.iteration != iteration) {
     throw core::InputError("checkpoint: the dataset log is out of order at iteration " +
                            std::to_string(completed_ + 1));
   }
@@ -159,11 +223,17 @@ void Trial::replay(const IterationRecord& r) {
 }
 
 void Trial::measure(const IterationRecord& r, bool replaying) {
+  // Without a bootstrap, iteration 0's rows (nothing reached, no interest
+  // yet) come before the first iteration is counted.
+  if (completed_ == 0 && bootstrap() == 0) measure_rows(0, replaying);
   ++completed_;
   exploration_.observe(r.final, r.sensory);
+  for (GoalSpaceGrid& g : goal_grids_) {
+    g.grid.observe(g.space.values(r.production.motor, r.sensory, scratch_));
+  }
   behaviour_.observe(r.final);
   const std::int64_t main_iteration = r.bootstrap ? 0 : r.iteration;
-  const bool window_end = r.bootstrap ? r.iteration == kBootstrap
+  const bool window_end = r.bootstrap ? r.iteration == bootstrap()
                                       : (r.iteration % BehaviourMeasure::kWindow == 0 ||
                                          r.iteration == config_.iterations);
   if (window_end) {
@@ -182,22 +252,38 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
       tables_.choices.push_back({r.iteration, r.production.choice, r.production.choice_point});
     }
   }
-  const bool end_of_bootstrap = r.bootstrap && r.iteration == kBootstrap;
-  if (end_of_bootstrap || (!r.bootstrap && (main_iteration % config_.measure_every == 0 ||
-                                            main_iteration == config_.iterations))) {
-    ExplorationRow row{main_iteration, {}};
-    for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) row.cells[s] = exploration_.cells(s);
-    tables_.exploration.push_back(row);
+  const bool end_of_bootstrap = r.bootstrap && r.iteration == bootstrap();
+  if (end_of_bootstrap) {
+    measure_rows(0, replaying);
+  } else if (!r.bootstrap) {
+    const bool exploration_row =
+        main_iteration % config_.measure_every == 0 || main_iteration == config_.iterations;
+    if (exploration_row) push_exploration_row(main_iteration);
+    if (main_iteration % kInterestEvery == 0 || main_iteration == config_.iterations) {
+      push_interest_row(main_iteration, replaying);
+    }
   }
+}
+
+void Trial::measure_rows(std::int64_t main_iteration, bool replaying) {
+  push_exploration_row(main_iteration);
+  push_interest_row(main_iteration, replaying);
+}
+
+void Trial::push_exploration_row(std::int64_t main_iteration) {
+  ExplorationRow row{main_iteration, {}, {}};
+  for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) row.cells[s] = exploration_.cells(s);
+  for (const GoalSpaceGrid& g : goal_grids_) row.goal_cells.push_back(g.grid.cells());
+  tables_.exploration.push_back(std::move(row));
+}
+
+void Trial::push_interest_row(std::int64_t main_iteration, bool replaying) {
   // Interests are derived state: a replay restores their rows from the
   // snapshot instead.
-  if (hierarchical && !replaying &&
-      (end_of_bootstrap || (!r.bootstrap && (main_iteration % kInterestEvery == 0 ||
-                                             main_iteration == config_.iterations)))) {
-    InterestRow row{main_iteration, {}};
-    agent_->interests(row.interests);
-    tables_.interests.push_back(std::move(row));
-  }
+  if (condition_.kind != AgentKind::hierarchical || replaying) return;
+  InterestRow row{main_iteration, {}};
+  agent_->interests(row.interests);
+  tables_.interests.push_back(std::move(row));
 }
 
 void Trial::save_state(std::ostream& out) const {

@@ -1,5 +1,6 @@
 #pragma once
-// One trial (SPEC §5): 100 iterations of random motor babbling, then N
+// One trial (SPEC §5): 100 iterations of random motor babbling (or the
+// condition's bootstrap_iterations), then N
 // iterations of a condition, with the measures of SPEC §6. A trial is fully
 // determined by its resolved configuration.
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "learning/experiment/behaviour_measure.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/exploration_measure.h"
+#include "learning/experiment/goal_space_grids.h"
 #include "learning/agents/learning_params.h"
 #include "learning/models/random.h"
 #include "sim/environment.h"
@@ -46,6 +48,7 @@ struct IterationRecord {
 struct ExplorationRow {
   std::int64_t iteration = 0;
   std::array<int, ExplorationMeasure::kSpaces> cells{};
+  std::vector<std::int64_t> goal_cells;  // per goal-space grid (TrialTables::goal_spaces)
 };
 struct BehaviourRow {
   bool bootstrap = false;
@@ -73,6 +76,9 @@ struct SpherePositionRow {
 struct TrialTables {
   std::vector<ExplorationRow> exploration;
   std::array<int, ExplorationMeasure::kSpaces> totals{};
+  // The goal spaces measured beyond the five, and their grids' cells.
+  std::vector<std::string> goal_spaces;
+  std::vector<std::int64_t> goal_totals;
   std::vector<BehaviourRow> behaviours;
   std::vector<InterestRow> interests;
   std::vector<std::int8_t> babbling;  // per main iteration; -1 none
@@ -82,9 +88,20 @@ struct TrialTables {
   std::vector<SpherePositionRow> sphere_positions;
 };
 
+// The keys of config.json that, with the architecture's modules and the
+// condition file's own rule, measure and window, make a condition what it
+// is: condition_fingerprint() hashes them, whatever the condition's name,
+// file or description.
+inline constexpr const char* kConditionKeys[] = {
+    "goals",          "module_choice",        "module_epsilon",
+    "tool_choice",    "choice_epsilon",       "exploration_noise",
+    "bootstrap_iterations", "deviation_neighbours", "local_interest_neighbours",
+    "sagg_riac"};
+// "fnv1a64:<hex>" of those values of a run's configuration.
+std::string condition_fingerprint(const nlohmann::json& config);
+
 class Trial {
  public:
-  static constexpr int kBootstrap = 100;
   static constexpr int kInterestEvery = 100;
 
   explicit Trial(const TrialConfig& config);
@@ -96,7 +113,10 @@ class Trial {
   const LearningParams& params() const { return params_; }
 
   std::int64_t completed() const { return completed_; }  // bootstrap included
-  std::int64_t total() const { return kBootstrap + config_.iterations; }
+  // The iterations of random motor babbling before the condition (100, or
+  // the condition file's bootstrap_iterations).
+  std::int64_t bootstrap() const { return params_.bootstrap_iterations; }
+  std::int64_t total() const { return bootstrap() + config_.iterations; }
   bool finished() const { return completed_ >= total(); }
 
   // One iteration (SPEC §4.7); last() is its record.
@@ -120,8 +140,14 @@ class Trial {
 
  private:
   void measure(const IterationRecord& r, bool replaying);
+  // The rows of a measurement iteration: exploration, and the interests of
+  // a hierarchy (not while replaying: the snapshot holds them).
+  void measure_rows(std::int64_t main_iteration, bool replaying);
+  void push_exploration_row(std::int64_t main_iteration);
+  void push_interest_row(std::int64_t main_iteration, bool replaying);
 
   TrialConfig config_;
+  RuleOptions given_rules_;  // the run's options as given, before the defaults
   Condition condition_;
   sim::Environment env_;
   LearningParams params_;
@@ -129,6 +155,7 @@ class Trial {
   std::unique_ptr<Agent> agent_;
   Random random_;
   ExplorationMeasure exploration_;
+  std::vector<GoalSpaceGrid> goal_grids_;
   BehaviourMeasure behaviour_;
   TrialTables tables_;
   std::int64_t completed_ = 0;

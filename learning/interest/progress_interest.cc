@@ -27,11 +27,13 @@ std::string_view to_string(InterestMeasure m) {
 }
 
 ProgressInterest::ProgressInterest(SpaceDef space, InterestMeasure measure, int window,
-                                   double floor)
+                                   double floor, int deviation_k, int local_k)
     : space_(std::move(space)),
       measure_(measure),
       window_(window),
       floor_(floor),
+      deviation_k_(deviation_k),
+      local_k_(local_k),
       diagonal_(space_.diagonal()),
       goals_(space_.size, false) {}
 
@@ -64,8 +66,8 @@ double ProgressInterest::instantaneous(std::span<const double> goal,
     return std::abs(c - plain_competence(goal, reached(n.id), diagonal_));
   }
   double mu;
-  if (stored() > static_cast<std::size_t>(kDeviationNeighbours)) {
-    goals_.knn(goal, kDeviationNeighbours, scratch_);
+  if (stored() > static_cast<std::size_t>(deviation_k_)) {
+    goals_.knn(goal, deviation_k_, scratch_);
     double s = 0;
     for (const Neighbour& n : scratch_) s += competences_[n.id];
     mu = s / double(scratch_.size());
@@ -90,8 +92,8 @@ void ProgressInterest::append(std::span<const double> goal, std::span<const doub
 
 double ProgressInterest::local_interest(std::span<const double> point) const {
   values_.clear();
-  if (stored() > static_cast<std::size_t>(kLocalNeighbours)) {
-    goals_.knn(point, kLocalNeighbours, scratch_);
+  if (stored() > static_cast<std::size_t>(local_k_)) {
+    goals_.knn(point, local_k_, scratch_);
     std::sort(scratch_.begin(), scratch_.end(),
               [](const Neighbour& a, const Neighbour& b) { return a.id < b.id; });  // by time
     for (const Neighbour& n : scratch_) values_.push_back(competences_[n.id]);

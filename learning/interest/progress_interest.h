@@ -23,8 +23,11 @@ std::string_view to_string(InterestMeasure m);
 
 class ProgressInterest final : public InterestModel {
  public:
-  // `floor`: the deviation measure's competence floor (SPEC §4.3).
-  ProgressInterest(SpaceDef space, InterestMeasure measure, int window, double floor);
+  // `floor`: the deviation measure's competence floor (SPEC §4.3);
+  // `deviation_k`: the neighbours whose mean competence `deviation` compares
+  // with; `local_k`: the neighbours of local_interest().
+  ProgressInterest(SpaceDef space, InterestMeasure measure, int window, double floor,
+                   int deviation_k = kDeviationNeighbours, int local_k = kLocalNeighbours);
 
   void sample_goal(Random& random, std::vector<double>& goal) override;
   void update(std::span<const double> goal, std::span<const double> reached,
@@ -42,6 +45,7 @@ class ProgressInterest final : public InterestModel {
   std::size_t stored() const { return competences_.size(); }
   double stored_competence(std::size_t i) const { return competences_[i]; }
 
+  // The study's neighbour counts (condition files may set others).
   static constexpr int kDeviationNeighbours = 20;
   static constexpr int kLocalNeighbours = 10;
 
@@ -56,6 +60,8 @@ class ProgressInterest final : public InterestModel {
   InterestMeasure measure_;
   int window_;
   double floor_;
+  int deviation_k_;
+  int local_k_;
   double diagonal_;
   double interest_ = 0;
   NearestIndex goals_;                 // every goal, copies included

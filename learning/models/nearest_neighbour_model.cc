@@ -117,7 +117,7 @@ void NearestNeighbourModel::take_input(std::uint32_t pair, Random& random,
   if (!explore_) return;
   for (int j = 0; j < input_.size; ++j) {
     const sim::Interval& b = input_.bounds[j];
-    out[j] += kNoiseFraction * b.width() * random.normal();
+    out[j] += noise_fraction_ * b.width() * random.normal();
     if (clip_noise_) out[j] = b.clip(out[j]);
   }
 }

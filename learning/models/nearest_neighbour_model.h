@@ -43,8 +43,9 @@ class NearestNeighbourModel {
   // built on first use: the learning loop never asks for it.
   std::vector<double> forward(std::span<const double> x) const;
   // Empty model: uniform in the input bounds (one draw per dim). Else the x
-  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j = 0.01 (max_j - min_j)
-  // per dim in explore mode, clipped to the input bounds unless !clip_noise.
+  // of the nearest stored y (its copy by the tie rule), plus noise sigma_j =
+  // noise_fraction() (max_j - min_j) per dim in explore mode, clipped to the
+  // input bounds unless !clip_noise.
   // Returns the id of the pair whose x was taken, kNoPair for an empty model.
   // `drawn`: the goal was drawn at random, not taken from a store, so the
   // index does not look for it among its points first (the same answer:
@@ -106,7 +107,11 @@ class NearestNeighbourModel {
     return ys_index_.point(static_cast<std::uint32_t>(i));
   }
 
-  static constexpr double kNoiseFraction = 0.01;  // of each input dim's range
+  // The exploration noise's sigma as a fraction of each input dim's range:
+  // the study's 0.01 unless a condition sets its own (before the first inverse).
+  static constexpr double kNoiseFraction = 0.01;
+  double noise_fraction() const { return noise_fraction_; }
+  void set_noise_fraction(double fraction) { noise_fraction_ = fraction; }
 
  private:
   SpaceDef input_;
@@ -114,6 +119,7 @@ class NearestNeighbourModel {
   bool explore_;
   TieBreaker ties_;
   bool clip_noise_;
+  double noise_fraction_ = kNoiseFraction;
   std::shared_ptr<InputRows> xs_;
   const NearestNeighbourModel* producer_ = nullptr;  // read_inputs_from()
   // Where each pair's input is, when xs_ is shared or there is a producer

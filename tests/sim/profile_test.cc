@@ -98,7 +98,7 @@ TEST(Profile, NameOrPath) {
 TEST(Profile, UnknownKeyIsAnErrorWithFileLineAndKey) {
   std::string path = edited_profile("dt = 0.04", "dt = 0.04\ndtt = 1.0");
   EXPECT_EQ(load_error(path), path + ":" + std::to_string(line_of("dt = 0.04") + 1) +
-                                  ": environment.dmp.dtt: unknown key");
+                                  ": environment.dmp.dtt: unknown key (did you mean 'dt'?)");
 }
 
 TEST(Profile, MissingKeyNamesItsTable) {

@@ -1,0 +1,114 @@
+#include "learning/experiment/goal_space_grids.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "learning/agents/module_graph.h"
+#include "learning/experiment/exploration_measure.h"
+
+namespace tooluse::learning {
+
+namespace {
+
+[[noreturn]] void fail_at(const ModuleGraph& g, int line, const std::string& key,
+                          const std::string& message) {
+  throw core::InputError(g.file + ":" + std::to_string(line) + ": " + key + ": " + message);
+}
+
+bool study_space(const std::string& name) {
+  const auto& five = ExplorationMeasure::names();
+  return std::find(five.begin(), five.end(), name) != five.end();
+}
+
+GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const DeclaredGrid* d,
+                        int line) {
+  const int dims = space.size;
+  std::vector<int> cells(dims, SpaceGrid::default_cells(dims));
+  std::vector<sim::Interval> bounds = space.bounds;
+  if (d) {
+    const std::string key = "grids." + d->space;
+    if (space.motor) fail_at(g, d->line, key, "the motor space has no exploration grid");
+    if (d->cells.size() == 1) {
+      cells.assign(dims, d->cells[0]);
+    } else if (static_cast<int>(d->cells.size()) == dims) {
+      cells = d->cells;
+    } else {
+      fail_at(g, d->line, key + ".cells",
+              "give one count for every dimension or one for each of the " +
+                  std::to_string(dims) + " dimensions of '" + d->space + "', not " +
+                  std::to_string(d->cells.size()));
+    }
+    if (!d->bounds.empty()) {
+      if (static_cast<int>(d->bounds.size()) != dims) {
+        fail_at(g, d->line, key + ".bounds",
+                "give [min, max] for each of the " + std::to_string(dims) + " dimensions of '" +
+                    d->space + "', not " + std::to_string(d->bounds.size()));
+      }
+      for (int j = 0; j < dims; ++j) bounds[j] = {d->bounds[j].first, d->bounds[j].second};
+    }
+  }
+  std::uint64_t total = 1;
+  for (int c : cells) {
+    if (total > SpaceGrid::kMaxCells / static_cast<std::uint64_t>(c)) {
+      fail_at(g, line, d ? "grids." + d->space + ".cells" : "space '" + space.name + "'",
+              "the grid of '" + space.name + "' would have more than 2^62 cells" +
+                  (d ? "" : " by default: declare one under [grids]"));
+    }
+    total *= static_cast<std::uint64_t>(c);
+  }
+  return {space, SpaceGrid(space.name, std::move(cells), std::move(bounds))};
+}
+
+}  // namespace
+
+std::vector<GoalSpaceGrid> goal_space_grids(const Condition& condition,
+                                            const sim::SensoryLayout& layout, int motor_dims) {
+  const ModuleGraph& g = *condition.graph;
+  for (const DeclaredGrid& d : g.grids) {
+    if (study_space(d.space)) {
+      fail_at(g, d.line, "grids." + d.space,
+              "the study's grids of hand, stick1, stick2, object and boxes are fixed; declare "
+              "the same columns under another name in [spaces] for a grid of your own");
+    }
+  }
+  // The spaces babbled in, in file order, then the others declared.
+  std::vector<std::pair<std::string, int>> names;  // name, line
+  auto add = [&](const std::string& name, int line) {
+    for (const auto& [n, l] : names) {
+      if (n == name) return;
+    }
+    names.emplace_back(name, line);
+  };
+  if (condition.kind == AgentKind::hierarchical) {
+    for (const ModuleSpec& m : g.modules) add(m.output, m.line);
+  } else if (condition.flat_goals != FlatGoals::none) {
+    add(condition.flat_space, g.modules.front().line);
+  }
+  for (const DeclaredGrid& d : g.grids) add(d.space, d.line);
+  std::vector<GoalSpaceGrid> out;
+  for (const auto& [name, line] : names) {
+    if (study_space(name)) continue;
+    const DeclaredGrid* declared = nullptr;
+    for (const DeclaredGrid& d : g.grids) {
+      if (d.space == name) declared = &d;
+    }
+    out.push_back(
+        make_grid(g, resolve_space(g, layout, motor_dims, name, line), declared, line));
+  }
+  return out;
+}
+
+nlohmann::json to_json(const std::vector<GoalSpaceGrid>& grids) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GoalSpaceGrid& s : grids) {
+    nlohmann::json bounds = nlohmann::json::array();
+    for (const sim::Interval& b : s.grid.bounds()) bounds.push_back({b.min, b.max});
+    out.push_back({{"space", s.space.name},
+                   {"cells", s.grid.cells_per_dimension()},
+                   {"bounds", bounds},
+                   {"total", s.grid.total()}});
+  }
+  return out;
+}
+
+}  // namespace tooluse::learning
