@@ -31,7 +31,7 @@ CONDITIONS = ["F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-R
               "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"]
 MOVED_BY = [1000, 5000, 10000, 20000]
 FIGURE_CHECKPOINTS = [20000, 50000, 100000]
-BOOTSTRAP = 100
+BOOTSTRAP = 100  # runs made before config.json recorded bootstrap_iterations
 # The object grid of SPEC §6 (learning/experiment/exploration_measure.h), with the
 # cogsci2016 profile's sphere bounds.
 GRID, GRID_MIN, CELL, SPHERE_BOUNDS, REST = 100, -2.0, 0.04, (-2.0, 2.0), (0.0, 1.2)
@@ -63,9 +63,10 @@ class ObjectHistory:
 
 def object_history(run: Run, checkpoints: list[int]) -> ObjectHistory:
     s = run.tables["sphere_positions"]
+    bootstrap = int(run.config.get("bootstrap_iterations", BOOTSTRAP))
     main = (s["phase"] == "main").to_numpy()
     # Movements 1..100 of the bootstrap, then 100 + i for main iteration i.
-    when = np.where(main, s["iteration"].to_numpy() + BOOTSTRAP, s["iteration"].to_numpy())
+    when = np.where(main, s["iteration"].to_numpy() + bootstrap, s["iteration"].to_numpy())
     keys = _cells(s["x"].to_numpy(float)) * GRID + _cells(s["y"].to_numpy(float))
     rest = int(_cells(np.array([REST[0]]))[0] * GRID + _cells(np.array([REST[1]]))[0])
     order = np.argsort(when, kind="stable")
@@ -76,7 +77,7 @@ def object_history(run: Run, checkpoints: list[int]) -> ObjectHistory:
     rest_moved_first = when[first[distinct == rest]] if (distinct == rest).any() else None
     cells = {}
     for c in checkpoints:
-        end = c + BOOTSTRAP  # movements 1..end
+        end = c + bootstrap  # movements 1..end
         n = int(np.searchsorted(when, end, side="right"))  # of them, moved the sphere
         count = int(np.searchsorted(first_when, end, side="right"))
         # Some movement up to c left the sphere at rest: the rest cell, unless a
@@ -96,13 +97,27 @@ def object_history(run: Run, checkpoints: list[int]) -> ObjectHistory:
     return ObjectHistory(cells=cells, first_move=first)
 
 
+def _builtin(runs: list[Run]) -> bool:
+    """Runs of the built-in condition of that name (not a user's file named so)."""
+    return all("condition_file" not in r.config for r in runs)
+
+
 def applies(setting_profile: str, by_condition: dict[str, list[Run]],
             reference: pd.DataFrame) -> list[str]:
-    """The authors' conditions of a setting that the reference data cover."""
+    """The authors' conditions of a setting that the reference data cover:
+    the built-ins of their names (a user's file of that name is another
+    condition)."""
     if setting_profile != PROFILE:
         return []
     known = set(reference["condition"])
-    return [c for c in by_condition if c in known]
+    return [c for c, rs in by_condition.items() if c in known and _builtin(rs)]
+
+
+def without_reference(by_condition: dict[str, list[Run]], reference: pd.DataFrame) -> list[str]:
+    """The authors' conditions of a setting that their published data do not
+    cover (F-AGB and H-RGB-P-AMB-RTC: configurations saved, no results)."""
+    known = set(reference["condition"])
+    return [c for c in CONDITIONS if c in by_condition and c not in known]
 
 
 def _iqr(v: np.ndarray) -> str:

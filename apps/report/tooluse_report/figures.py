@@ -58,17 +58,24 @@ def exploration_curves(runs: list[Run]) -> pd.DataFrame:
     return out.reset_index()
 
 
-def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str) -> None:
-    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), 3.4))
-    for ax, space in zip(axes, SPACES):
+def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str,
+                     spaces: list[str] | None = None) -> None:
+    """One panel per space: the study's five, then the conditions' other goal
+    spaces (`spaces`), each with the conditions that measured it."""
+    spaces = spaces or SPACES
+    fig, axes = plt.subplots(1, len(spaces), figsize=(4.0 * len(spaces), 3.4), squeeze=False)
+    axes = axes[0]
+    for ax, space in zip(axes, spaces):
         for cond in ordered_conditions(by_condition):
             c = exploration_curves(by_condition[cond])
             c = c[c["space"] == space]
+            if c.empty:
+                continue
             colour = colour_of(cond)
             ax.plot(c["iteration"], c["mean"], label=cond, color=colour, lw=1.6)
             ax.fill_between(c["iteration"], c["mean"] - c["std"], c["mean"] + c["std"],
                             color=colour, alpha=0.18, lw=0)
-        ax.set_title(SPACE_TITLES[space])
+        ax.set_title(SPACE_TITLES.get(space, space))
         ax.set_xlabel("iterations")
         ax.grid(alpha=0.3)
         ax.ticklabel_format(axis="x", style="sci", scilimits=(3, 3))
@@ -122,7 +129,9 @@ def fig5_tools(runs: dict[str, Run], path: Path, max_points: int = 20000) -> Non
             t = t.iloc[np.linspace(0, len(t) - 1, max_points).astype(int)]
         for tool, rows in t.groupby("tool"):
             label = "long stick (stick 1)" if tool == "stick1" else "short stick (stick 2)"
-            ax.scatter(rows["goal_x"], rows["goal_y"], s=2, alpha=0.35, lw=0,
+            # Dots large and opaque enough to read at the page's size (at s=2,
+            # alpha 0.35 they vanished against the boxes).
+            ax.scatter(rows["goal_x"], rows["goal_y"], s=7, alpha=0.6, lw=0,
                        color=TOOL_COLOURS.get(tool, "k"), label=label)
         _draw_boxes(ax)
         ax.add_patch(plt.Circle((0, 0), 1.3, fill=False, ls="--", lw=0.8, ec="k"))
@@ -130,7 +139,7 @@ def fig5_tools(runs: dict[str, Run], path: Path, max_points: int = 20000) -> Non
         ax.set_ylim(-2, 2)
         ax.set_aspect("equal")
         ax.set_title(f"{cond} (seed {runs[cond].seed}): tool chosen for each goal")
-        ax.legend(fontsize=7, loc="lower left", markerscale=4)
+        ax.legend(fontsize=7, loc="lower left", markerscale=2)
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
     plt.close(fig)

@@ -4,6 +4,7 @@ REPORT/report.md with its figures and tables (default REPORT = DIR/report)."""
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -15,8 +16,8 @@ import numpy as np
 import pandas as pd
 
 from . import authors, claims, figures, tables
-from .runs import (SETTING_KEYS, SPACES, ReportError, Run, check_number, find_runs,
-                   group_by_setting, median_trial, read_json, setting_label)
+from .runs import (SPACES, ReportError, Run, check_number, find_runs, group_by_setting,
+                   median_trial, read_json, seeds_text)
 
 def _slug(label: str) -> str:
     return "".join(ch if ch.isalnum() else "-" for ch in label).strip("-").lower()
@@ -69,10 +70,13 @@ def _default_assets() -> Path:
     return here.parents[3] / "assets"
 
 
-def _tests_and_claims(tests: pd.DataFrame, out_tables: dict[str, pd.DataFrame]) -> list[str]:
-    """The U tests of the draft's pairs and its claims (when any pair is present)."""
+def _tests_and_claims(tests: pd.DataFrame, out_tables: dict[str, pd.DataFrame],
+                      how: str) -> list[str]:
+    """The U tests of the chosen pairs and the draft's claims (when any of
+    its pairs is present)."""
     md: list[str] = []
     md += ["### Mann-Whitney U tests (final exploration)", "",
+           f"Pairs: {how}. "
            "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
            "column says which one scipy used (exact for small samples without ties, otherwise "
            "the normal approximation with tie and continuity corrections). `p_holm`: "
@@ -136,68 +140,101 @@ def _authors_section(label: str, slug: str, by_condition: dict[str, list[Run]],
 
 def _conditions_table(by_condition: dict[str, list[Run]], conds: list[str]) -> list[str]:
     """What each condition is, from its runs' config.json: the description,
-    and for a user's condition file its path and modules."""
-    rows = ["| condition | description | modules | trials |", "|---|---|---|---|"]
+    its file (a user's) or built-in, what it is (the fingerprint that tells
+    two conditions of one name apart), its modules, the keys of its own
+    [learning] table, its trials and their seeds."""
+    rows = ["| condition | description | modules | own learning keys | trials | seeds |",
+            "|---|---|---|---|---|---|"]
     for c in conds:
         config = by_condition[c][0].config
         text = str(config.get("condition_description", "")).replace("|", "\\|")
         if config.get("condition_file"):
             text += f" (file `{config['condition_file']}`)"
+        fp = config.get("condition_fingerprint")
+        if isinstance(fp, str):
+            text += f" `{fp.split(':')[-1][:8]}`"
         arch = config.get("architecture")
         modules = ", ".join(f"{m['name']}: {m['input']} -> {m['output']}"
                             for m in arch["modules"]) if isinstance(arch, dict) else "built-in"
-        rows.append(f"| {c} | {text} | {modules} | {len(by_condition[c])} |")
+        own = config.get("condition_learning") or {}
+        own_text = ", ".join(f"{k} = {json.dumps(v)}" for k, v in own.items()) if own else ""
+        rows.append(f"| {c} | {text} | {modules} | {own_text.replace('|', '/')} | "
+                    f"{len(by_condition[c])} | {seeds_text(r.seed for r in by_condition[c])} |")
     return rows + [""]
 
 
 def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
-             scene_note: list[str], profile: str = "",
-             reference: pd.DataFrame | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
+             profile: str = "", reference: pd.DataFrame | None = None,
+             choice: dict | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
+    """One setting's section. `choice`: the pairs to test (--reference,
+    --pairs), else the draft's where its conditions ran, and all others."""
     slug = _slug(label)
     md = [f"## {label}", ""]
     conds = figures.ordered_conditions(by_condition)
     trials = {c: len(by_condition[c]) for c in conds}
-    seeds = sorted({r.seed for rs in by_condition.values() for r in rs})
+    seeds = [r.seed for rs in by_condition.values() for r in rs]
     md.append("Conditions and trials: " + ", ".join(f"{c} x {trials[c]}" for c in conds) +
-              f". Seeds: {seeds[0]}..{seeds[-1]}." if seeds else "")
+              f". Seeds: {seeds_text(seeds)}.")
     md.append("")
     md += _conditions_table(by_condition, conds)
+    spaces = tables.spaces_of(by_condition)
+    others = [sp for sp in spaces if sp not in SPACES]
 
     fig3 = fig_dir / f"fig3-{slug}.png"
-    figures.fig3_exploration(by_condition, fig3, label)
+    figures.fig3_exploration(by_condition, fig3, label, spaces)
+    bootstraps = sorted({int(r.config.get("bootstrap_iterations", 100))
+                         for rs in by_condition.values() for r in rs})
     md += ["### Fig. 3: exploration of each sensory space", "",
            "Mean over trials with a band of one standard deviation; one curve per condition. "
-           "Iterations count after the 100 bootstrap iterations of motor babbling.", "",
+           "Iterations count after the " + "/".join(map(str, bootstraps)) +
+           " bootstrap iterations of motor babbling." +
+           (" After the study's five spaces, the conditions' other goal spaces ("
+            + ", ".join(f"`{sp}`" for sp in others) + "), each on its own grid "
+            "(`exploration_grids` in config.json; docs/model.md §6), with the conditions "
+            "that babble in it." if others else ""), "",
            f"![Fig. 3]({fig3.relative_to(out)})", ""]
 
     out_tables: dict[str, pd.DataFrame] = {}
-    summary = tables.exploration_summary(by_condition)
+    summary = tables.exploration_summary(by_condition, spaces)
     out_tables["exploration_final"] = summary
     md += ["### Final exploration (% of cells)", "",
            "Mean, standard deviation and median over trials, at the last measurement row.", ""]
     wide = pd.DataFrame({"condition": conds})
-    for space in SPACES:
+    for space in spaces:
         cells = []
         for cond in conds:
-            r = summary[(summary["condition"] == cond) & (summary["space"] == space)].iloc[0]
-            cells.append(f"{r['mean']:.3g} ± {r['std']:.2g} ({r['median']:.3g})")
+            r = summary[(summary["condition"] == cond) & (summary["space"] == space)]
+            cells.append(f"{r.iloc[0]['mean']:.3g} ± {r.iloc[0]['std']:.2g} "
+                         f"({r.iloc[0]['median']:.3g})" if len(r) else "")
         wide[space] = cells
     wide["trials"] = [trials[c] for c in conds]
-    md.append("Each cell: mean ± std (median) over trials, in % of the space's cells.")
+    md.append("Each cell: mean ± std (median) over trials, in % of the space's cells; empty "
+              "where a condition has no such goal space.")
     md.append("")
     md.append(tables.markdown(wide))
     md.append("")
 
-    tests = tables.condition_tests(by_condition)
+    choice = choice or {}
+    pairs, how = tables.choose_pairs(conds, choice.get("reference"), choice.get("pairs"))
+    tests = tables.condition_tests(by_condition, pairs, spaces)
     out_tables["mann_whitney"] = tests
     if not tests.empty:
-        md += _tests_and_claims(tests, out_tables)
+        md += _tests_and_claims(tests, out_tables, how)
+    elif len(conds) > 1:
+        md += ["### Mann-Whitney U tests (final exploration)", "",
+               f"Pairs: {how}: none could be tested.", ""]
 
     covered = authors.applies(profile, by_condition, reference) if reference is not None else []
     if covered:
         section, tabs, d = _authors_section(label, slug, by_condition, reference,
                                             figures.ordered_conditions(covered), out, fig_dir)
         md += section
+        uncovered = authors.without_reference(by_condition, reference)
+        if uncovered:
+            md += ["Not compared: " + ", ".join(uncovered) + ": the authors' published data "
+                   "hold no runs of " + ("this condition" if len(uncovered) == 1 else
+                                         "these conditions") +
+                   " (their saved configurations name it, their results do not).", ""]
         out_tables.update(tabs)
         if d:
             out_tables["authors_distance"] = pd.DataFrame([d])
@@ -259,26 +296,27 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
                    tables.markdown(means.reset_index()), ""]
             if not test.empty:
                 md += [tables.markdown(test.drop(columns=["space"])), ""]
-    hier = {c: medians[c] for c in hierarchies}
-    if hier:
-        waves = fig_dir / f"waves-{slug}.png"
-        figures.behaviour_waves(hier, waves)
-        md += ["### Behaviour waves", "",
-               "Share of iterations whose final state shows a hand-only, stick or object "
-               f"behaviour, per 100 iterations; one trial per condition ({rule}).", "",
-               f"![waves]({waves.relative_to(out)})", ""]
+    # Every condition's waves: flat ones too, whose behaviours are measured alike.
+    waves = fig_dir / f"waves-{slug}.png"
+    figures.behaviour_waves(medians, waves)
+    md += ["### Behaviour waves", "",
+           "Share of iterations whose final state shows a hand-only, stick or object "
+           f"behaviour, per 100 iterations; one trial per condition ({rule}), every condition "
+           "of the setting.", "",
+           f"![waves]({waves.relative_to(out)})", ""]
     return md, out_tables
 
 
-def _comparison(groups: dict[tuple, dict[str, list[Run]]], out: Path,
+def _comparison(labelled: dict[str, dict[str, list[Run]]], out: Path,
                 fig_dir: Path) -> tuple[list[str], pd.DataFrame]:
-    labelled = {setting_label(s): by for s, by in groups.items()}
     path = fig_dir / "settings-comparison.png"
     figures.settings_comparison(labelled, path)
     md = ["## Comparison of settings", "",
-          "Final exploration of each condition under each setting (engine and contact mode, "
-          "learning rule and interest measure, profile, iterations), mean and standard "
-          "deviation over trials.", "", f"![settings]({path.relative_to(out)})", ""]
+          "Final exploration of each condition under each setting (what the runs' options "
+          "and profile chose: engine and contact mode, learning rule and interest measure, "
+          "profile, iterations; a condition file's own [learning] keys make it another "
+          "condition, not another setting), mean and standard deviation over trials.", "",
+          f"![settings]({path.relative_to(out)})", ""]
     t = tables.settings_tests(labelled)
     if not t.empty:
         md += ["Mann-Whitney U tests between settings, per condition and space (Holm over the "
@@ -298,12 +336,49 @@ def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
             "are not comparable by these numbers.", "", tables.markdown(rows, ".3g"), ""]
 
 
-def write_report(root: Path, out: Path, tooluse: str | None,
-                 assets: Path | None = None) -> Path:
+def _left_out(found) -> list[str]:
+    """What the report did not count, for report.md (and, said once, stderr)."""
+    md = []
+    if found.warnings or found.duplicates:
+        md += ["Left out:", ""] + [f"- {w}" for w in found.warnings + found.duplicates] + [""]
+    if found.missing:
+        md += [f"Missing or unfinished: {len(found.missing)} trial(s) that a sweep's manifest "
+               "lists hold no finished run (the statistics count only the finished ones):",
+               ""] + [f"- {m}" for m in found.missing] + [""]
+    return md
+
+
+def _tell(found) -> None:
+    """On stderr: what would otherwise change n without a word."""
+    for d in found.duplicates:
+        print(f"tooluse report: left out a duplicate: {d}", file=sys.stderr)
+    unfinished = [w for w in found.warnings if w.endswith("unfinished run, left out")]
+    planned = {m.split(":")[0] for m in found.missing}
+    extra = [w for w in unfinished if w.split(":")[0] not in planned]
+    if found.missing or extra:
+        print(f"tooluse report: {len(found.missing) + len(extra)} trial(s) missing or unfinished "
+              "(never started, failed or interrupted; listed in report.md): the report counts "
+              "the finished ones", file=sys.stderr)
+
+
+def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None = None,
+                 reference_condition: str | None = None,
+                 pairs: list[tuple[str, str]] | None = None) -> Path:
+    """The report over every run under root into out. `reference_condition`
+    (--reference) or `pairs` (--pairs) choose the conditions' tests."""
     start = time.time()
-    runs, warnings = find_runs(root)
+    found = find_runs(root)
+    runs = found.runs
     groups = group_by_setting(runs)
-    profile_of = {s: dict(zip(SETTING_KEYS, s))["profile"] for s in groups}
+    profile_of = {label: next(iter(by.values()))[0].config["profile"]
+                  for label, by in groups.items()}
+    choice = {"reference": reference_condition, "pairs": pairs}
+    known = {c for by in groups.values() for c in by}
+    for name in [reference_condition] + [c for p in pairs or [] for c in p]:
+        if name is not None and name not in known:
+            raise ReportError(f"{'--reference' if name == reference_condition else '--pairs'}: "
+                              f"'{name}' is not a condition of the runs under {root} (they "
+                              f"hold: {', '.join(figures.ordered_conditions(known))})")
     reference = None
     if any(profile_of[s] == authors.PROFILE and set(by) & set(authors.CONDITIONS)
            for s, by in groups.items()):
@@ -316,8 +391,7 @@ def write_report(root: Path, out: Path, tooluse: str | None,
         md = ["# tooluse report", "",
               f"Runs read from `{root}`: {len(runs)} in {len(groups)} setting(s).", ""]
         md += ["## Provenance", ""] + _provenance(runs, root) + [""]
-        if warnings:
-            md += ["Left out:", ""] + [f"- {w}" for w in warnings] + [""]
+        md += _left_out(found)
         profiles = sorted({r.config["profile"] for r in runs})
         fig1 = fig_dir / "fig1-scene.png"
         error = _render_scene(tooluse, profiles[0], fig1)
@@ -328,10 +402,9 @@ def write_report(root: Path, out: Path, tooluse: str | None,
                else [f"(not rendered: {error})"]) + [""]
         all_tables = []
         distances = []
-        for setting, by_condition in sorted(groups.items(), key=lambda kv: setting_label(kv[0])):
-            label = setting_label(setting)
-            section, tabs = _section(label, by_condition, tmp, fig_dir, [], profile_of[setting],
-                                     reference)
+        for label, by_condition in groups.items():
+            section, tabs = _section(label, by_condition, tmp, fig_dir, profile_of[label],
+                                     reference, choice)
             md += section
             if "authors_distance" in tabs:
                 distances.append((label, tabs.pop("authors_distance").iloc[0].to_dict()))
@@ -366,7 +439,21 @@ def write_report(root: Path, out: Path, tooluse: str | None,
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+    _tell(found)
     return out / "report.md"
+
+
+def parse_pairs(text: str) -> list[tuple[str, str]]:
+    """'A:B,C:D' -> [(A, B), (C, D)]; ReportError naming a malformed pair."""
+    pairs = []
+    for part in text.split(","):
+        names = [n.strip() for n in part.split(":")]
+        if len(names) != 2 or not all(names):
+            raise ReportError(f"--pairs: '{part}' is not a pair A:B (give A:B,C:D)")
+        if names[0] == names[1]:
+            raise ReportError(f"--pairs: '{part}' compares a condition with itself")
+        pairs.append((names[0], names[1]))
+    return pairs
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -378,10 +465,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--assets", type=Path, default=None,
                         help="the assets folder, for the authors' reference data (default: "
                              "$TOOLUSE_ASSETS, else the installed or source tree's)")
+    parser.add_argument("--reference", default=None, metavar="COND",
+                        help="test every condition against COND (Mann-Whitney, Holm per space)")
+    parser.add_argument("--pairs", default=None, metavar="A:B,C:D",
+                        help="test these pairs of conditions instead")
     args = parser.parse_args(argv)
     out = args.out if args.out is not None else args.dir / "report"
     try:
-        path = write_report(args.dir, out, args.tooluse, args.assets)
+        pairs = parse_pairs(args.pairs) if args.pairs is not None else None
+        if pairs is not None and args.reference is not None:
+            raise ReportError("--reference and --pairs: give one of them")
+        path = write_report(args.dir, out, args.tooluse, args.assets, args.reference, pairs)
     except ReportError as e:
         print(f"tooluse: error: {e}", file=sys.stderr)
         return 1

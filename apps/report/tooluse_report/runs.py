@@ -2,22 +2,38 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+# The study's five grids, in every run; a condition's other goal spaces
+# follow them in exploration.csv (docs/run-outputs.md).
 SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
 TABLES = ["exploration", "behaviours", "interests", "babbling", "tool_choices",
           "sphere_positions"]
 # What makes runs comparable: runs that differ in any of these are different settings.
 SETTING_KEYS = ["profile", "engine", "contact", "learning_rule", "interest", "iterations"]
-# Rules added later (issue #7): absent from older runs' config.json (None),
-# where they had the first specified values.
+# Rules added later: absent from older runs' config.json (None), where they
+# had the first specified values.
 RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor", "motor_clip"]
+# The run's rule options as given (config.json's rule_options; null: unset,
+# the profile's value), what a sweep's flags choose.
+OPTION_KEYS = ["learning_rule", "interest", "neighbour_ties", "choice_ties", "motor_clip",
+               "competence_floor"]
+# Keys of config.json that describe a condition without deciding its
+# numbers, or that are the setting's or the trial's: what is left decides
+# the condition (for runs made before config.json held condition_fingerprint).
+NOT_CONDITION_KEYS = {"condition", "condition_description", "condition_file", "seed",
+                      "log_samples", "measure_every", "profile", "profile_values", "engine",
+                      "contact", "iterations", "rule_options", "learning_rule", "interest",
+                      "interest_window", "competence_floor", "neighbour_ties", "choice_ties",
+                      "motor_clip", "exploration_steps"}
 REQUIRED_KEYS = ["condition", "seed"] + SETTING_KEYS
 # What each key of config.json the report reads holds (None: may be null).
 CONFIG_TYPES = {"condition": (str,), "seed": (int,), "profile": (str,), "engine": (str,),
@@ -92,10 +108,18 @@ def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
     if path.name == "exploration.csv":
         if df.empty:
             raise ReportError(f"{path}: no rows (a run measures at least iteration 0)")
+        first = None
         for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
-            if sorted(map(str, spaces)) != sorted(SPACES):
-                raise ReportError(f"{path}: iteration {iteration} has the spaces {list(spaces)} "
-                                  f"(expected {', '.join(SPACES)} once each)")
+            spaces = list(map(str, spaces))
+            if spaces[:len(SPACES)] != SPACES or len(set(spaces)) != len(spaces):
+                raise ReportError(f"{path}: iteration {iteration} has the spaces {spaces} "
+                                  f"(expected {', '.join(SPACES)} once each, then the "
+                                  "condition's other goal spaces once each)")
+            if first is None:
+                first = spaces
+            elif spaces != first:
+                raise ReportError(f"{path}: iteration {iteration} has the spaces {spaces}, "
+                                  f"the first measured iteration {first}")
 
 
 def read_json(path: Path, what: str) -> dict:
@@ -137,7 +161,58 @@ class Run:
 
     @property
     def setting(self) -> tuple:
-        return tuple(self.config.get(k) for k in SETTING_KEYS + RULE_KEYS)
+        """What the run's setting is: the profile (its name and values), engine,
+        contact, N and the rules of the setting (setting_rules: what the run's
+        options and the profile chose, before a condition file's own)."""
+        c = self.config
+        return (c.get("profile"), self.profile_identity, c.get("engine"), c.get("contact"),
+                c.get("iterations")) + tuple(setting_rules(self).values())
+
+    @property
+    def profile_identity(self) -> str | None:
+        """What the profile's values were: the fingerprint provenance.json
+        records (every run since profiles could be edited between runs), else
+        one of config.json's profile_values, else None (very old runs)."""
+        value = self.provenance.get("profile_fingerprint")
+        if isinstance(value, str):
+            return value
+        values = self.config.get("profile_values")
+        return "values:" + fingerprint(values) if isinstance(values, dict) else None
+
+    @property
+    def condition_identity(self) -> tuple:
+        """The condition's name and what it is: config.json's
+        condition_fingerprint, or for older runs a fingerprint of the keys that
+        decide it (the architecture, the policy, ...)."""
+        fp = self.config.get("condition_fingerprint")
+        if not isinstance(fp, str):
+            rest = {k: v for k, v in self.config.items() if k not in NOT_CONDITION_KEYS}
+            fp = "config:" + fingerprint(rest)
+        return (self.condition, fp)
+
+    @property
+    def rules_in_force(self) -> tuple:
+        """The rules the run ran with: its setting's, or a condition file's own."""
+        return tuple(self.config.get(k) for k in ["learning_rule", "interest",
+                                                  "interest_window"] + RULE_KEYS)
+
+    @property
+    def spaces(self) -> list[str]:
+        """The spaces of exploration.csv: the five, then the condition's others."""
+        e = self.tables["exploration"]
+        return list(map(str, e[e["iteration"] == e["iteration"].iloc[0]]["space"]))
+
+    def grid_of(self, space: str):
+        """What the space's cells are (comparable only between equal grids): the
+        study's for the five, else the run's declared grid or its total."""
+        if space in SPACES:
+            return "study"
+        for g in self.config.get("exploration_grids") or []:
+            if isinstance(g, dict) and g.get("space") == space:
+                return json.dumps({"cells": g.get("cells"), "bounds": g.get("bounds")},
+                                  sort_keys=True)
+        e = self.tables["exploration"]
+        return int(e[e["space"] == space]["total"].iloc[0])
 
     def final_exploration(self) -> dict[str, float]:
         """Fraction of cells reached at the last measurement row, per space
@@ -149,21 +224,49 @@ class Run:
         return self._final
 
 
-def setting_label(setting: tuple) -> str:
-    """A short human label: 'paper, analytic, informative/progress, N=300000',
-    with the later rules where a run records them: 'ties oldest/random, floor 0.1'
-    (and 'clip at execution' where the motor clip is not the first specified)."""
-    values = dict(zip(SETTING_KEYS + RULE_KEYS, setting))
-    engine = values["engine"] if not values["contact"] else f"{values['engine']}-{values['contact']}"
+def fingerprint(value) -> str:
+    """A short stable hash of a JSON value (sorted keys)."""
+    text = json.dumps(value, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def setting_rules(run: Run) -> dict:
+    """The rules of the run's setting: its options where given, else the
+    profile's defaults (config.json's profile_values); for older runs, the
+    rules in force. Keys: learning_rule, interest, neighbour_ties,
+    choice_ties, competence_floor, motor_clip."""
+    c = run.config
+    options = c.get("rule_options")
+    values = c.get("profile_values")
+    if isinstance(options, dict) and isinstance(values, dict):
+        profile = values.get("learning", {})
+        names = {"learning_rule": "rule"}
+        out = {k: options.get(k) if options.get(k) is not None else
+               profile.get(names.get(k, k)) for k in OPTION_KEYS}
+        if out["interest"] != "deviation":
+            out["competence_floor"] = None
+        return out
+    return {k: c.get(k) for k in OPTION_KEYS}
+
+
+def setting_label(run: Run, profile_tag: str = "") -> str:
+    """A short human label of a run's setting: 'paper, analytic,
+    informative/progress, ties oldest/random, N=300000' ('floor 0.1' with
+    the deviation measure, 'clip at execution' where the motor clip is not the
+    first specified). `profile_tag` tells apart two profiles of one name."""
+    c = run.config
+    r = setting_rules(run)
+    engine = c["engine"] if not c.get("contact") else f"{c['engine']}-{c['contact']}"
     rules = ""
-    if values["neighbour_ties"] is not None:
-        rules = f", ties {values['neighbour_ties']}/{values['choice_ties']}"
-        if values["competence_floor"] is not None:  # the deviation measure's
-            rules += f", floor {values['competence_floor']:g}"
-        if values["motor_clip"] not in (None, "inverse"):
-            rules += f", clip at {values['motor_clip']}"
-    return (f"{values['profile']}, {engine}, {values['learning_rule']}/{values['interest']}"
-            f"{rules}, N={values['iterations']}")
+    if r["neighbour_ties"] is not None:
+        rules = f", ties {r['neighbour_ties']}/{r['choice_ties']}"
+        if r["competence_floor"] is not None:  # the deviation measure's
+            rules += f", floor {r['competence_floor']:g}"
+        if r["motor_clip"] not in (None, "inverse"):
+            rules += f", clip at {r['motor_clip']}"
+    profile = c["profile"] + (f" [{profile_tag}]" if profile_tag else "")
+    return (f"{profile}, {engine}, {r['learning_rule']}/{r['interest']}{rules}, "
+            f"N={c['iterations']}")
 
 
 def _read_run(path: Path) -> Run:
@@ -189,41 +292,192 @@ def _read_run(path: Path) -> Run:
     return run
 
 
-def find_runs(root: Path) -> tuple[list[Run], list[str]]:
+@dataclass
+class Found:
+    """What a folder holds: the finished runs kept, and what was left out."""
+    runs: list[Run]
+    warnings: list[str]        # unfinished runs, tables without config.json
+    duplicates: list[str]      # trials that ran what a kept one ran, with its seed
+    missing: list[str]         # the manifests' trials with no finished run, and why
+
+
+def _folders(root: Path) -> list[tuple[Path, set[str]]]:
+    """Every folder under root with the names of its files, symbolic links
+    followed (a folder of links to the runs of several sweeps), a folder on
+    its own path once (a link to an ancestor is not followed again), hidden
+    folders (.checkpoint) skipped, in path order."""
+    out = []
+
+    def walk(folder: Path, ancestors: frozenset) -> None:
+        try:
+            st = folder.stat()
+            entries = sorted(os.scandir(folder), key=lambda e: e.name)
+        except OSError:
+            return
+        here = ancestors | {(st.st_dev, st.st_ino)}
+        files, subfolders = set(), []
+        for e in entries:
+            try:
+                if e.is_file():  # links followed
+                    files.add(e.name)
+                elif e.is_dir() and not e.name.startswith("."):
+                    subfolders.append(e)
+            except OSError:
+                continue
+        out.append((folder, files))
+        for e in subfolders:
+            try:
+                sub = os.stat(e.path)
+            except OSError:
+                continue
+            if (sub.st_dev, sub.st_ino) not in here:
+                walk(Path(e.path), here)
+
+    walk(root, frozenset())
+    return out
+
+
+def _manifest_gaps(manifests: list[Path], finished: set) -> list[str]:
+    """The manifests' trials whose folder holds no finished run: never
+    started, unfinished or failed."""
+    gaps = []
+    for manifest in manifests:
+        folder = manifest.parent
+        m = read_json(manifest, "the sweep's manifest")
+        entries = m.get("runs")
+        if not isinstance(entries, list):
+            continue
+        for e in entries:
+            if not isinstance(e, dict) or not isinstance(e.get("folder"), str):
+                continue
+            # The manifest's folder is as the sweep was given it (maybe relative
+            # to where it ran): the layout under the manifest is fixed.
+            trial = folder.joinpath(*Path(e["folder"]).parts[-2:])
+            if os.path.realpath(trial) in finished:
+                continue
+            status = e.get("status", "?")
+            why = ("never started" if status == "pending" or not trial.exists() else
+                   "failed" if status == "failed" else "unfinished")
+            gaps.append(f"{trial}: {why} (sweep {folder}, status '{status}')")
+    return gaps
+
+
+def find_runs(root: Path) -> Found:
     """Every finished run under root (a folder holding config.json and
-    exploration.csv). Returns the runs and warnings about unfinished ones and
-    about folders with tables but no config.json."""
+    exploration.csv, links followed). A trial found twice (two sweeps with
+    overlapping seeds, a copy, a link to a run also found directly) is kept
+    once: the first in path order; the others are named in `duplicates`."""
     root = Path(root)
     if not root.is_dir():
         raise ReportError(f"{root}: not a folder")
-    runs, warnings = [], []
-    for config in sorted(root.rglob("config.json")):
-        folder = config.parent
-        if folder.name.startswith("."):
+    runs, warnings, manifests = [], [], []
+    for folder, files in _folders(root):
+        if "sweep.json" in files:
+            manifests.append(folder / "sweep.json")
+        if "config.json" not in files:
+            if "exploration.csv" in files:
+                warnings.append(f"{folder}: holds exploration.csv but no config.json, left out")
             continue
-        if (folder / ".checkpoint").exists() or not (folder / "exploration.csv").exists():
+        if (folder / ".checkpoint").exists() or "exploration.csv" not in files:
             warnings.append(f"{folder}: unfinished run, left out")
             continue
         runs.append(_read_run(folder))
-    for table in sorted(root.rglob("exploration.csv")):
-        folder = table.parent
-        if not folder.name.startswith(".") and not (folder / "config.json").is_file():
-            warnings.append(f"{folder}: holds exploration.csv but no config.json, left out")
     if not runs:
         raise ReportError(f"{root}: no finished tooluse runs found (a run folder holds "
                           "config.json and exploration.csv; run `tooluse sweep` first)")
-    return runs, warnings
-
-
-def group_by_setting(runs: list[Run]) -> dict[tuple, dict[str, list[Run]]]:
-    """setting -> condition -> runs sorted by seed."""
-    groups: dict[tuple, dict[str, list[Run]]] = {}
+    kept, duplicates, seen = [], [], {}
     for run in runs:
-        groups.setdefault(run.setting, {}).setdefault(run.condition, []).append(run)
-    for by_condition in groups.values():
+        key = run.setting + run.condition_identity + run.rules_in_force + (run.seed,)
+        if key in seen:
+            first = seen[key]
+            same = os.path.realpath(first.path) == os.path.realpath(run.path)
+            duplicates.append(f"{run.path}: {'the same folder as' if same else 'ran what'} "
+                              f"{first.path} {'' if same else 'ran '}(condition "
+                              f"{run.condition}, seed {run.seed}): counted once")
+            continue
+        seen[key] = run
+        kept.append(run)
+    missing = _manifest_gaps(manifests, {os.path.realpath(r.path) for r in runs})
+    return Found(kept, warnings, duplicates, missing)
+
+
+def condition_labels(runs: list[Run]) -> dict[tuple, str]:
+    """A label per condition identity: its name, unless several conditions
+    of one name ran (a user's H1.toml beside the built-in H1, one file edited
+    between two sweeps): then each gets a short tag of what it is, but for
+    a single built-in one, which keeps its name."""
+    by_name: dict[str, dict[tuple, bool]] = {}
+    for r in runs:
+        by_name.setdefault(r.condition, {})[r.condition_identity] = (
+            "condition_file" not in r.config)
+    labels = {}
+    for name, identities in by_name.items():
+        builtin = [k for k, b in identities.items() if b]
+        for key in identities:
+            if len(identities) == 1 or (len(builtin) == 1 and key == builtin[0]):
+                labels[key] = name
+            else:
+                labels[key] = f"{name} [{fingerprint(list(key))[:6]}]"
+    return labels
+
+
+def group_by_setting(runs: list[Run]) -> dict[str, dict[str, list[Run]]]:
+    """setting label -> condition label -> runs sorted by seed. Runs are
+    grouped by what they ran, never by a name alone: two profiles of one
+    name, or two conditions of one name, are told apart in their labels."""
+    settings: dict[tuple, list[Run]] = {}
+    for run in runs:
+        settings.setdefault(run.setting, []).append(run)
+    # Setting labels: a tag of the profile's values where one name has several.
+    profiles: dict[str, set] = {}
+    for key, rs in settings.items():
+        profiles.setdefault(rs[0].config["profile"], set()).add(rs[0].profile_identity)
+    labels: dict[str, tuple] = {}
+    for key, rs in settings.items():
+        r = rs[0]
+        tag = ""
+        if len(profiles[r.config["profile"]]) > 1:
+            tag = fingerprint(r.profile_identity)[:6]
+        label = setting_label(r, tag)
+        if label in labels:  # the same label, another setting: told apart
+            label += f" [{fingerprint(list(key))[:6]}]"
+        labels[label] = key
+    conditions = condition_labels(runs)
+    groups: dict[str, dict[str, list[Run]]] = {}
+    for label, key in sorted(labels.items()):
+        # One condition under one setting runs with one set of rules, unless
+        # an option equal to the profile's default was given to some runs and
+        # a condition file sets its own: then they are told apart.
+        variants: dict[str, set] = {}
+        for run in settings[key]:
+            variants.setdefault(conditions[run.condition_identity], set()).add(run.rules_in_force)
+        by_condition: dict[str, list[Run]] = {}
+        for run in settings[key]:
+            name = conditions[run.condition_identity]
+            if len(variants[name]) > 1:
+                name += f" ({run.config.get('learning_rule')}/{run.config.get('interest')})"
+            by_condition.setdefault(name, []).append(run)
         for rs in by_condition.values():
-            rs.sort(key=lambda r: r.seed)
+            rs.sort(key=lambda r: (r.seed, str(r.path)))
+        groups[label] = by_condition
     return groups
+
+
+def seeds_text(seeds) -> str:
+    """Seeds as a reader needs them, gaps shown: '0-9, 20-29', '0, 1, 10, 11'
+    (runs of three or more as a range)."""
+    seeds = sorted(set(int(s) for s in seeds))
+    parts, k = [], 0
+    while k < len(seeds):
+        j = k
+        while j + 1 < len(seeds) and seeds[j + 1] == seeds[j] + 1:
+            j += 1
+        if j - k >= 2:
+            parts.append(f"{seeds[k]}-{seeds[j]}")
+        else:
+            parts.extend(str(seeds[i]) for i in range(k, j + 1))
+        k = j + 1
+    return ", ".join(parts)
 
 
 def median_trial(runs: list[Run], space: str = "object") -> Run:

@@ -1,6 +1,7 @@
 """The report's tables: final exploration per condition and space, the
-Mann-Whitney U tests of the pairs the draft discusses, the babbling and
-tool-choice counts, and the Fig. 5 statistic."""
+Mann-Whitney U tests between conditions (the pairs the draft discusses, all
+pairs, every condition against a reference, or pairs a user names), the
+babbling and tool-choice counts, and the Fig. 5 statistic."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from . import stats
 from .figures import ordered_conditions
 from .runs import SPACES, Run
 
-# The pairs of SPEC §7, in its order (first vs second).
+# The pairs the draft discusses (docs/model.md §7), in its order (first vs second).
 PAIRS = [("H0-MB", "H0-GB"), ("H0-MB", "H0-TR"), ("H0-MB", "H1"), ("H0-MB", "H1-GR"),
          ("H0-MB", "H1-CL"), ("H0-MB", "H1-RMB"), ("H0-GB", "H0-TR"), ("H1", "H0-GB"),
          ("H1", "H0-TR"), ("H1", "H1-GR"), ("H1", "H1-CL"), ("H1-GR", "H0-GB"),
@@ -24,18 +25,76 @@ PAIRS = [("H0-MB", "H0-GB"), ("H0-MB", "H0-TR"), ("H0-MB", "H1"), ("H0-MB", "H1-
 BOTH_STICKS_REACH = 1.3
 
 
-def final_values(by_condition: dict[str, list[Run]], space: str) -> dict[str, list[float]]:
-    return {c: [r.final_exploration()[space] for r in rs] for c, rs in by_condition.items()}
-
-
-def exploration_summary(by_condition: dict[str, list[Run]]) -> pd.DataFrame:
-    rows = []
+def spaces_of(by_condition: dict[str, list[Run]]) -> list[str]:
+    """The spaces measured: the study's five, then every other goal space of
+    the conditions in the order they first appear (a condition that does not
+    babble in one has no value there)."""
+    out = list(SPACES)
     for cond in ordered_conditions(by_condition):
-        for space in SPACES:
-            v = np.array([r.final_exploration()[space] for r in by_condition[cond]]) * 100
+        for r in by_condition[cond]:
+            out += [s for s in r.spaces if s not in out]
+    return out
+
+
+def final_values(by_condition: dict[str, list[Run]], space: str) -> dict[str, list[float]]:
+    """Per condition that measured `space` (every trial of it), the final
+    fractions; a space measured on other grids by other conditions is kept
+    only for the conditions of the first grid (their cells are not the same)."""
+    values, grid = {}, None
+    for cond in ordered_conditions(by_condition):
+        rs = by_condition[cond]
+        if not all(space in r.final_exploration() for r in rs):
+            continue
+        g = rs[0].grid_of(space)
+        if grid is None:
+            grid = g
+        if g != grid or any(r.grid_of(space) != g for r in rs):
+            continue
+        values[cond] = [r.final_exploration()[space] for r in rs]
+    return values
+
+
+def exploration_summary(by_condition: dict[str, list[Run]],
+                        spaces: list[str] | None = None) -> pd.DataFrame:
+    rows = []
+    for space in spaces or SPACES:
+        finals = final_values(by_condition, space)
+        for cond in ordered_conditions(by_condition):
+            if cond not in finals:
+                continue
+            v = np.array(finals[cond]) * 100
             rows.append({"condition": cond, "space": space, "trials": len(v),
                          "mean": v.mean(), "std": v.std(ddof=0), "median": np.median(v)})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=["condition", "space", "trials", "mean", "std", "median"])
+
+
+def choose_pairs(conditions: list[str], reference: str | None = None,
+                 pairs: list[tuple[str, str]] | None = None) -> tuple[list[tuple[str, str]], str]:
+    """The pairs to test among `conditions` and a sentence saying which they
+    are: `pairs` as given (those whose two conditions are here); every
+    condition against `reference`; else the draft's pairs among its
+    conditions and every pair with any other condition (all pairs when none
+    of the draft's conditions ran)."""
+    ordered = ordered_conditions(conditions)
+    if pairs:
+        here = [p for p in dict.fromkeys(pairs) if p[0] in ordered and p[1] in ordered]
+        return here, "the pairs given (--pairs)" + (
+            "" if len(here) == len(set(pairs)) else ", those whose two conditions ran here")
+    if reference is not None:
+        if reference not in ordered:
+            return [], f"every condition against {reference} (--reference), which did not run here"
+        return ([(reference, c) for c in ordered if c != reference],
+                f"every condition against {reference} (--reference)")
+    draft = {c for pair in PAIRS for c in pair}
+    chosen = [p for p in PAIRS if p[0] in ordered and p[1] in ordered]
+    others = [p for p in itertools.combinations(ordered, 2) if not set(p) <= draft]
+    if chosen and others:
+        how = "the pairs the draft discusses, and every pair with a condition it does not name"
+    elif chosen:
+        how = "the pairs the draft discusses"
+    else:
+        how = "every pair of conditions"
+    return chosen + others, how
 
 
 def mann_whitney_table(groups: dict[str, list[float]] | dict[str, dict[str, list[float]]],
@@ -93,9 +152,13 @@ def settings_tests(labelled: dict[str, dict[str, list[Run]]]) -> pd.DataFrame:
     return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
 
 
-def condition_tests(by_condition: dict[str, list[Run]]) -> pd.DataFrame:
-    groups = {space: final_values(by_condition, space) for space in SPACES}
-    return mann_whitney_table(groups, PAIRS)
+def condition_tests(by_condition: dict[str, list[Run]], pairs=None,
+                    spaces: list[str] | None = None) -> pd.DataFrame:
+    """Mann-Whitney U tests of final exploration for `pairs` (default: the
+    draft's), in every space both conditions measured; Holm over the pairs
+    of each space."""
+    groups = {space: final_values(by_condition, space) for space in spaces or SPACES}
+    return mann_whitney_table(groups, PAIRS if pairs is None else pairs)
 
 
 def babbling_counts(by_condition: dict[str, list[Run]]) -> pd.DataFrame:

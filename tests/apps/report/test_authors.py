@@ -80,7 +80,7 @@ def sweep(tmp_path):
 
 def test_object_cells_at_any_checkpoint_from_the_sphere_positions(sweep):
     root, moves = sweep
-    found, _ = runs.find_runs(root)
+    found = runs.find_runs(root).runs
     for run in found:
         if run.condition != "H-RGB-RMB":
             continue

@@ -72,10 +72,9 @@ def read_everything(root: Path) -> list[runs.Run]:
     """What the report reads, as it reads it: the runs, their settings and
     labels, the provenance section (sweep.json, provenance.json), every table
     and the final exploration of each run, the median trial of each group."""
-    found, _ = runs.find_runs(root)
+    found = runs.find_runs(root).runs
     groups = runs.group_by_setting(found)
-    for setting, by_condition in groups.items():
-        runs.setting_label(setting)
+    for label, by_condition in groups.items():
         for rs in by_condition.values():
             runs.median_trial(rs)
     report._provenance(found, root)
@@ -149,7 +148,7 @@ def refused(root: Path, match: str, capsys) -> None:
 
 
 def read_tables(root: Path) -> None:
-    for r in runs.find_runs(root)[0]:
+    for r in runs.find_runs(root).runs:
         for name in runs.TABLES:
             r.tables[name]
 
@@ -256,7 +255,7 @@ def test_an_exploration_without_every_space_is_refused_by_name(sweep, capsys):
     e.write_text("\n".join(lines[:-1]) + "\n")
     refused(root, r"H0-MB/trial-00/exploration.csv: iteration 1000 has the spaces \['hand', "
                   r"'stick1', 'stick2', 'object'\] \(expected hand, stick1, stick2, object, "
-                  r"boxes once each\)", capsys)
+                  r"boxes once each, then the condition's other goal spaces once each\)", capsys)
     e.write_text("\n".join(lines[:-1] + [lines[-1].replace("boxes", "b")]) + "\n")
     refused(root, r"exploration.csv: iteration 1000 has the spaces \[.*'b'\]", capsys)
     e.write_text(lines[0] + "\n")
@@ -267,7 +266,8 @@ def test_a_run_folder_without_its_config_is_left_out_with_a_warning(sweep):
     # Was: left out without a word (find_runs looks for config.json files).
     root = sweep[0]
     (root / "H1" / "trial-01" / "config.json").unlink()
-    found, warnings = runs.find_runs(root)
+    result = runs.find_runs(root)
+    found, warnings = result.runs, result.warnings
     assert len(found) == 11
     assert warnings == [f"{root / 'H1' / 'trial-01'}: holds exploration.csv but no config.json, "
                         "left out"]

@@ -76,7 +76,7 @@ def test_counts_and_the_fig5_statistic(sweep):
 
 def test_fig4_trial_rule_is_the_median_of_object_exploration(sweep):
     root, _, objects = sweep
-    found, _ = runs.find_runs(root)
+    found = runs.find_runs(root).runs
     h1 = [r for r in found if r.condition == "H1"]
     assert runs.median_trial(h1).seed == 2  # objects 0.02, 0.03, 0.025: median 0.025 is seed 2
 
@@ -159,8 +159,8 @@ def test_user_conditions_are_reported_with_their_descriptions_and_modules(tmp_pa
         write_run(root / "F-RGB-15" / f"trial-{k:02d}", "F-RGB-15", k, final)
     text = report.write_report(root, root / "report", tooluse=None).read_text()
     assert ("| H1-one-tool | H1 with \\| one tool (file `my/H1-one-tool.toml`) | "
-            "mod1: motor -> hand, mod2: hand -> stick1 | 2 |") in text
-    assert "| F-RGB-15 |  | built-in | 2 |" in text
+            "mod1: motor -> hand, mod2: hand -> stick1 |  | 2 | 0, 1 |") in text
+    assert "| F-RGB-15 |  | built-in |  | 2 | 0, 1 |" in text
     assert "The draft's claims" not in text  # none of the draft's conditions ran
     assert figures.colour_of("H1-one-tool") == figures.colour_of("H1-one-tool")
     assert figures.colour_of("H1-one-tool") in figures.PALETTE
