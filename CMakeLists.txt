@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Results must not depend on whether the compiler fuses a*b+c (DESIGN.md §4):
+# Results must not depend on whether the compiler fuses a*b+c (docs/architecture.md §4):
 # keep the contraction off for every target, whatever -march a user adds.
 add_compile_options(-ffp-contract=off)
 
@@ -28,7 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # The report runs on Debian's interpreter: another python3 may come first on
-# PATH without matplotlib, pandas and scipy (DESIGN.md §3). Checked here.
+# PATH without matplotlib, pandas and scipy (docs/architecture.md §3). Checked here.
 set(TOOLUSE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, pandas, scipy, numpy")
 execute_process(COMMAND ${TOOLUSE_PYTHON} -c "import matplotlib, pandas, scipy, numpy"
                 RESULT_VARIABLE tooluse_python_ok OUTPUT_QUIET ERROR_QUIET)

@@ -2,7 +2,7 @@
 // movements through one engine and contact mode, with the invariants checked
 // at every step the outcome records: every number finite, the sphere inside
 // its bounds, a held stick on the hand; also that a movement repeated gives
-// the same outcome, that out-of-range motor values are clipped (SPEC §2.7)
+// the same outcome, that out-of-range motor values are clipped (docs/model.md §2.7)
 // and that non-finite ones are refused. Not a unit test: a million movements
 // take minutes. Exit 0 only when no invariant was violated.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // Enumerations spelled by name in profiles and on the command line: one
 // table of (name, value) per enumeration, read both ways. An unknown name is
-// an InputError that lists the known ones (DESIGN §2: models by name).
+// an InputError that lists the known ones (docs/architecture.md §2: models by name).
 #include <span>
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 # tooluse::learning — sensorimotor and interest models, modules, agents,
-# conditions, measures, the trial runner and its outputs (SPEC §4-§7), one
+# conditions, measures, the trial runner and its outputs (docs/model.md §4-§7), one
 # folder per layer: models/ (nearest-neighbour models and their index),
 # interest/ (competence and interest models, SAGG-RIAC), agents/ (modules,
 # choices, module graphs, conditions, the flat and hierarchical agents),

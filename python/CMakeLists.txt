@@ -2,7 +2,7 @@
 # `_tooluse` over the same libraries as the CLI, and the pure-Python half
 # (python/tooluse/: type hints, docstrings, the pandas tables). Built when
 # Debian's pybind11-dev and python3-dev are found for ${TOOLUSE_PYTHON}
-# (/usr/bin/python3: another python3 may come first on PATH, DESIGN.md §3).
+# (/usr/bin/python3: another python3 may come first on PATH, docs/architecture.md §3).
 #
 #   build tree:  PYTHONPATH=<build>/python /usr/bin/python3 -c "import tooluse"
 #   installed:   cmake --install <build> --prefix P puts the package in

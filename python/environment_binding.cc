@@ -2,7 +2,7 @@
 // EnvironmentOptions::make, so the same names and errors), executed one
 // vector or a whole array at a time, and rendered into a NumPy array.
 //
-// Threads: an Environment keeps scratch state (one per thread, DESIGN.md),
+// Threads: an Environment keeps scratch state (one per thread: sim/environment.h),
 // so each is guarded by its own mutex; a caller that has to wait for it
 // waits with the GIL released. Batch execution releases the GIL for the
 // whole loop, so other Python threads run meanwhile. Rendering uses the

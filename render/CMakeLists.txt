@@ -1,6 +1,6 @@
 # tooluse::render — scene -> draw list (pure) -> OSMesa -> PNG.
 # OSMesa exports the GL entry points itself: never also link OpenGL::GL
-# (DESIGN.md §3), two GL libraries in one process fight over dispatch.
+# (docs/architecture.md §3), two GL libraries in one process fight over dispatch.
 # Nor is libOSMesa linked: render/osmesa_context.cc opens it with dlopen
 # when the first context is made (render/gl_api.h says why), by the soname
 # found here. Only its headers are used at build time.

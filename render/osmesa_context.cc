@@ -1,5 +1,5 @@
-// The OSMesa implementation of GlContext (DESIGN.md §4: GL 4.5
-// compatibility through llvmpipe, headless, no GPU). libOSMesa is opened
+// The OSMesa implementation of GlContext (docs/architecture.md §4: a GL
+// compatibility profile through llvmpipe, headless, no GPU). libOSMesa is opened
 // with dlopen when the first context is made (render/gl_api.h says why);
 // the program is not linked against it.
 #include "render/gl_context.h"  // first: render/gl_api.h includes the GL headers

@@ -2,7 +2,7 @@
 // The second stage of the renderer (MuJoCo's mjr_render): a draw list into
 // pixels with OpenGL, off screen, into a framebuffer object read back as RGBA.
 //
-// Measured with llvmpipe (DESIGN.md §4) before choosing how to anti-alias:
+// Measured with llvmpipe (docs/architecture.md §4) before choosing how to anti-alias:
 // at 800x800, 2x2 supersampling with a GL blit to downsample cost ~18 ms
 // for the blit alone and 4x MSAA ~20 ms, against a 10 ms budget per frame
 // including PNG. So edges are anti-aliased geometrically, as vector

@@ -1,5 +1,5 @@
 #pragma once
-// PNG encoding through libpng. Speed first (DESIGN.md §4): zlib level 1 and
+// PNG encoding through libpng. Speed first (docs/architecture.md §4): zlib level 1 and
 // no row filter encode an 800x800 frame in ~3 ms, against ~16 ms at the
 // default level; the scene's large flat areas compress well either way.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// The closed-form rules of SPEC §2.2-2.6, no physics: the reference (oracle)
+// The closed-form rules of docs/model.md §2.2-2.6, no physics: the reference (oracle)
 // and the fastest path.
 #include <array>
 

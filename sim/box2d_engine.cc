@@ -1,4 +1,4 @@
-// The box2d engine (SPEC §3): the arm is three Box2D bodies driven by
+// The box2d engine (docs/model.md §3): the arm is three Box2D bodies driven by
 // revolute-joint motors; the two contact modes differ in how the sticks and
 // the sphere take part.
 //
@@ -14,7 +14,7 @@
 //
 // Each movement rebuilds its worlds from the static description, so that no
 // solver state (warm-start impulses, contact caches, broad-phase trees)
-// carries over: the outcome depends only on the commands (DESIGN.md §4).
+// carries over: the outcome depends only on the commands (docs/architecture.md §4).
 #include "sim/box2d_engine.h"
 
 #include <box2d/box2d.h>
@@ -52,7 +52,7 @@ struct Pose {
 
 // The arm: links with their mass at their own joint and a large inertia,
 // revolute motors that steer each joint towards a target angle within one
-// world step (DESIGN.md §4). The links have no shapes: they touch nothing.
+// world step (docs/architecture.md §4). The links have no shapes: they touch nothing.
 // Its world runs without warm starting: every sub-step asks the motors for a
 // new speed, so the impulses of the previous step, applied again at the
 // start of the solve, are an error that the iterations must first undo
@@ -75,7 +75,7 @@ class Arm {
     // Created tip first, so that Box2D's island search starts at link 1 and
     // lists the joints from the base out: its velocity solver then settles
     // the joints in that order, each motor moving mostly its own (lighter)
-    // link, and a few iterations track the targets (DESIGN.md §4).
+    // link, and a few iterations track the targets (docs/architecture.md §4).
     for (int i = kJoints - 1; i >= 0; --i) {
       b2BodyDef bd;
       bd.type = b2_dynamicBody;
@@ -140,7 +140,7 @@ b2Body* make_static_body(b2World& world, Vec2 position, double angle) {
   return world.CreateBody(&bd);
 }
 
-// One movement's commands, clipped as the arm clips them (SPEC §2.2).
+// One movement's commands, clipped as the arm clips them (docs/model.md §2.2).
 struct StepCommand {
   JointAngles joints;
   double gripper;  // G': +1 open, -1 closed
@@ -291,7 +291,7 @@ class Box2dEngine final : public Engine {
       const StepCommand c = step_command(commands[t], previous_gripper);
       // A release (the gripper opens) needs no pose, so it happens before the
       // sub-steps: the stick stays exactly where it was at the previous
-      // movement step (SPEC §2.3) instead of being carried and put back.
+      // movement step (docs/model.md §2.3) instead of being carried and put back.
       if (c.change != 0) {
         for (Stick& st : sticks_) {
           if (!st.held) continue;
@@ -305,7 +305,7 @@ class Box2dEngine final : public Engine {
         arm_.steer(interpolate(previous, c.joints, k, s_.substeps), h_);
         world_step(world);
       }
-      // Grasp and follow (SPEC §2.3) with the hand Box2D reached; a held
+      // Grasp and follow (docs/model.md §2.3) with the hand Box2D reached; a held
       // stick is put exactly on the hand, as the rule says, which also
       // removes whatever the weld gave during the sub-steps.
       const b2Vec2 hand = arm_.hand();
@@ -320,7 +320,7 @@ class Box2dEngine final : public Engine {
         }
         if (st.held) st.pose = {to_vec(hand), hand_angle};
       }
-      // Catch and carry (SPEC §2.4) with the far ends of the Box2D sticks.
+      // Catch and carry (docs/model.md §2.4) with the far ends of the Box2D sticks.
       for (int i = 0; i < kSticks; ++i) {
         const int id = i + 1;
         const int other = kSticks - i;
@@ -349,7 +349,7 @@ class Box2dEngine final : public Engine {
   // every held stick, a kinematic body of the table world, with the velocity
   // that brings it onto the hand's new pose by the end of the table's step.
   // Why: a welded dynamic stick tunnels through the sphere at fast rotations
-  // and, as a bullet, is knocked out of the hand (DESIGN.md §4); a kinematic
+  // and, as a bullet, is knocked out of the hand (docs/architecture.md §4); a kinematic
   // stick has infinite mass and Box2D runs a time of impact between it and
   // the dynamic sphere, so it pushes without tunnelling. In one world the
   // stick would have to aim at where the hand will be after the same step
@@ -491,7 +491,7 @@ class Box2dEngine final : public Engine {
         // saves most of the table's cost in the movements that use no tool.
         if (moving) world_step(table);
       }
-      // A grasped stick is brought into the hand ("at once", SPEC §2.3) by a
+      // A grasped stick is brought into the hand ("at once", docs/model.md §2.3) by a
       // sweep of extra table steps while the arm waits, not by a teleport,
       // which could drop it onto the sphere.
       const b2Vec2 hand = arm_.hand();

@@ -1,5 +1,5 @@
 #pragma once
-// The Box2D engine (SPEC §3), kinematic or physical contact. Box2D itself is
+// The Box2D engine (docs/model.md §3), kinematic or physical contact. Box2D itself is
 // included only by box2d_engine.cc.
 #include <memory>
 #include <string>

@@ -7,7 +7,7 @@ namespace tooluse::sim {
 Box2dSettings read_box2d_settings(core::TableReader t) {
   Box2dSettings s;
   // At least 2 sub-steps: Box2D caps a body's rotation at pi/2 per Step and
-  // the last link can turn 2.06 rad in one movement step (DESIGN.md §4).
+  // the last link can turn 2.06 rad in one movement step (docs/architecture.md §4).
   s.substeps = static_cast<int>(t.integer_in("substeps", 2, 1000));
   s.velocity_iterations = static_cast<int>(t.integer_in("velocity_iterations", 1, 1000));
   s.position_iterations = static_cast<int>(t.integer_in("position_iterations", 1, 1000));

@@ -1,6 +1,6 @@
 #pragma once
 // The Box2D engine's tuning, from [environment.box2d] of a profile
-// (DESIGN.md §4 explains the measured defaults). Read by profile.cc,
+// (docs/architecture.md §4 explains the measured defaults). Read by profile.cc,
 // used only by the box2d_*.cc files (and the renderer, for the widths).
 #include "core/toml_reader.h"
 

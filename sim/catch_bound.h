@@ -3,7 +3,7 @@
 // catch radius, so that the analytic engine can skip the trigonometry of a
 // step at which a stick is merely carried (sim/analytic_engine.cc).
 //
-// Why: while a stick is held, the exact rules (SPEC §2.4-2.5) need the
+// Why: while a stick is held, the exact rules (docs/model.md §2.4-2.5) need the
 // hand's pose at every step only for the sphere's catch test, and a pose
 // and a far end are four libm sincos calls. Counted over an H1 trial of
 // 300 000 iterations, 6.0 million of the 15 million steps hold a stick;

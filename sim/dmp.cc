@@ -9,7 +9,7 @@ Dmp::Dmp(const DmpDef& def) : def_(def) {
   const int n = def.basis_per_dof;
   // des_i = linspace(exp(-1), 1.05 - exp(-1), n); c_i = -ln(des_i); h_i = n^1.5 / c_i.
   // The centres are compared with the phase x itself (not with time): this is
-  // what produced the authors' movements (SPEC §2.1, a deliberate departure).
+  // what produced the authors' movements (docs/model.md §2.1, a deliberate departure).
   const double lo = std::exp(-1.0);
   const double hi = 1.05 - std::exp(-1.0);
   for (int i = 0; i < n; ++i) {

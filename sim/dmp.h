@@ -1,6 +1,6 @@
 #pragma once
 // Discrete Dynamical Movement Primitives, one per DOF, sharing one canonical
-// system (SPEC §2.1). The basis activations depend only on the phase, which
+// system (docs/model.md §2.1). The basis activations depend only on the phase, which
 // is the same for every movement, so they are computed once per profile.
 #include <array>
 #include <span>

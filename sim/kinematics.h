@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form geometry shared by the engines and the renderer (SPEC §2.2-2.3).
+// Closed-form geometry shared by the engines and the renderer (docs/model.md §2.2-2.3).
 #include <array>
 
 #include "sim/profile.h"

@@ -1,5 +1,5 @@
 #pragma once
-// What an execution returns (SPEC §2.6): the sensory vector, the true final
+// What an execution returns (docs/model.md §2.6): the sensory vector, the true final
 // state and, on request, the state of every step for rendering.
 #include <array>
 #include <string_view>
@@ -22,7 +22,7 @@ struct SceneState {
   std::array<StickState, kSticks> sticks;
   Vec2 sphere;
   double sphere_angle = 0;   // radians, physical contact mode only
-  int sphere_caught_by = 0;  // 0 free, 1 stick 1, 2 stick 2 (rule of SPEC §2.4)
+  int sphere_caught_by = 0;  // 0 free, 1 stick 1, 2 stick 2 (rule of docs/model.md §2.4)
 };
 
 // The 10 final-state columns of `tooluse execute --final-state`.

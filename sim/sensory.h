@@ -1,5 +1,5 @@
 #pragma once
-// The sensory vector (SPEC §2.6): its layout in named spaces with their
+// The sensory vector (docs/model.md §2.6): its layout in named spaces with their
 // bounds, and its assembly from what the engines observe at every step.
 #include <span>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // An agent (Explauto's vocabulary): produce() a motor command, perceive()
-// the outcome. One iteration is produce -> execute -> perceive (SPEC §4.7).
+// the outcome. One iteration is produce -> execute -> perceive (docs/model.md §4.7).
 #include <cstdint>
 #include <iosfwd>
 #include <span>

@@ -1,7 +1,7 @@
 #pragma once
 // How an argmax choice breaks exact ties: the module choice by
-// epsilon-greedy (SPEC §4.4) and the tool choice by competence or local
-// interest (SPEC §4.5). Ties are common: every interest is 0 when the main
+// epsilon-greedy (docs/model.md §4.4) and the tool choice by competence or local
+// interest (docs/model.md §4.5). Ties are common: every interest is 0 when the main
 // iterations start, and both tool modules are equally far from a goal while
 // neither has moved the sphere.
 // - `random`: uniform among the tied (one draw), as first specified;

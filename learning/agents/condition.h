@@ -1,5 +1,5 @@
 #pragma once
-// A condition (SPEC §5): an architecture (a module graph, module_graph.h)
+// A condition (docs/model.md §5): an architecture (a module graph, module_graph.h)
 // and the policy that explores with it, read from a condition file
 // (assets/conditions/*.toml, docs/experiments.md). The built-ins are the
 // files of assets/conditions: the seven of the study and the eight the
@@ -63,7 +63,7 @@ const std::vector<Condition>& conditions();
 // unknown name throws core::InputError listing the known ones; a bad file
 // throws "file:line: key: message".
 Condition condition(std::string_view name_or_path);
-// "all" (the seven of SPEC §5), "paper" (the draft's six), "authors" (the
+// "all" (the seven of docs/model.md §5), "paper" (the draft's six), "authors" (the
 // authors' eight), else one name or path (returned as given).
 std::vector<std::string> condition_names(std::string_view selector);
 // Reads one condition file.

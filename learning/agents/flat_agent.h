@@ -1,5 +1,5 @@
 #pragma once
-// The flat architecture (SPEC §4.1): one module M (12) -> S (25, or the
+// The flat architecture (docs/model.md §4.1): one module M (12) -> S (25, or the
 // condition's goal space), with uniform motor commands (H0-MB), random goals
 // (H0-GB) or SAGG-RIAC (H0-TR).
 #include <memory>

@@ -94,7 +94,7 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
     random.uniform_in(motor_.bounds, out.motor);
     return;
   }
-  // SPEC §4.7: read the interests, choose the babbling module, sample its
+  // docs/model.md §4.7: read the interests, choose the babbling module, sample its
   // goal, invert down the graph choosing among producers where needed.
   interests(interests_scratch_);
   const int k = choose_module(condition_.module_choice, interests_scratch_, params_.choice_ties,

@@ -1,6 +1,6 @@
 #pragma once
 // A hierarchy of modules from a module graph (module_graph.h; the study's is
-// assets/architectures/hierarchy.toml: SPEC §4.1, §4.4-§4.6, Fig. 2 of the
+// assets/architectures/hierarchy.toml: docs/model.md §4.1, §4.4-§4.6, Fig. 2 of the
 // draft). Each iteration one module babbles, chosen by the interests; its
 // goal is inverted down the graph to a motor command: a module's input is
 // the output of the module below it, and where several modules produce that
@@ -20,7 +20,7 @@ namespace tooluse::learning {
 class HierarchicalAgent final : public Agent {
  public:
   // `rest_sensory`: the sensory vector of the zero motor command (the rest
-  // values of SPEC §4.6). `seed`: the trial's, from which each module's
+  // values of docs/model.md §4.6). `seed`: the trial's, from which each module's
   // tie rule derives its own (no draw from the trial's random stream).
   HierarchicalAgent(const Condition& condition, const LearningParams& params, int motor_dims,
                     const sim::SensoryLayout& layout, std::vector<double> rest_sensory,

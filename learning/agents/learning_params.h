@@ -1,5 +1,5 @@
 #pragma once
-// The profile's [learning] table (SPEC §1), validated here: the simulator
+// The profile's [learning] table (docs/model.md §1), validated here: the simulator
 // never reads it. Unknown, missing or mistyped keys are errors with file:line.
 // Every rule here is also a run and sweep option, recorded in config.json.
 #include <optional>
@@ -14,7 +14,7 @@
 
 namespace tooluse::learning {
 
-// Which modules learn from a trial (SPEC §4.6).
+// Which modules learn from a trial (docs/model.md §4.6).
 enum class LearningRule {
   informative,  // `paper`: a sensory-input module only when its input left rest
   chain,        // the published code: the production chain and every module using its output
@@ -23,7 +23,7 @@ enum class LearningRule {
 LearningRule parse_learning_rule(std::string_view name);  // InputError lists the known
 std::string_view to_string(LearningRule r);
 
-// Where a noisy motor command (SPEC §4.2) is clipped to the motor bounds.
+// Where a noisy motor command (docs/model.md §4.2) is clipped to the motor bounds.
 enum class MotorClip {
   inverse,    // in the inverse, as first specified: the model stores the clipped command
   execution,  // only when executed (the DMP clips): the model stores the command as
@@ -37,13 +37,13 @@ struct LearningParams {
   InterestMeasure interest = InterestMeasure::progress;
   int progress_window = 1000;  // the interest window of each measure
   int deviation_window = 200;
-  // The `deviation` measure's competence -max(floor, |g - r|)/D (SPEC §4.3).
+  // The `deviation` measure's competence -max(floor, |g - r|)/D (docs/model.md §4.3).
   double competence_floor = 0.1;
-  NeighbourTies neighbour_ties = NeighbourTies::oldest;  // SPEC §4.2
-  ChoiceTies choice_ties = ChoiceTies::random;           // SPEC §4.4, §4.5
-  MotorClip motor_clip = MotorClip::inverse;             // SPEC §4.2
+  NeighbourTies neighbour_ties = NeighbourTies::oldest;  // docs/model.md §4.2
+  ChoiceTies choice_ties = ChoiceTies::random;           // docs/model.md §4.4, §4.5
+  MotorClip motor_clip = MotorClip::inverse;             // docs/model.md §4.2
   // The steps whose hand and stick positions the exploration grids count
-  // (SPEC §6): sample steps of the profile, or its last step (the final
+  // (docs/model.md §6): sample steps of the profile, or its last step (the final
   // position).
   std::vector<int> exploration_steps;
   int window() const {

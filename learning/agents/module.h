@@ -1,5 +1,5 @@
 #pragma once
-// A module (SPEC §4.1): a sensorimotor model from an input space to an
+// A module (docs/model.md §4.1): a sensorimotor model from an input space to an
 // output space and the interest model that picks its goals.
 #include <memory>
 #include <optional>
@@ -30,7 +30,7 @@ struct Module {
 };
 
 // True when `values` differs from `rest` by more than 1e-9 in some dimension
-// (SPEC §4.6: "left its rest value").
+// (docs/model.md §4.6: "left its rest value").
 bool left_rest(std::span<const double> values, std::span<const double> rest);
 
 }  // namespace tooluse::learning

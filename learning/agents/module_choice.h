@@ -1,5 +1,5 @@
 #pragma once
-// Which module babbles (SPEC §4.4), from the interests of all modules.
+// Which module babbles (docs/model.md §4.4), from the interests of all modules.
 #include <span>
 #include <string_view>
 

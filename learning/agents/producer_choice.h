@@ -1,6 +1,6 @@
 #pragma once
 // Which of several modules that produce the same space gets a goal in it
-// (SPEC §4.5: in the study, mod3 (stick 1) or mod6 (stick 2) for an
+// (docs/model.md §4.5: in the study, mod3 (stick 1) or mod6 (stick 2) for an
 // S_Object point). The rule is the architecture file's `[choice]`, or the
 // condition's `choice`.
 #include <span>
@@ -16,13 +16,13 @@ namespace tooluse::learning {
 enum class ProducerChoice {
   interest,         // eps random, else the largest local interest around the point
   competence,       // the largest -(distance to the nearest outcome), no random choice
-  global_interest,  // eps random, else epsilon-prop (SPEC §4.4) on the modules' interests
+  global_interest,  // eps random, else epsilon-prop (docs/model.md §4.4) on the modules' interests
   random,           // uniform
 };
 ProducerChoice parse_producer_choice(std::string_view name);  // InputError lists the known
 std::string_view to_string(ProducerChoice c);
 
-inline constexpr double kProducerEpsilon = 0.1;  // the study's (SPEC §4.5)
+inline constexpr double kProducerEpsilon = 0.1;  // the study's (docs/model.md §4.5)
 
 // Returns an index into `candidates` (at least two). Draw order: by
 // interest one u in [0,1), then an index if random or tied (ties broken by

@@ -1,5 +1,5 @@
 #pragma once
-// Behaviour of each iteration (SPEC §6), from the final positions as in the
+// Behaviour of each iteration (docs/model.md §6), from the final positions as in the
 // authors' analysis, counted per 100 iterations (the overlapping waves).
 #include <array>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Resume snapshots (SPEC §7). The datasets are appended to a log, one record
+// Resume snapshots (docs/model.md §7). The datasets are appended to a log, one record
 // per iteration, from which every model's data and every goal store is
 // rebuilt; the snapshot holds only what the log cannot rebuild (the random
 // state with the normal distribution's spare draw, the interests, the

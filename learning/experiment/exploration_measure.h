@@ -1,5 +1,5 @@
 #pragma once
-// Exploration of a space (SPEC §6): reached cells / total cells, cumulative
+// Exploration of a space (docs/model.md §6): reached cells / total cells, cumulative
 // over every trial of the run. hand, stick1, stick2: the 2-D positions at
 // the profile's exploration steps (a sample step's from the sensory vector,
 // the last step's from the final state); object: the final position; all

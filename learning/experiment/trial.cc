@@ -63,7 +63,7 @@ Trial::Trial(const TrialConfig& config)
       random_(config.seed),
       exploration_(env_.profile().environment, env_.layout(), params_.exploration_steps) {
   if (env_.contact()) config_.contact = std::string(sim::to_string(*env_.contact()));
-  // The rest values of SPEC §4.6: what the zero motor command yields.
+  // The rest values of docs/model.md §4.6: what the zero motor command yields.
   std::vector<double> zero(env_.motor_dims(), 0.0);
   rest_sensory_ = env_.execute(zero).sensory;
   const ModuleGraph& g = *condition_.graph;

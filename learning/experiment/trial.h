@@ -1,6 +1,6 @@
 #pragma once
-// One trial (SPEC §5): 100 iterations of random motor babbling, then N
-// iterations of a condition, with the measures of SPEC §6. A trial is fully
+// One trial (docs/model.md §5): 100 iterations of random motor babbling, then N
+// iterations of a condition, with the measures of docs/model.md §6. A trial is fully
 // determined by its resolved configuration.
 #include <cstdint>
 #include <iosfwd>
@@ -99,7 +99,7 @@ class Trial {
   std::int64_t total() const { return kBootstrap + config_.iterations; }
   bool finished() const { return completed_ >= total(); }
 
-  // One iteration (SPEC §4.7); last() is its record.
+  // One iteration (docs/model.md §4.7); last() is its record.
   void step();
   const IterationRecord& last() const { return record_; }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Competence and progress, the quantities the interest models are made of
-// (SPEC §4.3).
+// (docs/model.md §4.3).
 #include <span>
 
 namespace tooluse::learning {

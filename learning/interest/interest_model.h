@@ -17,12 +17,12 @@ class InterestModel {
   // (SAGG-RIAC's split values).
   virtual void update(std::span<const double> goal, std::span<const double> reached,
                       Random& random) = 0;
-  // The module's interest I, read by the module choice (SPEC §4.4).
+  // The module's interest I, read by the module choice (docs/model.md §4.4).
   virtual double interest() const { return 0; }
-  // Interest around a point, over this module's own goals (SPEC §4.3).
+  // Interest around a point, over this module's own goals (docs/model.md §4.3).
   virtual double local_interest(std::span<const double> /*point*/) const { return 0; }
 
-  // Resuming (SPEC §7): the stores of goals are rebuilt from the run's
+  // Resuming (docs/model.md §7): the stores of goals are rebuilt from the run's
   // dataset log by replay(), which appends as update() did without the
   // derived state; save()/load() carry the derived state (I, the tree).
   virtual void replay(std::span<const double> goal, std::span<const double> reached) = 0;

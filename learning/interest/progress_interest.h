@@ -1,6 +1,6 @@
 #pragma once
 // Random goals with progress monitoring, every hierarchical module's interest
-// model (SPEC §4.3): goals are uniform; after each trial in which the module
+// model (docs/model.md §4.3): goals are uniform; after each trial in which the module
 // chose the goal, I <- I + (i - I)/win with i from one of two measures, and
 // (g, c, r) is stored. i is computed from the store before the append.
 #include <cstdint>
@@ -23,7 +23,7 @@ std::string_view to_string(InterestMeasure m);
 
 class ProgressInterest final : public InterestModel {
  public:
-  // `floor`: the deviation measure's competence floor (SPEC §4.3).
+  // `floor`: the deviation measure's competence floor (docs/model.md §4.3).
   ProgressInterest(SpaceDef space, InterestMeasure measure, int window, double floor);
 
   void sample_goal(Random& random, std::vector<double>& goal) override;

@@ -1,5 +1,5 @@
 #pragma once
-// Random goals: uniform in the output bounds, nothing learnt (SPEC §4.3;
+// Random goals: uniform in the output bounds, nothing learnt (docs/model.md §4.3;
 // the goals of H0-GB, where nothing reads an interest).
 #include "learning/interest/interest_model.h"
 #include "learning/models/space.h"

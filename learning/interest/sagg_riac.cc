@@ -184,7 +184,7 @@ void SaggRiac::split(int leaf, Random& random) {
   high.lo[dim] = best_value;
   low.depth = high.depth = nodes_[leaf].depth + 1;
   // The split keeps the points <= value below; new goals equal to the value
-  // go to the greater child (leaf_of): both as the spec decides.
+  // go to the greater child (leaf_of): both as docs/model.md §4.3 says.
   for (std::uint32_t id : ids) (coordinate(id, dim) <= best_value ? low : high).goals.push_back(id);
   low.progress = progress(low.goals);
   high.progress = progress(high.goals);

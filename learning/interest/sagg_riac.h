@@ -1,5 +1,5 @@
 #pragma once
-// SAGG-RIAC (Baranes & Oudeyer 2013), the goals of H0-TR (SPEC §4.3): an
+// SAGG-RIAC (Baranes & Oudeyer 2013), the goals of H0-TR (docs/model.md §4.3): an
 // axis-aligned binary tree over the output box whose leaves are sampled by
 // their competence progress times their volume.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Exact k-nearest search over a growing array of points that uses the
-// structure of the sensory spaces (DESIGN §4): some dims take a few exact
+// structure of the sensory spaces (docs/architecture.md §4): some dims take a few exact
 // values (the gripper's -1/+1, box ids, rest positions, values clipped to a
 // bound). Each point goes to the bucket of its key, which says for each dim
 // which of these frequent values it has, or that it varies there. Inside a

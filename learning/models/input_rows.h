@@ -1,5 +1,5 @@
 #pragma once
-// The input values of nearest-neighbour models (SPEC §4.2), kept once for
+// The input values of nearest-neighbour models (docs/model.md §4.2), kept once for
 // the models that read the same space. In the hierarchy, mod2 and mod5 both
 // read the hand and, under the `informative` rule, learn from the same
 // trials (both when the hand left its rest), so each trial's hand values

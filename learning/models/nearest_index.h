@@ -1,9 +1,9 @@
 #pragma once
-// Exact nearest-neighbour search over a growing set of points (SPEC §4.2).
+// Exact nearest-neighbour search over a growing set of points (docs/model.md §4.2).
 // Results equal a brute-force scan of the points in insertion order, ties
 // included: of equally near points the oldest wins. The search itself is a
 // BucketedSearch (learning/models/bucketed_search.h), which splits the points along
-// the dims that take a few exact values (DESIGN §4) and falls back to a
+// the dims that take a few exact values (docs/architecture.md §4) and falls back to a
 // plain k-d tree when the data have no such dims.
 //
 // With `deduplicate`, each distinct point is indexed once under the id of
@@ -11,7 +11,7 @@
 // identical points (the sphere at rest) make k-d trees slower than a scan.
 // Without it (goal stores), every insertion counts, so k-NN sees copies.
 // With `keep_copies` as well, the index remembers the id of every copy of
-// each distinct point, for a tie rule that spreads over them (SPEC §4.2).
+// each distinct point, for a tie rule that spreads over them (docs/model.md §4.2).
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The nearest-neighbour sensorimotor model (SPEC §4.2): a growing list of
+// The nearest-neighbour sensorimotor model (docs/model.md §4.2): a growing list of
 // (x, y) pairs in insertion order. forward(x) is the y of the nearest stored
 // x; inverse(y) the x of the nearest stored y (exact copies of that y: the
 // tie rule, learning/models/neighbour_ties.h), with Gaussian exploration noise when

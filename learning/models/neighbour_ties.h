@@ -1,6 +1,6 @@
 #pragma once
 // Which stored pair a nearest-neighbour inverse returns when the nearest
-// stored output has exact copies (SPEC §4.2). Before anything has moved,
+// stored output has exact copies (docs/model.md §4.2). Before anything has moved,
 // most stored outcomes are copies of a rest value (the sphere at (0, 1.2),
 // a stick at rest, "no box, distance 0.3"), so this rule decides which old
 // movement every goal in such a space replays.

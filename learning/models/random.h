@@ -1,5 +1,5 @@
 #pragma once
-// The one random source of a trial (SPEC §4.7, DESIGN §5): a seeded engine
+// The one random source of a trial (docs/model.md §4.7, docs/architecture.md §5): a seeded engine
 // and the normal distribution of the motor noise, kept together because
 // libstdc++'s normal_distribution caches a spare draw, which is state that
 // a checkpoint must save like the engine's.

@@ -2,7 +2,7 @@
 // A named space a module reads or writes: the motor space or one of the
 // sensory spaces (hand, stick1, stick2, object, boxes, or all of S), as an
 // offset and size into its vector, with the bounds that are also its
-// goal-sampling box (SPEC §2.6, §4.1).
+// goal-sampling box (docs/model.md §2.6, §4.1).
 #include <span>
 #include <string>
 #include <vector>
@@ -25,7 +25,7 @@ struct SpaceDef {
   bool contiguous() const { return gathered.empty(); }
   // The 0-based columns of the space, in order.
   std::vector<int> columns() const;
-  // |max - min| of the bounds, the competence normaliser D (SPEC §4.3).
+  // |max - min| of the bounds, the competence normaliser D (docs/model.md §4.3).
   double diagonal() const;
   // This space's values in a motor or sensory vector: a view into it when
   // the space is contiguous, else gathered into `scratch`.

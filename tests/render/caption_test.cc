@@ -7,7 +7,7 @@
 namespace tooluse::render {
 namespace {
 
-// SPEC.md §8, paper profile: stick 1 grasped and the sphere moved.
+// docs/model.md §8, paper profile: stick 1 grasped and the sphere moved.
 const std::vector<double> kStick1Movement = {0.553673,  0.525472,  0.075942,  0.920128,
                                              -0.269087, -0.038070, -0.377085, -0.703693,
                                              -0.730274, 0.434418,  -0.070703, -0.767364};

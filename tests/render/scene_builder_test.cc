@@ -11,7 +11,7 @@
 namespace tooluse::render {
 namespace {
 
-// SPEC.md §8, paper profile: stick 1 grasped and the sphere moved.
+// docs/model.md §8, paper profile: stick 1 grasped and the sphere moved.
 const std::vector<double> kStick1Movement = {0.553673,  0.525472,  0.075942,  0.920128,
                                              -0.269087, -0.038070, -0.377085, -0.703693,
                                              -0.730274, 0.434418,  -0.070703, -0.767364};
@@ -62,7 +62,7 @@ TEST_F(SceneBuilderTest, RestSticksSphereAndArmSitWhereTheSpecPutsThem) {
   const auto& stick1 = shape<Polyline>(d, "stick.1");
   ASSERT_EQ(stick1.points.size(), 2u);
   expect_near(stick1.points[0], {-0.75, 0.25});
-  expect_near(stick1.points[1], {-1.174264, 0.674264}, 1e-6);  // SPEC §2.3
+  expect_near(stick1.points[1], {-1.174264, 0.674264}, 1e-6);  // docs/model.md §2.3
   EXPECT_EQ(stick1.width, env_.box2d.stick_width);
   const auto& stick2 = shape<Polyline>(d, "stick.2");
   expect_near(stick2.points[1], {0.962132, 0.462132}, 1e-6);

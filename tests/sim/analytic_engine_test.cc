@@ -31,7 +31,7 @@ struct Analytic : ::testing::Test {
   const EnvironmentDef& env() const { return paper.profile().environment; }
 };
 
-// SPEC §8 reference vectors, to 1e-5 (the spec prints 8 decimals).
+// docs/model.md §8 reference vectors, to 1e-5 (it prints 8 decimals).
 TEST_F(Analytic, Cogsci2016NoToolContact) {
   Outcome o = cogsci.execute(std::vector<double>{
       0.48981662, -0.23193498, 0.26313222, -0.29216035, 0.28578779, -0.63969026, 0.82305975,

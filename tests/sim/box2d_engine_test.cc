@@ -1,4 +1,4 @@
-// The box2d engine (SPEC §3) against the analytic oracle (kinematic contact),
+// The box2d engine (docs/model.md §3) against the analytic oracle (kinematic contact),
 // the physical contact mode's invariants, determinism, and hand-built cases.
 #include <gtest/gtest.h>
 

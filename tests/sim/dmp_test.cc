@@ -13,7 +13,7 @@
 namespace tooluse::sim {
 namespace {
 
-// SPEC §8: the motor vector of the reference rows.
+// docs/model.md §8: the motor vector of the reference rows.
 const std::vector<double> kReference = {0.48981662,  -0.23193498, 0.26313222,  -0.29216035,
                                         0.28578779,  -0.63969026, 0.82305975,  0.86425687,
                                         -0.05611152, -0.34211432, -0.60495534, -0.93206953};
@@ -99,7 +99,7 @@ TEST(Dmp, MotorValuesAreClippedToUnitRange) {
   EXPECT_EQ(dmp.rollout(big), dmp.rollout(one));
 }
 
-// SPEC §2.1's integration written out with its divisions by tau, from the
+// docs/model.md §2.1's integration written out with its divisions by tau, from the
 // basis the Dmp tabulates: rollout() multiplies or skips them where that
 // is exact, and must give these bits.
 CommandTrajectory rollout_dividing_by_tau(const Dmp& dmp, const std::vector<double>& motor) {

@@ -32,7 +32,7 @@ CONDITIONS = ["F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-R
 MOVED_BY = [1000, 5000, 10000, 20000]
 FIGURE_CHECKPOINTS = [20000, 50000, 100000]
 BOOTSTRAP = 100
-# The object grid of SPEC §6 (learning/experiment/exploration_measure.h), with the
+# The object grid of docs/model.md §6 (learning/experiment/exploration_measure.h), with the
 # cogsci2016 profile's sphere bounds.
 GRID, GRID_MIN, CELL, SPHERE_BOUNDS, REST = 100, -2.0, 0.04, (-2.0, 2.0), (0.0, 1.2)
 

@@ -14,7 +14,7 @@ from . import stats
 from .figures import ordered_conditions
 from .runs import SPACES, Run
 
-# The pairs of SPEC §7, in its order (first vs second).
+# The pairs of docs/model.md §7, in its order (first vs second).
 PAIRS = [("H0-MB", "H0-GB"), ("H0-MB", "H0-TR"), ("H0-MB", "H1"), ("H0-MB", "H1-GR"),
          ("H0-MB", "H1-CL"), ("H0-MB", "H1-RMB"), ("H0-GB", "H0-TR"), ("H1", "H0-GB"),
          ("H1", "H0-TR"), ("H1", "H1-GR"), ("H1", "H1-CL"), ("H1-GR", "H0-GB"),

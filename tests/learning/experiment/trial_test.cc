@@ -216,7 +216,7 @@ TEST(Trial, BadConfigurations) {
   EXPECT_THROW(Trial{c}, core::InputError);
 }
 
-// The study's claims at 20 000 iterations (SPEC §5, the draft's Fig. 3).
+// The study's claims at 20 000 iterations (docs/model.md §5, the draft's Fig. 3).
 // Findings behind the forms below: docs/findings.md.
 struct FinalCells {
   std::array<int, 5> cells{};    // hand, stick1, stick2, object, boxes at the end

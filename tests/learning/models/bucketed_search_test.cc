@@ -1,5 +1,5 @@
 // The bucketed exact search against brute force, on data shaped like the
-// real spaces (SPEC §2.6): rest positions, gripper dims at exactly -1 or +1,
+// real spaces (docs/model.md §2.6): rest positions, gripper dims at exactly -1 or +1,
 // integer box ids, values clipped to a bound, exact duplicates, and pairs of
 // distinct points queried at their midpoint, an exact tie.
 #include "learning/models/bucketed_search.h"

@@ -38,7 +38,7 @@ double value(Rng& rng) {
   return rng() % 4 == 0 ? u * 1e8 : u;
 }
 
-// The sum as SPEC §4.2 defines it, for row i.
+// The sum as docs/model.md §4.2 defines it, for row i.
 double written_out(const std::vector<double>& q, const std::vector<double>& rows, std::size_t i) {
   double s = 0;
   for (std::size_t d = 0; d < q.size(); ++d) {
