@@ -1,4 +1,4 @@
-// Per-movement cost of the box2d engine (issue: kinematic <= 500 us,
+// Per-movement cost of the box2d engine (budgets: kinematic <= 500 us,
 // physical <= 600 us per movement on the 2-core reference machine),
 // DMP rollout included, on uniform random motor vectors (what motor
 // babbling executes) and on movements that grasp a stick (where the physical

@@ -1,4 +1,4 @@
-// Per-movement cost of each engine (issue: analytic <= 5 us including the DMP).
+// Per-movement cost of each engine (budget: analytic <= 5 us including the DMP).
 #include <benchmark/benchmark.h>
 
 #include <random>

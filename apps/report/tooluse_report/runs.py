@@ -15,8 +15,8 @@ TABLES = ["exploration", "behaviours", "interests", "babbling", "tool_choices",
           "sphere_positions"]
 # What makes runs comparable: runs that differ in any of these are different settings.
 SETTING_KEYS = ["profile", "engine", "contact", "learning_rule", "interest", "iterations"]
-# Rules added later (issue #7): absent from older runs' config.json (None),
-# where they had the first specified values.
+# Rules added later, with the authors' conditions (docs/fidelity.md): absent
+# from older runs' config.json (None), where they had the first specified values.
 RULE_KEYS = ["neighbour_ties", "choice_ties", "competence_floor", "motor_clip"]
 REQUIRED_KEYS = ["condition", "seed"] + SETTING_KEYS
 # What each key of config.json the report reads holds (None: may be null).

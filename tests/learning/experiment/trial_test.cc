@@ -286,8 +286,8 @@ TEST(Trial, BehaviourHierarchyReachesFiveTimesTheObjectCells) {
 // the sphere back to an arc near (0, 1.3), and the object cells grow only
 // once the agent also learns to open the gripper while carrying it
 // (findings.md, "object"). Measured medians over seeds 1-10, H1 / H0-MB:
-// 29.5 / 11.5 at 20 000, 159.5 / 35.5 at 100 000. Kept as the issue states
-// it, to be run on demand with --gtest_also_run_disabled_tests: it fails.
+// 29.5 / 11.5 at 20 000, 159.5 / 35.5 at 100 000. Kept as the claim was first
+// stated, to be run on demand with --gtest_also_run_disabled_tests: it fails.
 TEST(Trial, DISABLED_BehaviourHierarchyReachesFiveTimesTheObjectCellsPaperProfile) {
   const double h1 = median_over_seeds(
       10, [](std::uint64_t s) { return double(final_cells("paper", "H1", s).cells[3]); });
