@@ -59,6 +59,16 @@ add_test(NAME report_pytest
 set_tests_properties(report_pytest PROPERTIES
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/apps/report;MPLBACKEND=Agg;TOOLUSE_BIN=$<TARGET_FILE:tooluse>")
 
+# The repository stands alone: no reference to a path it does not hold, to a
+# design document outside it or to an issue number (scripts/check-references),
+# and the checker's own test, which injects each kind into small trees.
+add_test(NAME check_references
+         COMMAND ${TOOLUSE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-references
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME check_references_pytest
+         COMMAND ${TOOLUSE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+
 # A real single-node Slurm (root only: it installs slurm-wlm and munge and runs
 # their daemons; exit 77 = skipped, with the reason in the output).
 add_test(NAME slurm_sweep
