@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 struct ReportOptions {
   std::string dir;
   std::string out;
+  std::string reference;  // --reference COND
+  std::string pairs;      // --pairs A:B,C:D
 };
 
 // The folder holding the tooluse_report package: $TOOLUSE_REPORT_PATH, else
@@ -46,6 +48,8 @@ void run_report(const ReportOptions& o) {
   const std::string self = core::executable_path();
   std::vector<std::string> args = {TOOLUSE_PYTHON, "-m", "tooluse_report", o.dir};
   if (!o.out.empty()) args.insert(args.end(), {"--out", o.out});
+  if (!o.reference.empty()) args.insert(args.end(), {"--reference", o.reference});
+  if (!o.pairs.empty()) args.insert(args.end(), {"--pairs", o.pairs});
   if (!self.empty()) args.insert(args.end(), {"--tooluse", self});
   args.insert(args.end(), {"--assets", sim::assets_dir()});  // the authors' reference data
   std::vector<char*> argv;
@@ -83,12 +87,21 @@ void add_report_command(CLI::App& app) {
       "and writes REPORT/report.md (default REPORT = DIR/report): Fig. 1 (the scene), Fig. 3\n"
       "(exploration), Fig. 4 (interests and sphere positions of one H1 trial), Fig. 5 (tool\n"
       "choice, H1 beside H1-CL), the behaviour waves, the final exploration table and the\n"
-      "Mann-Whitney U tests, and CSV copies of the tables. Runs with different profiles,\n"
-      "engines, contact modes, learning rules, interest measures or iteration counts are\n"
-      "reported as separate settings and compared.");
+      "Mann-Whitney U tests, and CSV copies of the tables. Runs with different profiles\n"
+      "(their values, not their names), engines, contact modes, learning rules, interest\n"
+      "measures or iteration counts are reported as separate settings and compared; two\n"
+      "conditions of one name that are not the same are reported apart, and a trial found\n"
+      "twice is counted once. The tests: the draft's pairs where its conditions ran and\n"
+      "every pair with another condition, or --reference COND (every condition against\n"
+      "it), or --pairs A:B,C:D; Holm over the pairs of each space.");
   cmd->add_option("dir", o->dir, "folder holding the run folders (a sweep's --out)")
       ->required();
   cmd->add_option("--out", o->out, "report folder (default: DIR/report); replaced whole");
+  cmd->add_option("--reference", o->reference,
+                  "test every condition against this one (a condition's name as the report "
+                  "shows it)");
+  cmd->add_option("--pairs", o->pairs, "test these pairs of conditions: A:B,C:D")
+      ->excludes("--reference");
   cmd->callback([o] { run_report(*o); });
 }
 

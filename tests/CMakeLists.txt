@@ -12,6 +12,7 @@ endfunction()
 tooluse_test(core_tests
   core/atomic_file_test.cc
   core/toml_reader_test.cc
+  core/nearest_name_test.cc
   core/toml_canonical_test.cc
   core/subprocess_test.cc
   core/folder_lock_test.cc

@@ -136,7 +136,7 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
     for (auto&& [key, node] : grids.raw()) {
       const std::string name(key.str());
       core::TableReader t = grids.table(name);
-      DeclaredGrid d{name, {}, {}, grids.line(name)};
+      DeclaredGrid d{name, {}, {}, grids.line(name), t.line("cells"), t.line("bounds")};
       if (!t.has("cells")) t.fail("cells", "missing: the cells per dimension (one count, or one each)");
       if (t.raw().get("cells")->is_integer()) {
         d.cells.push_back(static_cast<int>(t.integer_in("cells", 1, 1000000)));

@@ -40,7 +40,7 @@ struct DeclaredGrid {
   std::string space;
   std::vector<int> cells;
   std::vector<std::pair<double, double>> bounds;  // empty: the space's own
-  int line = 0;
+  int line = 0, cells_line = 0, bounds_line = 0;  // of the table, its cells, its bounds
 };
 
 struct ModuleSpec {

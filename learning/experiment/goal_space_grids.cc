@@ -23,7 +23,7 @@ bool study_space(const std::string& name) {
 GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const DeclaredGrid* d,
                         int line) {
   const int dims = space.size;
-  std::vector<int> cells(dims, SpaceGrid::default_cells(dims));
+  std::vector<int> cells = SpaceGrid::default_cells(dims);
   std::vector<sim::Interval> bounds = space.bounds;
   if (d) {
     const std::string key = "grids." + d->space;
@@ -33,14 +33,14 @@ GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const Decla
     } else if (static_cast<int>(d->cells.size()) == dims) {
       cells = d->cells;
     } else {
-      fail_at(g, d->line, key + ".cells",
+      fail_at(g, d->cells_line, key + ".cells",
               "give one count for every dimension or one for each of the " +
                   std::to_string(dims) + " dimensions of '" + d->space + "', not " +
                   std::to_string(d->cells.size()));
     }
     if (!d->bounds.empty()) {
       if (static_cast<int>(d->bounds.size()) != dims) {
-        fail_at(g, d->line, key + ".bounds",
+        fail_at(g, d->bounds_line, key + ".bounds",
                 "give [min, max] for each of the " + std::to_string(dims) + " dimensions of '" +
                     d->space + "', not " + std::to_string(d->bounds.size()));
       }
@@ -50,7 +50,8 @@ GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const Decla
   std::uint64_t total = 1;
   for (int c : cells) {
     if (total > SpaceGrid::kMaxCells / static_cast<std::uint64_t>(c)) {
-      fail_at(g, line, d ? "grids." + d->space + ".cells" : "space '" + space.name + "'",
+      fail_at(g, d ? d->cells_line : line,
+              d ? "grids." + d->space + ".cells" : "space '" + space.name + "'",
               "the grid of '" + space.name + "' would have more than 2^62 cells" +
                   (d ? "" : " by default: declare one under [grids]"));
     }

@@ -11,9 +11,32 @@ namespace {
 constexpr std::uint64_t kBitmapCells = std::uint64_t(1) << 26;
 }  // namespace
 
-int SpaceGrid::default_cells(int dims) {
+std::vector<int> SpaceGrid::default_cells(int dims) {
   assert(dims >= 1);
-  return std::max(2, static_cast<int>(std::lround(std::pow(kDefaultCells, 1.0 / dims))));
+  // b^d in doubles: exact for the small integers compared here.
+  auto power = [](double b, int d) {
+    double p = 1;
+    for (int k = 0; k < d; ++k) p *= b;
+    return p;
+  };
+  const double target = double(kDefaultCells);
+  int b = 1;
+  while (power(b + 1, dims) <= target) ++b;
+  if (b < 2) return std::vector<int>(dims, 2);
+  // k of the dimensions at b + 1, the k whose total is nearest the target
+  // by ratio (the smaller k on a tie).
+  int best = 0;
+  double best_gap = std::abs(std::log(power(b, dims) / target));
+  for (int k = 1; k <= dims; ++k) {
+    const double gap = std::abs(std::log(power(b + 1, k) * power(b, dims - k) / target));
+    if (gap < best_gap) {
+      best = k;
+      best_gap = gap;
+    }
+  }
+  std::vector<int> cells(dims, b);
+  for (int k = 0; k < best; ++k) cells[k] = b + 1;
+  return cells;
 }
 
 SpaceGrid::SpaceGrid(std::string space, std::vector<int> cells, std::vector<sim::Interval> bounds)

@@ -3,13 +3,16 @@
 // condition's own, docs/model.md §6): an axis-aligned grid of cells over
 // the space's bounds, counting the cells its values reached, cumulatively
 // over the trial as the study's grids do. An architecture file may declare
-// the cells per dimension and the bounds ([grids.<space>]); by default each
-// of the d dimensions is cut into max(2, round(10000^(1/d))) equal cells over
-// the space's own bounds: a 2-D space gets the study's 100 x 100, and a
-// space of any dimension about 10 000 cells (exactly 2^d beyond 13
-// dimensions), so that the fraction reached means about as much in a 6-D
-// space as in a 2-D one. The bounds are fixed, not the reached ones: every
-// trial and condition is measured on the same cells.
+// the cells per dimension and the bounds ([grids.<space>]); by default a
+// d-dimensional space gets about 10 000 cells whatever d, as the study's
+// 100 x 100 grids have: each dimension is cut into b or b + 1 equal cells,
+// b the largest integer with b^d <= 10 000, the first dimensions taking
+// b + 1 while that brings the total nearer 10 000 (by ratio). A 2-D space
+// gets 100 x 100, a 6-D one 5^4 x 4^2 = 10 000, a 9-D one 3^7 x 2^2 = 8 748;
+// at least two cells a dimension, so beyond 13 dimensions 2^d. So a
+// fraction reached means about as much in a 6-D space as in a 2-D one. The
+// bounds are fixed, not the reached ones: every trial and condition is
+// measured on the same cells.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -22,9 +25,9 @@ namespace tooluse::learning {
 
 class SpaceGrid {
  public:
-  static constexpr double kDefaultCells = 10000;  // the study's 100 x 100
-  // The default cells per dimension of a d-dimensional space.
-  static int default_cells(int dims);
+  static constexpr std::uint64_t kDefaultCells = 10000;  // the study's 100 x 100
+  // The default cells per dimension of a d-dimensional space (d >= 1).
+  static std::vector<int> default_cells(int dims);
   // Grids of more cells than this are refused (a cell index is 64-bit).
   static constexpr std::uint64_t kMaxCells = std::uint64_t(1) << 62;
 

@@ -94,6 +94,28 @@ TEST_F(Fixture, UnreadKeysAreUnknown) {
   EXPECT_NE(e.find("f.toml:4: t.n: unknown key"), std::string::npos) << e;
 }
 
+TEST_F(Fixture, UnknownKeysSuggestTheNearestKnownOne) {
+  // finish(): among the keys read and those asked for with has().
+  TableReader t = root.table("t");
+  t.number("x");
+  t.boolean("flag");
+  EXPECT_FALSE(t.has("m"));
+  const std::string e = error_of([&] { t.finish(); });
+  // x and m are both one edit from n: the first known (read keys first).
+  EXPECT_NE(e.find("f.toml:4: t.n: unknown key (did you mean 'x'?)"), std::string::npos) << e;
+  TableReader w = root.table("t");
+  w.boolean("flag");
+  EXPECT_FALSE(w.has("m"));
+  const std::string g = error_of([&] { w.finish(); });
+  EXPECT_NE(g.find("f.toml:3: t.x: unknown key (did you mean 'm'?)"), std::string::npos) << g;
+  // expect_keys(): before anything is read, the first unknown key in file order.
+  TableReader u = root.table("t");
+  const std::string f = error_of([&] { u.expect_keys({"nn", "x", "flag", "name", "pair"}); });
+  EXPECT_NE(f.find("f.toml:4: t.n: unknown key (did you mean 'nn'?)"), std::string::npos) << f;
+  TableReader v = root.table("t");
+  v.expect_keys({"x", "n", "flag", "name", "pair", "rows", "ints", "sub", "s"});
+}
+
 TEST(TableReader, SyntaxErrorsCarryTheLine) {
   std::string path = testing::TempDir() + "/bad_syntax.toml";
   {

@@ -13,10 +13,13 @@ tooluse_test(learning_tests
   agents/producer_choice_test.cc
   agents/module_graph_test.cc
   agents/learning_params_test.cc
+  agents/condition_learning_test.cc
   agents/condition_test.cc
   agents/condition_examples_test.cc
   agents/hierarchical_agent_test.cc
   experiment/exploration_measure_test.cc
+  experiment/space_grid_test.cc
+  experiment/goal_space_grids_test.cc
   experiment/behaviour_measure_test.cc
   experiment/trial_test.cc
   experiment/experiment_test.cc

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "learning/agents/condition.h"
 #include "file_errors.h"
 #include "sim/profile.h"
 
@@ -94,6 +95,25 @@ output = "ends"
   EXPECT_EQ(j["modules"][0]["output_columns"], "1-15");
   EXPECT_EQ(j["modules"][0]["input_columns"], "motor");
   EXPECT_TRUE(j["choice_space"].is_null());
+}
+
+TEST(ModuleGraph, AChoiceWithNothingToChooseIsRefused) {
+  // Was: read and ignored.
+  EXPECT_EQ(error_of(std::string(kTwoModules) + "[choice]\nrule = \"competence\"\n"),
+            "10: choice: no space is produced by several modules here, so there is nothing "
+            "to choose; remove [choice]");
+  // A condition's own choice keys on such an architecture, the same.
+  const std::string arch = write("no_choice", kTwoModules);
+  const std::string message = testing::error_of(
+      "module_graph_test_condition",
+      "description = \"x\"\narchitecture = \"" + arch +
+          "\"\nmodule_choice = \"random\"\nchoice = \"competence\"\n",
+      [](const std::string& path) { load_condition(path); });
+  EXPECT_EQ(message.substr(0, message.find(" '")),
+            "4: choice: no space of");
+  EXPECT_NE(message.find("is produced by several modules, so there is nothing to choose"),
+            std::string::npos)
+      << message;
 }
 
 TEST(ModuleGraph, MistakesAreFileLineKeyMessages) {
