@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -15,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from . import authors, claims, figures, tables
+from .output import ReportOutput
 from .runs import (SETTING_KEYS, SPACES, ReportError, Run, check_number, find_runs,
                    group_by_setting, median_trial, read_json, setting_label)
 
@@ -301,6 +301,8 @@ def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
 def write_report(root: Path, out: Path, tooluse: str | None,
                  assets: Path | None = None) -> Path:
     start = time.time()
+    # --out is checked before anything is read or written (output.py).
+    output = ReportOutput(root, out)
     runs, warnings = find_runs(root)
     groups = group_by_setting(runs)
     profile_of = {s: dict(zip(SETTING_KEYS, s))["profile"] for s in groups}
@@ -308,11 +310,10 @@ def write_report(root: Path, out: Path, tooluse: str | None,
     if any(profile_of[s] == authors.PROFILE and set(by) & set(authors.CONDITIONS)
            for s, by in groups.items()):
         reference = authors.load_reference(assets or _default_assets())
-    tmp = out.with_name(out.name + f".tmp-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
+    tmp = output.stage()
     fig_dir = tmp / "figures"
-    fig_dir.mkdir(parents=True)
     try:
+        fig_dir.mkdir()
         md = ["# tooluse report", "",
               f"Runs read from `{root}`: {len(runs)} in {len(groups)} setting(s).", ""]
         md += ["## Provenance", ""] + _provenance(runs, root) + [""]
@@ -360,11 +361,9 @@ def write_report(root: Path, out: Path, tooluse: str | None,
                ", ".join(f"`{n}.csv`" for n in sorted(names)) + ".",
                "", f"Report written in {time.time() - start:.1f} s."]
         (tmp / "report.md").write_text("\n".join(md) + "\n")
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.rename(out)
+        output.commit()
     except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+        output.discard()
         raise
     return out / "report.md"
 
@@ -373,7 +372,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="tooluse report", description=__doc__)
     parser.add_argument("dir", type=Path, help="folder holding the run folders of a sweep")
     parser.add_argument("--out", type=Path, default=None,
-                        help="report folder (default: DIR/report); replaced as a whole")
+                        help="report folder (default: DIR/report): new, empty, or a report "
+                             "folder, replaced whole (docs/reliability.md)")
     parser.add_argument("--tooluse", default=None, help="the tooluse binary, for Fig. 1")
     parser.add_argument("--assets", type=Path, default=None,
                         help="the assets folder, for the authors' reference data (default: "

@@ -191,15 +191,16 @@ def _read_run(path: Path) -> Run:
 
 def find_runs(root: Path) -> tuple[list[Run], list[str]]:
     """Every finished run under root (a folder holding config.json and
-    exploration.csv). Returns the runs and warnings about unfinished ones and
+    exploration.csv), not counting what lies in a report folder. Returns the runs and warnings about unfinished ones and
     about folders with tables but no config.json."""
+    from .output import inside_a_report  # output.py imports this module
     root = Path(root)
     if not root.is_dir():
         raise ReportError(f"{root}: not a folder")
     runs, warnings = [], []
     for config in sorted(root.rglob("config.json")):
         folder = config.parent
-        if folder.name.startswith("."):
+        if folder.name.startswith(".") or inside_a_report(folder, root):
             continue
         if (folder / ".checkpoint").exists() or not (folder / "exploration.csv").exists():
             warnings.append(f"{folder}: unfinished run, left out")
@@ -207,7 +208,8 @@ def find_runs(root: Path) -> tuple[list[Run], list[str]]:
         runs.append(_read_run(folder))
     for table in sorted(root.rglob("exploration.csv")):
         folder = table.parent
-        if not folder.name.startswith(".") and not (folder / "config.json").is_file():
+        if (not folder.name.startswith(".") and not (folder / "config.json").is_file()
+                and not inside_a_report(folder, root)):
             warnings.append(f"{folder}: holds exploration.csv but no config.json, left out")
     if not runs:
         raise ReportError(f"{root}: no finished tooluse runs found (a run folder holds "
