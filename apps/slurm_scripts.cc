@@ -1,5 +1,7 @@
 #include "apps/slurm_scripts.h"
 
+#include <fstream>
+
 #include "apps/shell_words.h"
 
 namespace tooluse::apps {
@@ -30,11 +32,14 @@ std::string job_name(const SlurmJobs& j) {
   return "tooluse-" + name;
 }
 
+// What is_slurm_script looks for, on the 4th line of every script.
+constexpr const char* kSignature = "# Written by `tooluse sweep --slurm` (tooluse ";
+
 std::string header(const SlurmJobs& j, const std::string& what) {
   std::string s = "#!/bin/bash\n";
   s += "# " + what + "\n";
   s += "# of the sweep: " + sweep_command_line(j.settings) + "\n";
-  s += "# Written by `tooluse sweep --slurm` (tooluse " TOOLUSE_VERSION "); docs/slurm.md.\n";
+  s += std::string(kSignature) + TOOLUSE_VERSION "); docs/slurm.md.\n";
   return s;
 }
 
@@ -87,6 +92,19 @@ std::string report_script(const SlurmJobs& j) {
   s += "set -euo pipefail\n";
   s += "exec " + shell_join({j.tooluse, "report", j.settings.out.string()}) + "\n";
   return s;
+}
+
+bool is_slurm_script(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) return false;
+  std::ifstream in(path);
+  std::string line;
+  // The header is four lines; the command line on the third may be long.
+  if (!std::getline(in, line) || line != "#!/bin/bash") return false;
+  for (int k = 0; k < 3 && std::getline(in, line); ++k) {
+    if (line.rfind(kSignature, 0) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace tooluse::apps

@@ -35,4 +35,10 @@ std::string array_spec(const std::vector<int>& tasks);
 std::string trials_script(const SlurmJobs& jobs);
 std::string report_script(const SlurmJobs& jobs);
 
+// Whether the file at `path` is a script of the two above: its first line
+// is "#!/bin/bash" and its header says it was written by `tooluse sweep
+// --slurm` (what `--slurm` may replace or remove; not a user's script that
+// happens to have the name).
+bool is_slurm_script(const std::filesystem::path& path);
+
 }  // namespace tooluse::apps

@@ -85,12 +85,34 @@ std::string submit(const std::vector<std::string>& args) {
   return id;
 }
 
+// DIR/slurm holds what an earlier --slurm wrote there, its two scripts
+// (replaced, or the trials' removed when no trial is left), and Slurm's logs
+// (never touched). A file of a script's name that --slurm did not write, or
+// a file where a folder goes, is refused before anything is written.
+void check_slurm_folder(const fs::path& folder) {
+  std::error_code ec;
+  for (const fs::path& f : {folder, folder / "logs"}) {
+    if (fs::exists(fs::symlink_status(f, ec)) && !fs::is_directory(f, ec)) {
+      throw core::InputError("'" + f.string() + "' exists and is not a folder; --slurm writes "
+                             "its scripts and logs there: move it, or use another --out");
+    }
+  }
+  for (const char* name : {kTrialsScript, kReportScript}) {
+    const fs::path script = folder / name;
+    if (fs::exists(fs::symlink_status(script, ec)) && !is_slurm_script(script)) {
+      throw core::InputError("'" + script.string() + "' was not written by `tooluse sweep "
+                             "--slurm`, which would replace it: move it, or use another --out");
+    }
+  }
+}
+
 }  // namespace
 
 void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& out,
                          std::ostream& log) {
   validate(o);
   const std::vector<PlannedTrial> plan = plan_sweep(s);
+  for (const PlannedTrial& t : plan) check_trial_folder(t);  // the tasks' folders, as a sweep's
   const fs::path workdir = fs::current_path();
   const fs::path root = fs::absolute(s.out).lexically_normal();
   check_script_path("--out", root.string());
@@ -105,6 +127,7 @@ void prepare_slurm_sweep(SweepSettings& s, const SlurmOptions& o, std::ostream& 
   jobs.tooluse = tooluse;
   jobs.workdir = workdir;
   jobs.folder = root / "slurm";
+  check_slurm_folder(jobs.folder);
   jobs.partition = o.partition;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!learning::run_finished(plan[i].folder)) jobs.tasks.push_back(static_cast<int>(i));

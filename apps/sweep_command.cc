@@ -163,6 +163,7 @@ void run_task(SweepCommandOptions& o) {
                            std::to_string(plan.size() - 1));
   }
   const PlannedTrial& t = plan[static_cast<std::size_t>(o.task)];
+  check_trial_folder(t);
   std::cerr << core::local_clock() << " sweep: task " << o.task << " on " << core::host_name()
             << ": " << t.condition << " trial " << t.trial << " (seed " << t.seed << ") into "
             << t.folder.string() << "\n";
@@ -186,6 +187,7 @@ void run_sweep(SweepCommandOptions& o) {
   if (o.task >= 0) return run_task(o);
   if (o.slurm) return prepare_slurm_sweep(s, o.cluster, std::cout, std::cerr);
   const std::vector<PlannedTrial> plan = plan_sweep(s);  // validates, checks an old manifest
+  for (const PlannedTrial& t : plan) check_trial_folder(t);  // before anything is written
   if (o.jobs <= 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   std::vector<std::unique_ptr<TrialState>> states;

@@ -9,25 +9,13 @@
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "core/host.h"
+#include "core/output_folder.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/trial.h"
 
 namespace tooluse::apps {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// Empty, but for the lock file a sweep killed before its first manifest
-// leaves behind.
-bool holds_only_a_lock_file(const fs::path& folder) {
-  for (const auto& e : fs::directory_iterator(folder)) {
-    if (e.path().filename() != core::FolderLock::kFileName) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
   s.conditions.clear();
@@ -73,6 +61,15 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
     const learning::Trial check(r.trial);
   }
 
+  std::error_code ec;
+  if (fs::exists(s.out, ec) && !fs::is_directory(s.out, ec)) {
+    throw core::InputError("--out '" + s.out.string() + "' exists and is not a folder");
+  }
+  core::refuse_inside_run_or_report(s.out, "--out");
+  if (fs::exists(s.out / core::kRunConfigName, ec)) {
+    throw core::InputError("--out '" + s.out.string() + "' is a run folder (it holds " +
+                           core::kRunConfigName + "), not a sweep folder; choose a new folder");
+  }
   const fs::path manifest = s.out / kManifestName;
   if (fs::exists(manifest)) {
     nlohmann::json old;
@@ -99,7 +96,7 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
             "\nuse another --out, or that command to resume it");
       }
     }
-  } else if (fs::exists(s.out) && !holds_only_a_lock_file(s.out)) {
+  } else if (fs::exists(s.out) && !core::FolderLock::holds_only_a_lock_file(s.out)) {
     throw core::InputError("'" + s.out.string() +
                            "' is not empty and holds no sweep manifest (sweep.json); choose a new "
                            "folder");
@@ -115,6 +112,25 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
     }
   }
   return plan;
+}
+
+void check_trial_folder(const PlannedTrial& t) {
+  std::error_code ec;
+  const fs::path& f = t.folder;
+  if (fs::exists(f.parent_path(), ec) && !fs::is_directory(f.parent_path(), ec)) {
+    throw core::InputError("'" + f.parent_path().string() + "' exists and is not a folder; the " +
+                           "trials of " + t.condition + " go into it");
+  }
+  core::refuse_inside_run_or_report(f, "the trial folder");
+  if (!fs::exists(f, ec)) return;
+  if (!fs::is_directory(f, ec)) {
+    throw core::InputError("the trial folder '" + f.string() + "' exists and is not a folder");
+  }
+  if (!fs::exists(f / core::kRunConfigName, ec) && !core::FolderLock::holds_only_a_lock_file(f)) {
+    throw core::InputError("the trial folder '" + f.string() + "' holds files but no " +
+                           core::kRunConfigName + ": they are not a tooluse run, and the " +
+                           "sweep does not write among them; move them out, or use another --out");
+  }
 }
 
 nlohmann::json sweep_settings_json(const SweepSettings& s) {

@@ -44,6 +44,13 @@ struct PlannedTrial {
 // saying what differs). Writes nothing.
 std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
 
+// Throws InputError unless the trial's folder is new, empty (but for a lock
+// file) or a run folder (holding config.json; run_experiment then compares
+// it with the trial's), and lies inside no other run folder or report folder:
+// a sweep never writes among files it did not write. Checked for every trial
+// a command runs before anything is written.
+void check_trial_folder(const PlannedTrial& trial);
+
 // The settings that define the sweep's results (not jobs, not timings).
 nlohmann::json sweep_settings_json(const SweepSettings& settings);
 // What every manifest begins with: the settings, the command that made it,

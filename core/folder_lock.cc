@@ -38,6 +38,20 @@ FolderLock::FolderLock(const std::filesystem::path& folder, const std::string& g
                path_.c_str(), std::strerror(error));
 }
 
+bool FolderLock::holds_only_a_lock_file(const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    std::error_code ignored;
+    if (it->path().filename() != kFileName || it->is_symlink(ignored) ||
+        !it->is_regular_file(ignored) || it->file_size(ignored) != 0) {
+      return false;
+    }
+  }
+  return !ec;  // a folder that cannot be listed is not taken for an empty one
+}
+
 void FolderLock::remove() {
   if (fd_ < 0) return;
   ::unlink(path_.c_str());  // first, so that no one locks the file we are leaving

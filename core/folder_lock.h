@@ -27,6 +27,11 @@ class FolderLock {
   FolderLock& operator=(const FolderLock&) = delete;
   ~FolderLock();
 
+  // Whether `folder` holds nothing but a lock file a killed process left:
+  // an empty regular file named .lock, as this class creates it (a .lock
+  // with something in it, or a folder of that name, is someone else's).
+  static bool holds_only_a_lock_file(const std::filesystem::path& folder);
+
   bool held() const { return held_; }
   // Deletes the lock file, then lets the lock go (the folder's work is done).
   void remove();

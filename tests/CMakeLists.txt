@@ -15,6 +15,7 @@ tooluse_test(core_tests
   core/toml_canonical_test.cc
   core/subprocess_test.cc
   core/folder_lock_test.cc
+  core/output_folder_test.cc
   core/realloc_buffer_test.cc
   core/huge_block_test.cc
 )
@@ -35,6 +36,7 @@ target_link_libraries(sim_tests PRIVATE sim)
 tooluse_test(apps_tests
   apps/motor_csv_test.cc
   apps/execute_command_test.cc
+  apps/run_command_test.cc
   apps/sweep_command_test.cc
   apps/fault_injection_test.cc
   apps/conditions_command_test.cc

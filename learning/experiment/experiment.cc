@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/folder_lock.h"
+#include "core/output_folder.h"
 #include "core/host.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_writer.h"
@@ -73,12 +74,7 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 // Empty but for the lock file a killed run leaves behind.
-bool empty_folder(const fs::path& p) {
-  for (const auto& e : fs::directory_iterator(p)) {
-    if (e.path().filename() != core::FolderLock::kFileName) return false;
-  }
-  return true;
-}
+bool empty_folder(const fs::path& p) { return core::FolderLock::holds_only_a_lock_file(p); }
 
 // FNV-1a of the profile's canonical values (core/toml_canonical.h), in hex:
 // a finished run records it, so that a sweep resumed after the profile was
@@ -117,12 +113,23 @@ RunResult run_experiment(const RunOptions& options) {
   if (fs::exists(out) && !fs::is_directory(out)) {
     throw core::InputError("--out '" + out.string() + "' exists and is not a folder");
   }
+  // A run inside another run's folder would be read as part of it, and one
+  // in its .checkpoint deleted when it finishes; one in a report folder,
+  // deleted by the next report.
+  core::refuse_inside_run_or_report(out, "output folder");
   auto not_empty = [&] {
     return core::InputError("output folder '" + out.string() +
                             "' is not empty; pass --resume to continue the run in it, or choose "
                             "a new folder");
   };
-  if (fs::exists(out) && !empty_folder(out) && !options.resume) throw not_empty();
+  auto no_config = [&] {
+    return core::InputError("cannot resume in '" + out.string() + "': it holds no config.json");
+  };
+  if (fs::exists(out) && !empty_folder(out)) {
+    if (!options.resume) throw not_empty();
+    // Before the lock file is made: a folder of someone else's files is left as it was.
+    if (!fs::exists(config_path)) throw no_config();
+  }
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) {
@@ -143,9 +150,7 @@ RunResult run_experiment(const RunOptions& options) {
   const bool existing = !empty_folder(out);
   if (existing && !options.resume) throw not_empty();
   if (existing) {
-    if (!fs::exists(config_path)) {
-      throw core::InputError("cannot resume in '" + out.string() + "': it holds no config.json");
-    }
+    if (!fs::exists(config_path)) throw no_config();
     const nlohmann::json old = read_json(config_path);
     if (old != config) {
       throw core::InputError("cannot resume in '" + out.string() +

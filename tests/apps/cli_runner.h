@@ -1,6 +1,7 @@
 #pragma once
 // Test helper: runs the built `tooluse` binary through the shell and captures
 // its exit code, stdout and stderr, as a user at a terminal would see them.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,7 +12,11 @@
 #include <sstream>
 #include <string>
 
+#include "tests/tree_snapshot.h"
+
 namespace tooluse::apps::testing {
+
+using tooluse::test_tree::tree_snapshot;
 
 struct CliResult {
   int exit_code = -1;
@@ -38,6 +43,19 @@ inline std::map<std::string, std::string> result_files(const std::filesystem::pa
     }
   }
   return files;
+}
+
+// What a refusal must be: exit 1 and exactly one line on stderr,
+// "tooluse: error: ..." holding `why`. Use as EXPECT_TRUE(refused(r, "...")).
+inline ::testing::AssertionResult refused(const CliResult& r, const std::string& why) {
+  const bool one_line = !r.err.empty() && r.err.find('\n') == r.err.size() - 1;
+  if (r.exit_code == 1 && one_line && r.err.rfind("tooluse: error: ", 0) == 0 &&
+      r.err.find(why) != std::string::npos) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "exit " << r.exit_code << ", stderr:\n"
+                                       << r.err << "(expected one error line saying '" << why
+                                       << "')";
 }
 
 // `args` is shell text appended to the binary path (quote what needs it).

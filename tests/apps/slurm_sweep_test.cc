@@ -20,9 +20,11 @@ namespace tooluse::apps {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::refused;
 using testing::run_tooluse;
 using testing::result_files;
 using testing::slurp;
+using testing::tree_snapshot;
 
 fs::path fresh(const std::string& name) {
   fs::path d = fs::path(::testing::TempDir()) / ("slurm_" + name);
@@ -187,6 +189,33 @@ TEST(SlurmSweep, ResubmittingWritesOnlyTheUnfinishedTrials) {
   EXPECT_FALSE(fs::exists(dir / "s/slurm/trials.sbatch")) << "no stale array left to submit";
   EXPECT_TRUE(fs::exists(dir / "s/slurm/report.sbatch"));
   EXPECT_NE(done.err.find("every trial is finished"), std::string::npos) << done.err;
+}
+
+// --slurm replaces its own scripts in DIR/slurm and removes trials.sbatch
+// when no trial is left; a user's file of a script's name is neither: the
+// command is refused, one error line, and the whole folder left as it was.
+TEST(SlurmSweep, AScriptItDidNotWriteIsNeitherReplacedNorRemoved) {
+  const fs::path dir = fresh("users_scripts");
+  const std::string sweep = "sweep --conditions H0-MB --trials 1 --iterations 300 --out s ";
+  ASSERT_EQ(run_in(dir, sweep + "--slurm --time 10 --mem 1G").exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir / "s/slurm/trials.sbatch"));
+  // Its own scripts: replaced.
+  ASSERT_EQ(run_in(dir, sweep + "--slurm --time 10 --mem 1G").exit_code, 0);
+
+  std::ofstream(dir / "s/slurm/report.sbatch") << "#!/bin/bash\n# my own report job\n";
+  auto before = tree_snapshot(dir);
+  EXPECT_TRUE(refused(run_in(dir, sweep + "--slurm --time 10 --mem 1G"),
+                      "report.sbatch' was not written by `tooluse sweep --slurm`"));
+  EXPECT_EQ(tree_snapshot(dir), before);
+
+  // Every trial finished: the trials' script would be removed.
+  fs::remove(dir / "s/slurm/report.sbatch");
+  ASSERT_EQ(run_in(dir, sweep + "--task 0").exit_code, 0);
+  std::ofstream(dir / "s/slurm/trials.sbatch") << "#!/bin/bash\nmy array\n";
+  before = tree_snapshot(dir);
+  EXPECT_TRUE(refused(run_in(dir, sweep + "--slurm --time 10 --mem 1G"),
+                      "trials.sbatch' was not written by `tooluse sweep --slurm`"));
+  EXPECT_EQ(tree_snapshot(dir), before);
 }
 
 // A stand-in sbatch in PATH: logs its arguments, prints ids 101, 102, ...

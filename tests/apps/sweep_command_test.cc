@@ -16,9 +16,11 @@ namespace tooluse::apps {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::refused;
 using testing::result_files;
 using testing::run_tooluse;
 using testing::slurp;
+using testing::tree_snapshot;
 
 fs::path fresh(const std::string& name) {
   fs::path d = fs::path(::testing::TempDir()) / ("sweep_" + name);
@@ -112,6 +114,60 @@ TEST(SweepCommand, AManifestThatIsNotAnObjectIsRefusedByName) {
 
 // Fault injection: SIGKILL at 20 random moments, each time the same command
 // again; the final folder holds what an uninterrupted sweep writes.
+// Where a sweep may write: each refusal is one error line, exit 1, and the
+// whole folder as it was, byte for byte (the manifest included).
+const std::string kSmallSweep =
+    "sweep --conditions H0-MB --trials 2 --iterations 200 --measure-every 100 --jobs 1 --out ";
+
+TEST(SweepCommand, AnOutInsideARunFolderOrThatIsAFileIsRefused) {
+  const fs::path dir = fresh("out_inside_run");
+  fs::create_directories(dir);
+  ASSERT_EQ(run_tooluse("run --condition H1 --iterations 200 --seed 1 --out " +
+                        (dir / "h1").string()).exit_code, 0);
+  std::ofstream(dir / "file") << "a file\n";
+  const auto before = tree_snapshot(dir);
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + (dir / "h1" / "sweep").string()),
+                      "lies inside the run folder '" + (dir / "h1").string() + "'"));
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + (dir / "h1").string()), "is a run folder"));
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + (dir / "file").string()),
+                      "exists and is not a folder"));
+  EXPECT_EQ(tree_snapshot(dir), before);
+}
+
+TEST(SweepCommand, ATrialFolderOfAUsersFilesIsRefusedBeforeAnythingIsWritten) {
+  const fs::path out = fresh("users_trial_folder");
+  ASSERT_EQ(run_tooluse(kSmallSweep + out.string()).exit_code, 0);
+  // trial-01 replaced by a folder of the user's: not a run, and the sweep
+  // would resume "its" trial among those files.
+  fs::remove_all(out / "H0-MB" / "trial-01");
+  fs::create_directories(out / "H0-MB" / "trial-01");
+  std::ofstream(out / "H0-MB" / "trial-01" / "notes.txt") << "my notes\n";
+  auto before = tree_snapshot(out);
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + out.string()),
+                      "the trial folder '" + (out / "H0-MB" / "trial-01").string() +
+                          "' holds files but no config.json"));
+  EXPECT_EQ(tree_snapshot(out), before);
+
+  // The condition's folder made a run folder: its trials would lie inside it.
+  fs::remove_all(out / "H0-MB" / "trial-01");
+  std::ofstream(out / "H0-MB" / "config.json") << "{}\n";
+  before = tree_snapshot(out);
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + out.string()),
+                      "lies inside the run folder '" + (out / "H0-MB").string() + "'"));
+  EXPECT_EQ(tree_snapshot(out), before);
+}
+
+TEST(SweepCommand, AUsersLockFileIsNotTakenForASweepsOwn) {
+  // A sweep removes its .lock when it ends: a folder holding a user's .lock
+  // (with something in it) is neither empty nor a sweep's.
+  const fs::path out = fresh("users_lock");
+  fs::create_directories(out);
+  std::ofstream(out / ".lock") << "the user's\n";
+  const auto before = tree_snapshot(out);
+  EXPECT_TRUE(refused(run_tooluse(kSmallSweep + out.string()), "is not empty"));
+  EXPECT_EQ(tree_snapshot(out), before);
+}
+
 TEST(SweepCommand, KilledAtTwentyRandomMomentsEndsWithTheUninterruptedFiles) {
   const std::string args =
       "sweep --conditions H0-GB,H1 --trials 2 --iterations 5000 --jobs 2 --measure-every 1000 "

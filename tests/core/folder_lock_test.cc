@@ -67,6 +67,22 @@ TEST(FolderLock, AnotherProcessIsRefusedToo) {
   EXPECT_EQ(WEXITSTATUS(status), 7);
 }
 
+TEST(FolderLock, OnlyItsOwnEmptyLockFileCountsAsNothing) {
+  const fs::path d = fresh("only_lock");
+  EXPECT_TRUE(FolderLock::holds_only_a_lock_file(d));
+  { FolderLock lock(d); }  // the file stays, as after a kill
+  EXPECT_TRUE(FolderLock::holds_only_a_lock_file(d));
+  std::ofstream(d / ".lock") << "a user's file of that name\n";
+  EXPECT_FALSE(FolderLock::holds_only_a_lock_file(d));
+  fs::remove(d / ".lock");
+  fs::create_directory(d / ".lock");
+  EXPECT_FALSE(FolderLock::holds_only_a_lock_file(d));
+  fs::remove(d / ".lock");
+  std::ofstream(d / "notes.txt") << "x";
+  EXPECT_FALSE(FolderLock::holds_only_a_lock_file(d));
+  fs::remove_all(d);
+}
+
 TEST(FolderLock, AMissingFolderIsAnError) {
   EXPECT_THROW(FolderLock(fs::temp_directory_path() / "tooluse_no_such_folder_xyz"), InputError);
 }

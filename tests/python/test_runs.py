@@ -190,3 +190,29 @@ def test_run_takes_a_condition_file(cli, tmp_path):
     with pytest.raises(tooluse.InputError, match=r"Two\.toml:3: module_choice: unknown"):
         cond.write_text('description = "two"\narchitecture = "two.toml"\nmodule_choice = "x"\n')
         tooluse.run(cond, 500, 2, tmp_path / "bad")
+
+
+def _tree(root):
+    """{relative path: bytes, or None for a folder} of everything under root."""
+    return {p.relative_to(root).as_posix(): (None if p.is_dir() else p.read_bytes())
+            for p in sorted(root.rglob("*"))}
+
+
+def test_run_refuses_a_folder_it_may_not_write_and_leaves_it_as_it_was(tmp_path):
+    """out= follows `tooluse run --out`'s rules (docs/reliability.md): not
+    inside a run folder (its .checkpoint is removed whole when it finishes),
+    not a folder of the user's files, not a folder holding only a user's .lock."""
+    tooluse.run("H1", 200, seed=1, out=tmp_path / "h1", measure_every=100)
+    (tmp_path / "h1" / ".checkpoint").mkdir()
+    (tmp_path / "victim").mkdir()
+    (tmp_path / "victim" / "notes.txt").write_text("my notes\n")
+    (tmp_path / "locked").mkdir()
+    (tmp_path / "locked" / ".lock").write_text("the user's\n")
+    before = _tree(tmp_path)
+    cases = [("h1/.checkpoint/py", False, "lies inside the run folder"),
+             ("victim", True, "holds no config.json"),
+             ("locked", False, "is not empty")]
+    for out, resume, why in cases:
+        with pytest.raises(tooluse.InputError, match=why):
+            tooluse.run("H1", 200, seed=1, out=tmp_path / out, measure_every=100, resume=resume)
+        assert _tree(tmp_path) == before, out
