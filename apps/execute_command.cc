@@ -1,7 +1,11 @@
 // `tooluse execute`: motor vectors in (CSV), sensory vectors out (CSV).
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -10,8 +14,8 @@
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/motor_csv.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_file.h"
 
 namespace tooluse::apps {
 
@@ -35,6 +39,36 @@ void write_header(std::ostream& out, const sim::Environment& env, bool final_sta
     for (std::string_view name : sim::final_state_column_names()) out << "," << name;
   }
   out << "\n";
+}
+
+// Whether the file at `path` is one execute wrote, which --output may
+// replace: empty (no movement), or its first line is a header line of
+// `env`'s (with or without the final-state columns) or a line of as many
+// numbers as execute writes (25, or 35 with --final-state).
+bool written_by_execute(const std::filesystem::path& path, const sim::Environment& env) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return in.eof() && !in.bad();  // an empty file
+  for (bool final_state : {false, true}) {
+    std::ostringstream header;
+    write_header(header, env, final_state);
+    if (line + "\n" == header.str()) return true;
+  }
+  std::size_t fields = 0;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    const std::string field = line.substr(start, comma == std::string::npos ? std::string::npos
+                                                                           : comma - start);
+    char* end = nullptr;
+    const double v = std::strtod(field.c_str(), &end);
+    if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(v)) return false;
+    ++fields;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  const std::size_t dims = static_cast<std::size_t>(env.layout().dims());
+  return fields == dims || fields == dims + sim::final_state_column_names().size();
 }
 
 // Executes every row and writes its outcome line to `out`, a chunk of about
@@ -101,7 +135,10 @@ void run_execute(const ExecuteOptions& o) {
     }
     return;
   }
-  core::AtomicFile file(o.output);
+  core::OutputFile file(
+      o.output, "--output",
+      [&env](const std::filesystem::path& p) { return written_by_execute(p, env); },
+      "a file written by tooluse execute (empty, or its header or a line of outcomes first)");
   if (o.header) write_header(file.stream(), env, o.final_state);
   write_outcomes(file.stream(), env, rows, o.final_state);
   file.commit();
@@ -119,6 +156,7 @@ void add_execute_command(CLI::App& app) {
       "in the order of the README (hand x, y, gripper at the 3 sample steps, stick 1 and 2 far\n"
       "ends, sphere x, y, box id, distance to the nearest box; --header names them). A\n"
       "malformed line stops the command with its line number; --output is then not created.\n"
+      "--output replaces only a file execute wrote (it writes into a device or FIFO).\n"
       "Example: tooluse execute --profile cogsci2016 --final-state < moves.csv");
   options->environment.add_to(*cmd);
   cmd->add_option("--input", options->input, "motor vectors CSV file (default: stdin)");

@@ -1,9 +1,13 @@
 // `tooluse render`: pictures of the scene and of movements (PNG), drawn off
 // screen: a frame at one step, a snapshot of a whole movement, or every
 // step as a frame sequence for ffmpeg.
+#include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -17,12 +21,14 @@
 #include "apps/environment_options.h"
 #include "apps/motor_csv.h"
 #include "apps/render_values.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_file.h"
+#include "core/output_folder.h"
 #include "render/caption.h"
 #include "render/gl_context.h"
 #include "render/painter.h"
 #include "render/picture.h"
+#include "render/png_reader.h"
 #include "render/png_writer.h"
 #include "render/scene_builder.h"
 #include "render/style.h"
@@ -72,25 +78,72 @@ std::optional<std::vector<double>> read_motor(const RenderOptions& o, int dims) 
   return rows[n - 1].values;
 }
 
+// The "Software" text of every PNG this command writes: what lets --output
+// and --frames tell a picture of theirs, which they may replace, from a
+// user's file of the same name.
+constexpr const char* kSoftware = "tooluse render";
+
+bool written_by_render(const fs::path& path) {
+  return render::png_software(path).rfind(kSoftware, 0) == 0;
+}
+
+render::PngOptions png_options() {
+  render::PngOptions options;
+  options.software = kSoftware;
+  return options;
+}
+
+// frame_0000.png, frame_0001.png, ...: a name frame_name gives.
+bool is_frame_name(const std::string& name) {
+  if (name.size() < 14 || name.rfind("frame_", 0) != 0 ||
+      name.compare(name.size() - 4, 4, ".png") != 0) {
+    return false;
+  }
+  const std::string digits = name.substr(6, name.size() - 10);
+  return digits.find_first_not_of("0123456789") == std::string::npos;
+}
+
 // Frames are written whole into a staging folder inside DIR (same file
 // system), then renamed into place only once every frame is encoded: a
 // failure on the way leaves DIR as it was (and removes DIR if this command
-// created it).
+// created it). DIR must be new, empty, or hold nothing but the frames of an
+// earlier --frames (regular files frame_NNNN.png whose PNG names tooluse
+// render): those are replaced, and those the new sequence does not have
+// (a profile with more steps) removed, so that DIR holds one movement.
 class FrameStaging {
  public:
   explicit FrameStaging(fs::path dir) : dir_(std::move(dir)) {
     std::error_code ec;
-    if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) {
+    if (fs::exists(fs::symlink_status(dir_, ec)) && !fs::is_directory(dir_, ec)) {
       throw core::InputError("--frames '" + dir_.string() + "' exists and is not a folder");
+    }
+    core::refuse_inside_run_or_report(dir_, "--frames");
+    if (fs::exists(dir_, ec)) {
+      for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator();
+           it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        std::error_code e;
+        if (!is_frame_name(name) || it->is_symlink(e) || !it->is_regular_file(e) ||
+            !written_by_render(it->path())) {
+          throw core::InputError("--frames '" + dir_.string() + "' holds '" + name +
+                                 "', which is not a frame of an earlier --frames; frames go "
+                                 "into a new or empty folder, or one holding only such frames");
+        }
+        old_frames_.push_back(name);
+      }
+      if (ec) throw core::InputError("cannot read '" + dir_.string() + "': " + ec.message());
     }
     created_dir_ = fs::create_directories(dir_, ec);
     if (ec) throw core::InputError("cannot create '" + dir_.string() + "': " + ec.message());
-    staging_ = dir_ / (".tooluse-frames.tmp-" + std::to_string(::getpid()));
-    fs::create_directory(staging_, ec);
-    if (ec) {
+    // A fresh name (mkdtemp): never a folder that was there.
+    std::string staging = (dir_ / ".tooluse-frames.tmp-XXXXXX").string();
+    if (::mkdtemp(staging.data()) == nullptr) {
+      const int error = errno;
       cleanup();
-      throw core::InputError("cannot write into '" + dir_.string() + "': " + ec.message());
+      throw core::InputError("cannot write into '" + dir_.string() + "': " +
+                             std::strerror(error));
     }
+    staging_ = staging;
   }
   ~FrameStaging() {
     if (!committed_) cleanup();
@@ -108,6 +161,12 @@ class FrameStaging {
       fs::rename(staging_ / name, dir_ / name, ec);
       if (ec) throw core::InputError("cannot rename onto '" + (dir_ / name).string() + "'");
     }
+    for (const std::string& name : old_frames_) {
+      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+        std::error_code ignored;
+        fs::remove(dir_ / name, ignored);
+      }
+    }
     std::error_code ignored;
     fs::remove(staging_, ignored);
     committed_ = true;
@@ -116,12 +175,13 @@ class FrameStaging {
  private:
   void cleanup() {
     std::error_code ignored;
-    fs::remove_all(staging_, ignored);
+    if (!staging_.empty()) fs::remove_all(staging_, ignored);
     if (created_dir_) fs::remove(dir_, ignored);  // only removes it if empty
   }
   fs::path dir_;
   fs::path staging_;
   std::vector<std::string> names_;
+  std::vector<std::string> old_frames_;  // checked: frames an earlier --frames wrote
   bool created_dir_ = false;
   bool committed_ = false;
 };
@@ -164,6 +224,16 @@ void run_render(const RenderOptions& o) {
         "(without them the picture is the scene at rest)");
   }
 
+  // Where the pictures go is checked before they are drawn.
+  std::unique_ptr<FrameStaging> staging;
+  std::unique_ptr<core::OutputFile> output;
+  if (!o.frames.empty()) {
+    staging = std::make_unique<FrameStaging>(o.frames);
+  } else {
+    output = std::make_unique<core::OutputFile>(o.output, "--output", written_by_render,
+                                                "a PNG written by tooluse render");
+  }
+
   std::vector<sim::SceneState> states;
   if (motor) {
     states = env.execute(*motor, /*record_states=*/true).states;
@@ -176,19 +246,19 @@ void run_render(const RenderOptions& o) {
   const render::SceneBuilder builder(def, style);
   render::Painter painter(render::process_context(), style);
   if (!o.frames.empty()) {
-    FrameStaging staging(o.frames);
     for (int t = 0; t < steps; ++t) {
       spec.state = t + 1;
       const render::DrawList list = render::picture(builder, def, states, spec, view.box(), head);
-      render::save_png(painter.paint(list, view), staging.stage(frame_name(t)));
+      render::save_png(painter.paint(list, view), staging->stage(frame_name(t)), png_options());
     }
-    staging.commit();
+    staging->commit();
     return;
   }
   if (snapshot) spec.snapshots = o.snapshots;
   spec.state = shown;
   const render::DrawList list = render::picture(builder, def, states, spec, view.box(), head);
-  render::save_png(painter.paint(list, view), o.output);
+  render::write_png(painter.paint(list, view), output->stream(), o.output, png_options());
+  output->commit();
 }
 
 }  // namespace
@@ -227,7 +297,9 @@ void add_render_command(CLI::App& app) {
       "--snapshots", options->snapshots, "a snapshot of the movement with K ghosted poses (1..50)");
   snapshots->type_name("K");
   CLI::Option* frames = cmd->add_option(
-      "--frames", options->frames, "write every step as a frame into DIR (created if missing)");
+      "--frames", options->frames,
+      "write every step as a frame into DIR: new, empty, or holding only the frames of an "
+      "earlier --frames (replaced)");
   frames->type_name("DIR");
   step->excludes(snapshots)->excludes(frames);
   snapshots->excludes(frames);
@@ -239,7 +311,8 @@ void add_render_command(CLI::App& app) {
                   "to the image's aspect, keeping discs round. Write --view=-1,1,0,1.5 when it "
                   "starts with a minus sign")
       ->type_name("XMIN,XMAX,YMIN,YMAX");
-  cmd->add_option("--output", options->output, "the PNG file (frame or snapshot)")
+  cmd->add_option("--output", options->output,
+                  "the PNG file (frame or snapshot): new, or one tooluse render wrote (replaced)")
       ->type_name("FILE");
   cmd->add_option("--style", options->style, "a style file (default: assets/render/style.toml)")
       ->type_name("FILE");

@@ -83,7 +83,7 @@ void BM_EncodePng800(benchmark::State& state) {
   Setup& s = setup();
   const render::Image image =
       s.painter.paint(s.builder.frame(s.states.back(), s.view.box(), s.caption), s.view);
-  const render::PngOptions options{static_cast<int>(state.range(0)), state.range(1) != 0};
+  const render::PngOptions options{static_cast<int>(state.range(0)), state.range(1) != 0, ""};
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream png;

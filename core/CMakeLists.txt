@@ -3,6 +3,7 @@
 add_library(core STATIC
   atomic_file.cc
   folder_lock.cc
+  output_file.cc
   output_folder.cc
   huge_block.cc
   host.cc

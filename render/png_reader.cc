@@ -2,7 +2,10 @@
 
 #include <png.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <vector>
 
 #include "core/error.h"
@@ -83,6 +86,36 @@ Image read_png(const std::filesystem::path& path) {
                            "' as PNG: " + (job.error[0] ? job.error : "out of memory"));
   }
   return image;
+}
+
+std::string png_software(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char signature[8];
+  static const char kSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (!in.read(signature, 8) || std::memcmp(signature, kSignature, 8) != 0) return "";
+  // Chunks: length (4 bytes, big-endian), type (4), data, CRC (4).
+  for (int chunk = 0; chunk < 64; ++chunk) {
+    unsigned char head[8];
+    if (!in.read(reinterpret_cast<char*>(head), 8)) return "";
+    const std::uint32_t length = (std::uint32_t(head[0]) << 24) | (std::uint32_t(head[1]) << 16) |
+                                 (std::uint32_t(head[2]) << 8) | std::uint32_t(head[3]);
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (type == "IDAT" || type == "IEND") return "";
+    if (type == "tEXt" && length < 4096) {
+      std::string data(length, '\0');
+      if (!in.read(data.data(), length)) return "";
+      const std::string key = "Software";
+      if (data.size() > key.size() && data.compare(0, key.size(), key) == 0 &&
+          data[key.size()] == '\0') {
+        return data.substr(key.size() + 1);
+      }
+      in.seekg(4, std::ios::cur);  // the CRC
+    } else {
+      in.seekg(std::streamoff(length) + 4, std::ios::cur);
+    }
+    if (!in) return "";
+  }
+  return "";
 }
 
 }  // namespace tooluse::render

@@ -22,6 +22,7 @@ struct EncodeJob {
   png_uint_32 height;
   int compression_level;
   bool filter;
+  const char* software;  // null: no text chunk
   char error[256];
 };
 
@@ -68,6 +69,14 @@ bool encode(EncodeJob* job) {
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, job->compression_level);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, job->filter ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  png_text text = {};
+  if (job->software) {
+    text.compression = PNG_TEXT_COMPRESSION_NONE;
+    text.key = const_cast<png_charp>("Software");
+    text.text = const_cast<png_charp>(job->software);
+    text.text_length = std::strlen(job->software);
+    png_set_text(png, info, &text, 1);  // written by png_write_info, before IDAT
+  }
   png_write_info(png, info);
   // After the header (libpng checks it): drop the 4th byte of each pixel.
   png_set_filler(png, 0, PNG_FILLER_AFTER);
@@ -97,6 +106,7 @@ void write_png(const Image& image, std::ostream& out, const std::string& name,
                 static_cast<png_uint_32>(image.height),
                 options.compression_level,
                 options.filter,
+                options.software.empty() ? nullptr : options.software.c_str(),
                 {}};
   if (!encode(&job)) throw core::InputError("cannot write '" + name + "': " + job.error);
 }

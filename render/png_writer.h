@@ -13,6 +13,9 @@ namespace tooluse::render {
 struct PngOptions {
   int compression_level = 1;  // zlib 0..9
   bool filter = false;        // false: no row filter (fastest); true: libpng's adaptive choice
+  // Not empty: written as the file's "Software" text chunk, before the image
+  // data (`tooluse render` names itself there: png_software reads it back).
+  std::string software;
 };
 
 // Encodes `image` onto `out` as 8-bit RGB (the alpha bytes are dropped). libpng's errors (reported

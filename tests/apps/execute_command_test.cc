@@ -1,5 +1,8 @@
 // `tooluse execute` as a user runs it: the binary, its files and exit codes.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,7 +12,9 @@
 namespace tooluse::apps {
 namespace {
 
+using testing::refused;
 using testing::run_tooluse;
+using testing::tree_snapshot;
 namespace fs = std::filesystem;
 
 const std::string kExamples = std::string(TOOLUSE_SOURCE_DIR) + "/assets/examples/movements.csv";
@@ -83,6 +88,74 @@ TEST(ExecuteCommand, OutputFileIsWrittenWholeOrNotAtAll) {
   EXPECT_FALSE(fs::exists(out2)) << "no output file when the command fails";
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2)
       << "no temporary left behind";
+}
+
+fs::path fresh(const std::string& name) {
+  fs::path d = fs::path(::testing::TempDir()) / ("execute_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// --output replaces only what execute wrote: a user's file of that name is
+// refused, one error line, and everything left as it was.
+TEST(ExecuteCommand, OutputOntoAFileItDidNotWriteIsRefused) {
+  const fs::path dir = fresh("users_file");
+  std::ofstream(dir / "notes.txt") << "my notes\n";
+  std::ofstream(dir / "table.csv") << "a,b\n1,2\n";
+  std::ofstream(dir / "short.csv") << "0.1,0.2,0.3\n";  // numbers, but not 25 or 35 of them
+  fs::create_symlink("missing.csv", dir / "dangling.csv");
+  const auto before = tree_snapshot(dir);
+  for (const char* name : {"notes.txt", "table.csv", "short.csv"}) {
+    EXPECT_TRUE(refused(run_tooluse("execute --input " + kExamples + " --output " +
+                                    (dir / name).string()),
+                        "exists and is not a file written by tooluse execute"))
+        << name;
+  }
+  EXPECT_TRUE(refused(run_tooluse("execute --input " + kExamples + " --output " +
+                                  (dir / "dangling.csv").string()),
+                      "is a symbolic link to a missing file"));
+  EXPECT_EQ(tree_snapshot(dir), before);
+}
+
+TEST(ExecuteCommand, OutputReplacesItsOwnFileThroughALinkThatStaysOne) {
+  const fs::path dir = fresh("own_file");
+  const fs::path out = dir / "out.csv";
+  ASSERT_EQ(run_tooluse("execute --header --input " + kExamples + " --output " + out.string())
+                .exit_code, 0);
+  fs::create_symlink("out.csv", dir / "link.csv");
+  auto r = run_tooluse("execute --final-state --input " + kExamples + " --output " +
+                       (dir / "link.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.csv"));
+  EXPECT_EQ(lines(testing::slurp(out)).size(), 4u) << "the header gone: replaced";
+  EXPECT_EQ(numbers(lines(testing::slurp(out))[0]).size(), 35u);
+  // Without the header, with 25 columns: its own as well.
+  ASSERT_EQ(run_tooluse("execute --input " + kExamples + " --output " + out.string()).exit_code,
+            0);
+  EXPECT_EQ(numbers(lines(testing::slurp(out))[0]).size(), 25u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
+}
+
+// A FIFO (or a character device such as /dev/null) is written into as
+// standard output would be; it was replaced by a regular file.
+TEST(ExecuteCommand, OutputIntoAFifoIsWrittenIntoNotReplaced) {
+  const fs::path dir = fresh("fifo");
+  const fs::path fifo = dir / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Opened for reading first, without blocking, so that the command's open
+  // for writing returns; its few lines fit in the pipe's buffer.
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  auto r = run_tooluse("execute --input " + kExamples + " --output " + fifo.string());
+  std::string got;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(reader, buffer, sizeof buffer)) > 0;) got.append(buffer, n);
+  ::close(reader);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(got, run_tooluse("execute --input " + kExamples).out);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
 // On standard output as with --output: a full disk is an error (exit 1,

@@ -38,7 +38,7 @@ fs::path temp(const std::string& name) {
 
 TEST(Png, RoundTripsAndFlipsBottomUpRowsOnce) {
   for (bool bottom_up : {false, true}) {
-    for (PngOptions options : {PngOptions{}, PngOptions{9, true}, PngOptions{0, false}}) {
+    for (PngOptions options : {PngOptions{}, PngOptions{9, true, ""}, PngOptions{0, false, ""}}) {
       const Image im = gradient(37, 23, bottom_up);
       const fs::path path = temp("roundtrip.png");
       save_png(im, path, options);
@@ -56,6 +56,21 @@ TEST(Png, RoundTripsAndFlipsBottomUpRowsOnce) {
       }
     }
   }
+}
+
+TEST(Png, TheSoftwareTextIsReadBackWithoutDecoding) {
+  const fs::path path = temp("software.png");
+  PngOptions named;
+  named.software = "tooluse render";
+  save_png(gradient(8, 8, false), path, named);
+  EXPECT_EQ(png_software(path), "tooluse render");
+  EXPECT_EQ(read_png(path).width, 8);
+  save_png(gradient(8, 8, false), path);
+  EXPECT_EQ(png_software(path), "") << "no chunk";
+  std::ofstream(path) << "not a PNG";
+  EXPECT_EQ(png_software(path), "");
+  EXPECT_EQ(png_software(temp("missing.png")), "");
+  fs::remove(path);
 }
 
 TEST(Png, UnwritablePathIsAnErrorAndLeavesNothing) {

@@ -1,6 +1,8 @@
 // `tooluse render` as a user runs it: pictures, and clear errors with a
 // non-zero exit and no file left behind.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +12,7 @@
 #include <sstream>
 
 #include "render/png_reader.h"
+#include "tests/tree_snapshot.h"
 
 namespace tooluse::render {
 namespace {
@@ -170,6 +173,104 @@ TEST_F(RenderCommandTest, FailedFramesLeaveNoPartialSequence) {
   expect_error(
       std::string("--motor ") + kMovement + " --size 0x0 --frames " + (dir_ / "f").string(),
       "--size");
+}
+
+// Where the render writes: --output replaces only a PNG it wrote (its
+// "Software" text chunk says "tooluse render"), --frames writes only into a
+// new or empty folder or one of its own frames. Each refusal: one error
+// line, exit 1, every file left as it was.
+::testing::AssertionResult refused(const RunResult& r, const std::string& why) {
+  const bool one_line = !r.err.empty() && r.err.find('\n') == r.err.size() - 1;
+  if (r.status == 1 && one_line && r.err.rfind("tooluse: error: ", 0) == 0 &&
+      r.err.find(why) != std::string::npos) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "exit " << r.status << ", stderr:\n" << r.err;
+}
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool has_render_text_chunk(const fs::path& png) {
+  return bytes_of(png).find(std::string("tEXtSoftware\0tooluse render", 27)) != std::string::npos;
+}
+
+const fs::path kOldPng = fs::path(TOOLUSE_SOURCE_DIR) / "docs/gallery/rest.png";
+
+TEST_F(RenderCommandTest, OutputOntoAFileItDidNotWriteIsRefused) {
+  std::ofstream(dir_ / "notes.txt") << "my notes\n";
+  fs::copy_file(kOldPng, dir_ / "photo.png");  // a PNG, but not one this render wrote
+  const auto before = tooluse::test_tree::tree_snapshot(dir_);
+  for (const char* name : {"notes.txt", "photo.png"}) {
+    EXPECT_TRUE(refused(run("--step rest --size 32x32 --output " + (dir_ / name).string()),
+                        "exists and is not a PNG written by tooluse render"))
+        << name;
+  }
+  EXPECT_EQ(tooluse::test_tree::tree_snapshot(dir_), before);
+}
+
+TEST_F(RenderCommandTest, OutputReplacesItsOwnPng) {
+  const fs::path png = dir_ / "x.png";
+  ASSERT_EQ(run("--step rest --size 32x32 --output " + png.string()).status, 0);
+  EXPECT_TRUE(has_render_text_chunk(png));
+  const RunResult again = run("--step rest --size 48x32 --output " + png.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_png(png).width, 48);
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"x.png"});
+}
+
+TEST_F(RenderCommandTest, OutputIntoAFifoIsWrittenIntoNotReplaced) {
+  const fs::path fifo = dir_ / "x.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // the PNG fits its buffer
+  ASSERT_GE(reader, 0);
+  const RunResult r = run("--step rest --size 16x16 --no-caption --output " + fifo.string());
+  std::string got;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(reader, buffer, sizeof buffer)) > 0;) got.append(buffer, n);
+  ::close(reader);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(got.substr(0, 4), "\x89PNG");
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"x.fifo"});
+}
+
+TEST_F(RenderCommandTest, FramesIntoAFolderOfOtherFilesAreRefused) {
+  const std::string movement = std::string("--motor ") + kMovement + " --size 32x32 --frames ";
+  const fs::path user = dir_ / "user";
+  fs::create_directories(user);
+  std::ofstream(user / "notes.txt") << "my notes\n";
+  const fs::path lookalike = dir_ / "lookalike";  // a frame's name, someone else's picture
+  fs::create_directories(lookalike);
+  fs::copy_file(kOldPng, lookalike / "frame_0003.png");
+  const fs::path run_folder = dir_ / "run";
+  fs::create_directories(run_folder);
+  std::ofstream(run_folder / "config.json") << "{}\n";
+  const auto before = tooluse::test_tree::tree_snapshot(dir_);
+  EXPECT_TRUE(refused(run(movement + user.string()), "holds 'notes.txt', which is not a frame"));
+  EXPECT_TRUE(refused(run(movement + lookalike.string()),
+                      "holds 'frame_0003.png', which is not a frame"));
+  EXPECT_TRUE(refused(run(movement + (run_folder / "frames").string()),
+                      "lies inside the run folder"));
+  EXPECT_EQ(tooluse::test_tree::tree_snapshot(dir_), before);
+}
+
+TEST_F(RenderCommandTest, FramesReplaceAnEarlierSequenceWhole) {
+  const std::string movement = std::string("--motor ") + kMovement + " --size 32x32 --frames ";
+  const fs::path frames = dir_ / "frames";
+  ASSERT_EQ(run(movement + frames.string()).status, 0);
+  EXPECT_TRUE(has_render_text_chunk(frames / "frame_0000.png"));
+  // A frame of a longer movement (a profile with more steps), left from before.
+  fs::copy_file(frames / "frame_0049.png", frames / "frame_0077.png");
+  const RunResult r = run(movement + frames.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> names = entries(frames);
+  ASSERT_EQ(names.size(), 50u) << "one movement's frames, no temporaries";
+  EXPECT_EQ(names.back(), "frame_0049.png");
 }
 
 TEST_F(RenderCommandTest, HelpReadsWell) {
