@@ -88,7 +88,9 @@ void add_report_command(CLI::App& app) {
       "reported as separate settings and compared.");
   cmd->add_option("dir", o->dir, "folder holding the run folders (a sweep's --out)")
       ->required();
-  cmd->add_option("--out", o->out, "report folder (default: DIR/report); replaced whole");
+  cmd->add_option("--out", o->out,
+                  "report folder (default: DIR/report): new, empty, or a report folder, "
+                  "replaced whole; never the input folder, a folder holding it or a user's");
   cmd->callback([o] { run_report(*o); });
 }
 
