@@ -96,7 +96,9 @@ void add_report_command(CLI::App& app) {
       "it), or --pairs A:B,C:D; Holm over the pairs of each space.");
   cmd->add_option("dir", o->dir, "folder holding the run folders (a sweep's --out)")
       ->required();
-  cmd->add_option("--out", o->out, "report folder (default: DIR/report); replaced whole");
+  cmd->add_option("--out", o->out,
+                  "report folder (default: DIR/report): new, empty, or a report folder, "
+                  "replaced whole; never the input folder, a folder holding it or a user's");
   cmd->add_option("--reference", o->reference,
                   "test every condition against this one (a condition's name as the report "
                   "shows it)");

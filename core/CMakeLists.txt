@@ -3,6 +3,8 @@
 add_library(core STATIC
   atomic_file.cc
   folder_lock.cc
+  output_file.cc
+  output_folder.cc
   huge_block.cc
   host.cc
   nearest_name.cc

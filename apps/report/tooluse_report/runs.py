@@ -56,6 +56,10 @@ COLUMNS = {
 }
 
 
+# The marker file of a report folder (output.py writes it).
+REPORT_MARKER = ".tooluse-report"
+
+
 class ReportError(Exception):
     """Bad input for the report: an empty or foreign folder, a broken run."""
 
@@ -305,7 +309,7 @@ def _folders(root: Path) -> list[tuple[Path, set[str]]]:
     """Every folder under root with the names of its files, symbolic links
     followed (a folder of links to the runs of several sweeps), a folder on
     its own path once (a link to an ancestor is not followed again), hidden
-    folders (.checkpoint) skipped, in path order."""
+    folders (.checkpoint) and report folders skipped, in path order."""
     out = []
 
     def walk(folder: Path, ancestors: frozenset) -> None:
@@ -324,6 +328,8 @@ def _folders(root: Path) -> list[tuple[Path, set[str]]]:
                     subfolders.append(e)
             except OSError:
                 continue
+        if REPORT_MARKER in files and folder != root:
+            return  # a report's own files are never runs
         out.append((folder, files))
         for e in subfolders:
             try:
