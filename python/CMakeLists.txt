@@ -58,7 +58,7 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
-set(python_files __init__.py environment.py runs.py _checks.py _tooluse.pyi py.typed)
+set(python_files __init__.py environment.py runs.py compare.py _checks.py _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)
   add_custom_command(OUTPUT ${package_dir}/${file}
@@ -77,10 +77,18 @@ add_dependencies(_tooluse tooluse_python_files)
 set(assets_install_dir ${TOOLUSE_ASSETS_INSTALL_DIR})  # installed by apps/CMakeLists.txt
 file(RELATIVE_PATH assets_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
      /prefix/${assets_install_dir})
+file(RELATIVE_PATH report_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
+     /prefix/${CMAKE_INSTALL_DATADIR}/tooluse/report)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/install/_installed.py
      "# Written by python/CMakeLists.txt for the installed package: the assets\n"
-     "# folder relative to this package's folder.\n"
-     "ASSETS_FROM_PACKAGE = \"${assets_from_package}\"\n")
+     "# folder and the report's (tooluse.compare) relative to this package's folder.\n"
+     "ASSETS_FROM_PACKAGE = \"${assets_from_package}\"\n"
+     "REPORT_FROM_PACKAGE = \"${report_from_package}\"\n")
+# The build tree's package reads the source tree's report.
+file(WRITE ${package_dir}/_report_dir.py
+     "# Written by python/CMakeLists.txt for the build tree's package: the report's\n"
+     "# code (tooluse.compare).\n"
+     "REPORT_DIR = \"${PROJECT_SOURCE_DIR}/apps/report\"\n")
 install(TARGETS _tooluse LIBRARY DESTINATION ${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse)
 list(TRANSFORM python_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/tooluse/ OUTPUT_VARIABLE sources)
 install(FILES ${sources} ${CMAKE_CURRENT_BINARY_DIR}/install/_installed.py

@@ -10,6 +10,7 @@ so the same numbers and the same error messages::
     image = env.render(m, snapshots=8)         # H x W x 3 uint8
     run = tooluse.run("H1", 5000, seed=1, out="runs/h1")   # pandas tables
     run.exploration.head()
+    tests = tooluse.compare("sweeps/mine", reference="H1")   # the report's U tests, a DataFrame
 
 Bad input raises :class:`InputError` (a ``ValueError``) whose message is what
 ``tooluse`` prints after ``tooluse: error:``. See docs/python.md.
@@ -23,6 +24,7 @@ from . import _tooluse
 from ._tooluse import InputError, known_profiles
 from .environment import Environment, Execution
 from .runs import TABLES, Run, load_run, run
+from .compare import compare
 
 __version__: str = _tooluse.__version__
 
@@ -55,6 +57,7 @@ __all__ = [
     "Run",
     "TABLES",
     "assets_dir",
+    "compare",
     "known_profiles",
     "load_run",
     "run",

@@ -81,7 +81,8 @@ class Run:
 
     def exploration_curves(self) -> pd.DataFrame:
         """Fraction of cells reached against iterations: one row per measured
-        iteration, one column per space (hand, stick1, stick2, object, boxes)."""
+        iteration, one column per space (hand, stick1, stick2, object, boxes,
+        then the condition's other goal spaces, docs/run-outputs.md)."""
         curves = self.exploration.pivot(index="iteration", columns="space", values="fraction")
         order = [s for s in ("hand", "stick1", "stick2", "object", "boxes") if s in curves]
         return curves[order + [s for s in curves.columns if s not in order]]
@@ -236,13 +237,22 @@ def _odd_value(column: pd.Series, integer: bool = False) -> Any:
 
 
 def _check_exploration(path: Path, df: pd.DataFrame) -> None:
-    """At least one measurement (iteration 0), each with the five spaces once."""
+    """At least one measurement (iteration 0), each with the five spaces once,
+    then the same other goal spaces of the condition once each."""
     if df.empty:
         raise _tooluse.InputError(f"'{path}': no rows (a run measures at least iteration 0)")
+    first = None
     for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
-        if sorted(map(str, spaces)) != sorted(_SPACES):
+        spaces = list(map(str, spaces))
+        if spaces[:len(_SPACES)] != _SPACES or len(set(spaces)) != len(spaces):
             raise _tooluse.InputError(f"'{path}': iteration {iteration} has the spaces "
-                                      f"{list(spaces)} (expected {', '.join(_SPACES)} once each)")
+                                      f"{spaces} (expected {', '.join(_SPACES)} once each, "
+                                      "then the condition's other goal spaces once each)")
+        if first is None:
+            first = spaces
+        elif spaces != first:
+            raise _tooluse.InputError(f"'{path}': iteration {iteration} has the spaces "
+                                      f"{spaces}, the first measured iteration {first}")
 
 
 def _read_samples(path: Path) -> np.ndarray:

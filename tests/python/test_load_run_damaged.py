@@ -137,7 +137,7 @@ def test_a_repeated_or_missing_exploration_row_is_refused(copy):
     edit_lines(e, lambda lines: lines[:2] + lines[1:])
     refused(copy, r"exploration.csv': iteration 0 has the spaces \['hand', 'hand', 'stick1', "
                   r"'stick2', 'object', 'boxes'\] \(expected hand, stick1, stick2, object, "
-                  r"boxes once each\)")
+                  r"boxes once each, then the condition's other goal spaces once each\)")
     edit_lines(e, lambda lines: lines[:1] + lines[3:-1])
     refused(copy, r"exploration.csv': iteration 0 has the spaces \['stick1', 'stick2', "
                   r"'object', 'boxes'\]")

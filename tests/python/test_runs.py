@@ -216,3 +216,36 @@ def test_run_refuses_a_folder_it_may_not_write_and_leaves_it_as_it_was(tmp_path)
         with pytest.raises(tooluse.InputError, match=why):
             tooluse.run("H1", 200, seed=1, out=tmp_path / out, measure_every=100, resume=resume)
         assert _tree(tmp_path) == before, out
+
+
+def test_a_condition_s_other_goal_space_is_read_with_the_five(tmp_path):
+    run = tooluse.run("F-RGB", 300, seed=1, out=tmp_path / "r", profile="cogsci2016")
+    assert list(run.exploration_curves().columns) == ["hand", "stick1", "stick2", "object",
+                                                      "boxes", "hand+stick1"]
+    assert run.config["exploration_grids"][0]["total"] == 32768
+
+
+def test_compare_gives_the_report_s_tests(tmp_path):
+    """tooluse.compare: the numbers of the report's mann_whitney.csv."""
+    import subprocess, os
+    for cond in ("H1", "H0-GB"):
+        for seed in (0, 1, 2):
+            tooluse.run(cond, 300, seed=seed, out=tmp_path / "s" / cond / f"t{seed}")
+    table = tooluse.compare(tmp_path / "s")
+    assert list(table.columns[:4]) == ["setting", "space", "a", "b"]
+    assert set(zip(table["a"], table["b"])) == {("H1", "H0-GB")}  # the draft's pair
+    binary = os.environ.get("TOOLUSE_BIN")
+    if binary:
+        r = subprocess.run([binary, "report", str(tmp_path / "s"), "--out", str(tmp_path / "r")],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        csv = pd.read_csv(tmp_path / "r" / "mann_whitney.csv")
+        assert list(csv["p"]) == pytest.approx(list(table["p"]))
+        assert list(csv["rank_biserial"]) == pytest.approx(list(table["rank_biserial"]))
+    # A reference, pairs, and a list of Run objects.
+    h1 = tooluse.load_run(tmp_path / "s" / "H1" / "t0")
+    assert len(tooluse.compare([tmp_path / "s", h1], reference="H0-GB")) == len(table)
+    with pytest.raises(tooluse.InputError, match="'H2' is not a condition of these runs"):
+        tooluse.compare(tmp_path / "s", reference="H2")
+    with pytest.raises(tooluse.InputError, match="give one of them"):
+        tooluse.compare(tmp_path / "s", reference="H1", pairs=[("H1", "H0-GB")])

@@ -391,6 +391,14 @@ def find_runs(root: Path) -> Found:
     if not runs:
         raise ReportError(f"{root}: no finished tooluse runs found (a run folder holds "
                           "config.json and exploration.csv; run `tooluse sweep` first)")
+    kept, duplicates = count_once(runs)
+    missing = _manifest_gaps(manifests, {os.path.realpath(r.path) for r in runs})
+    return Found(kept, warnings, duplicates, missing)
+
+
+def count_once(runs: list[Run]) -> tuple[list[Run], list[str]]:
+    """The runs with each trial once (the first of those that ran the same
+    thing with the same seed), and a sentence for each one left out."""
     kept, duplicates, seen = [], [], {}
     for run in runs:
         key = run.setting + run.condition_identity + run.rules_in_force + (run.seed,)
@@ -403,8 +411,7 @@ def find_runs(root: Path) -> Found:
             continue
         seen[key] = run
         kept.append(run)
-    missing = _manifest_gaps(manifests, {os.path.realpath(r.path) for r in runs})
-    return Found(kept, warnings, duplicates, missing)
+    return kept, duplicates
 
 
 def condition_labels(runs: list[Run]) -> dict[tuple, str]:

@@ -3,7 +3,9 @@
 became files: every CSV and config.json byte for byte, as recorded in
 tests/data/builtin_run_hashes.txt (the seven of the study on both profiles
 and the authors' eight on cogsci2016 at 3000 iterations, H1 and H0-TR on
-paper at 50 000).
+paper at 50 000). An entry 'exploration.csv#five' is the hash of the rows of
+the study's five spaces alone: those of a file that gained rows for a goal
+space of its own later, which must leave the five's rows as they were.
 
 Usage: builtin_identity_test.py TOOLUSE_BINARY SOURCE_DIR
 """
@@ -13,6 +15,10 @@ import sys
 import tempfile
 from collections import defaultdict
 from pathlib import Path
+
+
+# The header's and the study's five spaces' rows of exploration.csv.
+FIVE = {b"space", b"hand", b"stick1", b"stick2", b"object", b"boxes"}
 
 
 def main():
@@ -38,11 +44,18 @@ def main():
                 continue
             made = {p.name for p in (Path(tmp) / folder).iterdir()
                     if p.suffix == ".csv" or p.name == "config.json"}
-            if made != set(files):
-                failures.append(f"{folder}: files {sorted(made)} != {sorted(files)}")
+            whole = {name for name in files if not name.endswith("#five")}
+            if made != whole:
+                failures.append(f"{folder}: files {sorted(made)} != {sorted(whole)}")
             for name, digest in files.items():
-                p = Path(tmp) / folder / name
-                if p.exists() and hashlib.sha256(p.read_bytes()).hexdigest() != digest:
+                p = Path(tmp) / folder / name.removesuffix("#five")
+                if not p.exists():
+                    continue
+                data = p.read_bytes()
+                if name.endswith("#five"):
+                    data = b"".join(line for line in data.splitlines(keepends=True)
+                                    if line.split(b",")[1] in FIVE)
+                if hashlib.sha256(data).hexdigest() != digest:
                     failures.append(f"{folder}/{name} differs")
         print(f"{len(expected)} run folders, {sum(len(f) for f in expected.values())} files compared")
     for f in failures:
