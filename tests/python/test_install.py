@@ -60,6 +60,19 @@ def test_installed_package_imports_and_finds_its_assets(tmp_path):
     assert Path(where).resolve().is_relative_to(site.resolve())
     assert Path(assets).resolve() == (prefix / "share" / "tooluse" / "assets").resolve()
     assert profiles == "['cogsci2016', 'paper']"
+    # tooluse.compare finds the installed report's code, not the source tree's.
+    runs = tmp_path / "runs"
+    compare = ("import tooluse, tooluse.compare as c\n"
+               f"for s in range(2): tooluse.run('H1', 200, seed=s, out='{runs}/H1/t%d' % s)\n"
+               f"for s in range(2): tooluse.run('H0-GB', 200, seed=s, out='{runs}/H0-GB/t%d' % s)\n"
+               f"t = tooluse.compare('{runs}')\n"
+               "import tooluse_report; print(tooluse_report.__file__); print(len(t))\n")
+    r = subprocess.run([sys.executable, "-c", compare], env=env, cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    report_file, rows = r.stdout.splitlines()
+    assert Path(report_file).resolve().is_relative_to((prefix / "share" / "tooluse").resolve())
+    assert rows == "5"  # the draft's pair H1 : H0-GB in the five spaces
     # $TOOLUSE_ASSETS still wins.
     env["TOOLUSE_ASSETS"] = str(tmp_path / "elsewhere")
     r = subprocess.run([sys.executable, "-c", "import tooluse; print(tooluse.assets_dir())"],
