@@ -68,7 +68,7 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
     throw core::InputError("--out '" + s.out.string() + "' exists and is not a folder");
   }
   core::refuse_inside_run_or_report(s.out, "--out");
-  if (fs::exists(s.out / core::kRunConfigName, ec)) {
+  if (core::is_run_folder(s.out)) {
     throw core::InputError("--out '" + s.out.string() + "' is a run folder (it holds " +
                            core::kRunConfigName + "), not a sweep folder; choose a new folder");
   }

@@ -1,6 +1,9 @@
 #include "core/output_folder.h"
 
+#include <fstream>
 #include <system_error>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 
@@ -23,12 +26,20 @@ fs::path resolved_path(const fs::path& path) {
   return resolved;
 }
 
+bool is_run_folder(const fs::path& folder) {
+  std::ifstream in(folder / kRunConfigName);
+  if (!in) return false;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.contains("condition") && j["condition"].is_string() &&
+         j.contains("seed") && j["seed"].is_number_integer();
+}
+
 void refuse_inside_run_or_report(const fs::path& folder, const std::string& option) {
   const fs::path resolved = resolved_path(folder);
   for (fs::path above = resolved.parent_path(); !above.empty();
        above = above.parent_path()) {
     std::error_code ec;
-    if (fs::exists(above / kRunConfigName, ec)) {
+    if (is_run_folder(above)) {
       throw InputError(option + " '" + folder.string() + "' lies inside the run folder '" +
                        above.string() + "' (it holds " + kRunConfigName +
                        "); choose a folder outside it");

@@ -11,9 +11,9 @@
 
 namespace tooluse::core {
 
-// A folder holding this file is a run folder (`tooluse run`, a sweep's
-// trial): the report reads it as a run, and a finished run removes its
-// `.checkpoint` folder whole.
+// A folder holding this file, tooluse's (is_run_folder), is a run folder
+// (`tooluse run`, a sweep's trial): the report reads it as a run, and a
+// finished run removes its `.checkpoint` folder whole.
 inline constexpr const char* kRunConfigName = "config.json";
 // The file `tooluse report` leaves in every report folder it writes; the
 // next report into that folder replaces it whole.
@@ -25,8 +25,14 @@ inline constexpr const char* kReportMarkerName = ".tooluse-report";
 // parent, a symbolic link and its target) give the same path.
 std::filesystem::path resolved_path(const std::filesystem::path& path);
 
+// Whether `folder` holds a config.json that tooluse wrote: a JSON object
+// naming a condition and a seed. Another program's config.json (a project's
+// own, in a folder above a sweep) does not make a run folder.
+bool is_run_folder(const std::filesystem::path& folder);
+
 // Throws InputError if `folder` lies inside a run folder or a report folder
-// (a folder above it, after resolving, holds config.json or .tooluse-report):
+// (a folder above it, after resolving, is a run folder or holds
+// .tooluse-report):
 // what was written there would end inside another run's files, or be
 // deleted with a report replaced. `option` names where `folder` came from
 // ("--out", "--frames"), for the message.

@@ -45,7 +45,14 @@ TEST_F(OutputFolderTest, OneFolderHasOneResolvedPathHoweverItIsSpelt) {
 
 TEST_F(OutputFolderTest, AFolderInsideARunOrAReportFolderIsRefused) {
   EXPECT_NO_THROW(refuse_inside_run_or_report("b/new", "--out"));
-  std::ofstream(dir_ / "a" / kRunConfigName) << "{}";
+  // Another program's config.json (a project's own) is not a run folder's.
+  std::ofstream(dir_ / "a" / kRunConfigName) << "{\"editor\": \"vim\"}";
+  EXPECT_FALSE(is_run_folder(dir_ / "a"));
+  EXPECT_NO_THROW(refuse_inside_run_or_report("b/new", "--out"));
+  std::ofstream(dir_ / "a" / kRunConfigName) << "not json at all";
+  EXPECT_NO_THROW(refuse_inside_run_or_report("b/new", "--out"));
+  std::ofstream(dir_ / "a" / kRunConfigName) << "{\"condition\": \"H1\", \"seed\": 3}";
+  EXPECT_TRUE(is_run_folder(dir_ / "a"));
   try {
     refuse_inside_run_or_report("b/new", "--out");
     FAIL() << "not refused";

@@ -80,7 +80,9 @@ def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str,
         ax.grid(alpha=0.3)
         ax.ticklabel_format(axis="x", style="sci", scilimits=(3, 3))
     axes[0].set_ylabel("exploration (% of cells)")
-    axes[-1].legend(loc="best", fontsize=8)
+    # The legend where every condition has a curve (a goal space of some
+    # conditions only comes after the five).
+    max(axes, key=lambda ax: len(ax.get_lines())).legend(loc="best", fontsize=8)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)

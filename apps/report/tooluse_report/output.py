@@ -32,6 +32,18 @@ WRITTEN_BY = "tooluse report"
 RUN_CONFIG = "config.json"
 
 
+def is_run_folder(folder: Path) -> bool:
+    """Whether folder holds a config.json tooluse wrote (a JSON object naming a
+    condition and a seed): another program's config.json, in a project
+    folder above a sweep, does not make a run folder."""
+    try:
+        config = json.loads((Path(folder) / RUN_CONFIG).read_text())
+    except (OSError, UnicodeDecodeError, ValueError):
+        return False
+    return (isinstance(config, dict) and isinstance(config.get("condition"), str)
+            and isinstance(config.get("seed"), int) and not isinstance(config.get("seed"), bool))
+
+
 def resolved(path: Path) -> Path:
     """path made absolute against the working folder, symbolic links, `.` and
     `..` resolved: `$(pwd)` and `.`, a link and its target, compare equal."""
@@ -102,7 +114,7 @@ class ReportOutput:
                                "replaced by the report; choose another --out (default: "
                                "DIR/report)")
         for above in target.parents:
-            if os.path.lexists(above / RUN_CONFIG):
+            if is_run_folder(above):
                 raise self._refuse(f"lies inside the run folder '{above}' (it holds "
                                    f"{RUN_CONFIG}); choose a folder outside it")
             if os.path.lexists(above / MARKER):
@@ -135,7 +147,7 @@ class ReportOutput:
         foreign = None  # the first entry the report did not write; a run folder is said first
         for where, subfolders, names in os.walk(target, onerror=self._unreadable):
             here = Path(where)
-            if RUN_CONFIG in names:
+            if RUN_CONFIG in names and is_run_folder(here):
                 raise self._refuse(f"contains the run folder '{here}' (it holds {RUN_CONFIG}); "
                                    "choose another --out")
             if foreign is not None:

@@ -190,7 +190,7 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
            " bootstrap iterations of motor babbling." +
            (" After the study's five spaces, the conditions' other goal spaces ("
             + ", ".join(f"`{sp}`" for sp in others) + "), each on its own grid "
-            "(`exploration_grids` in config.json; docs/model.md §6), with the conditions "
+            "(`exploration_grids` in config.json; docs/model.md §6.4), with the conditions "
             "that babble in it." if others else ""), "",
            f"![Fig. 3]({fig3.relative_to(out)})", ""]
 

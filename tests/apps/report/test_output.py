@@ -129,6 +129,17 @@ def test_a_folder_inside_a_run_folder_is_refused(tmp_path):
     assert str(tmp_path / "ext" / "H1" / "trial-00") in line
 
 
+def test_another_program_s_config_json_above_is_not_a_run_folder(tmp_path):
+    """A project folder with a config.json of its own (an editor's, a
+    tool's) holding a sweep: the report is written as usual."""
+    project = tmp_path / "project"
+    make_sweep(project / "ext")
+    (project / "config.json").write_text('{"editor": "vim"}')
+    r = tooluse_report("ext", "--out", "ext/report", cwd=project)
+    assert r.returncode == 0, r.stderr
+    assert (project / "ext" / "report" / "report.md").exists()
+
+
 def test_a_run_folder_as_out_is_refused(tmp_path):
     make_sweep(tmp_path / "ext")
     write_run(tmp_path / "other" / "H1", "H1", 7, FINAL)
