@@ -97,8 +97,9 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("dir", o->dir, "folder holding the run folders (a sweep's --out)")
       ->required();
   cmd->add_option("--out", o->out,
-                  "report folder (default: DIR/report): new, empty, or a report folder, "
-                  "replaced whole; never the input folder, a folder holding it or a user's");
+                  "report folder (default: DIR/report, or DIR-report beside a single run "
+                  "folder DIR): new, empty, or a report folder, replaced whole; never the "
+                  "input folder, a folder holding it or a user's");
   cmd->add_option("--reference", o->reference,
                   "test every condition against this one (a condition's name as the report "
                   "shows it)");

@@ -442,6 +442,16 @@ def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None
     return out / "report.md"
 
 
+def default_out(folder: Path) -> Path:
+    """DIR/report; beside DIR (DIR-report) when DIR is itself a run folder,
+    inside which nothing is written."""
+    from .output import is_run_folder
+    if is_run_folder(folder) and Path(folder).resolve().name:
+        resolved = Path(folder).resolve()
+        return resolved.parent / (resolved.name + "-report")
+    return Path(folder) / "report"
+
+
 def parse_pairs(text: str) -> list[tuple[str, str]]:
     """'A:B,C:D' -> [(A, B), (C, D)]; ReportError naming a malformed pair."""
     pairs = []
@@ -459,8 +469,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="tooluse report", description=__doc__)
     parser.add_argument("dir", type=Path, help="folder holding the run folders of a sweep")
     parser.add_argument("--out", type=Path, default=None,
-                        help="report folder (default: DIR/report): new, empty, or a report "
-                             "folder, replaced whole (docs/reliability.md)")
+                        help="report folder (default: DIR/report, or DIR-report beside a "
+                             "single run folder DIR): new, empty, or a report folder, replaced "
+                             "whole (docs/reliability.md)")
     parser.add_argument("--tooluse", default=None, help="the tooluse binary, for Fig. 1")
     parser.add_argument("--assets", type=Path, default=None,
                         help="the assets folder, for the authors' reference data (default: "
@@ -470,7 +481,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--pairs", default=None, metavar="A:B,C:D",
                         help="test these pairs of conditions instead")
     args = parser.parse_args(argv)
-    out = args.out if args.out is not None else args.dir / "report"
+    out = args.out if args.out is not None else default_out(args.dir)
     try:
         pairs = parse_pairs(args.pairs) if args.pairs is not None else None
         if pairs is not None and args.reference is not None:

@@ -258,3 +258,14 @@ def test_a_failed_report_leaves_nothing(tmp_path):
     assert r.returncode == 1 and r.stderr.startswith("tooluse: error: "), r.stderr
     assert len(r.stderr.splitlines()) == 1, r.stderr
     assert snapshot(tmp_path) == before
+
+
+def test_a_single_run_folder_gets_its_report_beside_it(tmp_path):
+    """`tooluse report runs/h1`: nothing is written inside a run folder, so the
+    default --out is runs/h1-report."""
+    write_run(tmp_path / "runs" / "h1", "H1", 1, FINAL)
+    before = snapshot(tmp_path / "runs" / "h1")
+    r = tooluse_report("runs/h1", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "runs" / "h1-report" / "report.md").exists()
+    assert snapshot(tmp_path / "runs" / "h1") == before
