@@ -8,6 +8,7 @@ add_library(cli STATIC
   render_values.cc
   render_command.cc
   shell_words.cc
+  time_left_estimate.cc
   sweep_plan.cc
   trial_sizing.cc
   slurm_scripts.cc

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
 #include "apps/rule_options.h"
+#include "apps/time_left_estimate.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/experiment.h"
 
@@ -39,16 +41,36 @@ std::string condition_help() {
 
 // A terminal gets one line rewritten in place; a log file gets a
 // timestamped line every ~10 seconds.
+//
+// The rate and the time left are of this process's own iterations: the
+// first report (the first 256 iterations stepped here, after a resume the
+// iterations restored first) is where they start, so until a second one
+// there is no rate. The time left comes from how the cost per iteration
+// grows (apps/time_left_estimate.h): "unknown" until it can be told.
 class ProgressReport {
  public:
   ProgressReport() : tty_(isatty(STDERR_FILENO) != 0) {}
   void operator()(std::int64_t done, std::int64_t total, double seconds) {
-    const double rate = seconds > 0 ? double(done - first_) / seconds : 0;
-    const double left = rate > 0 ? double(total - done) / rate : 0;
+    if (reports_++ == 0) {
+      first_done_ = done;
+      first_seconds_ = seconds;
+    } else {
+      estimate_.add(last_done_, done, seconds - last_seconds_);
+    }
+    last_done_ = done;
+    last_seconds_ = seconds;
     const bool end = done >= total;
+    char rate[32] = "- it/s";
+    if (done > first_done_ && seconds > first_seconds_) {
+      std::snprintf(rate, sizeof rate, "%.0f it/s",
+                    double(done - first_done_) / (seconds - first_seconds_));
+    }
+    char left[32] = "time left unknown";
+    const std::optional<double> to_go = end ? 0.0 : estimate_.seconds(done, total);
+    if (to_go) std::snprintf(left, sizeof left, "%.0f s left", *to_go);
     if (tty_) {
-      std::fprintf(stderr, "\r%lld/%lld iterations  %.0f it/s  %.0f s left   ",
-                   static_cast<long long>(done), static_cast<long long>(total), rate, left);
+      std::fprintf(stderr, "\r%lld/%lld iterations  %s  %s   ", static_cast<long long>(done),
+                   static_cast<long long>(total), rate, left);
       if (end) std::fprintf(stderr, "\n");
       return;
     }
@@ -59,15 +81,17 @@ class ProgressReport {
     std::tm tm{};
     localtime_r(&t, &tm);
     std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", &tm);
-    std::fprintf(stderr, "%s tooluse run: %lld/%lld iterations, %.0f it/s, %.0f s left\n", stamp,
+    std::fprintf(stderr, "%s tooluse run: %lld/%lld iterations, %s, %s\n", stamp,
                  static_cast<long long>(done), static_cast<long long>(total), rate, left);
   }
-  void set_first(std::int64_t f) { first_ = f; }
 
  private:
   bool tty_;
   double next_ = 0;
-  std::int64_t first_ = 0;
+  std::int64_t reports_ = 0;
+  std::int64_t first_done_ = 0, last_done_ = 0;
+  double first_seconds_ = 0, last_seconds_ = 0;
+  TimeLeftEstimate estimate_;
 };
 
 void run(RunCommandOptions& o) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "apps/integer_validators.h"
 #include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
+#include "apps/time_left_estimate.h"
 #include "core/atomic_file.h"
 #include "core/folder_lock.h"
 #include "core/error.h"
@@ -45,8 +47,8 @@ struct SweepCommandOptions {
 enum class TrialStatus { pending, running, finished, skipped, failed };
 
 struct TrialState {
-  std::atomic<std::int64_t> done{0};    // iterations completed (bootstrap included)
-  std::atomic<std::int64_t> start{-1};  // `done` when this process started it (a resume point)
+  std::atomic<std::int64_t> done{0};     // iterations completed (bootstrap included)
+  std::atomic<std::int64_t> stepped{0};  // of those, stepped by this process (after a resume)
   std::atomic<TrialStatus> status{TrialStatus::pending};
   std::string error;
   double seconds = 0;
@@ -70,21 +72,22 @@ class SweepProgress {
   SweepProgress(std::int64_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
 
   // `done`: iterations of all trials, finished ones included; `fresh`: those
-  // stepped by this process (the rate); `remaining`: those still to step.
-  void tick(std::int64_t done, std::int64_t fresh, std::int64_t remaining, int ended, int trials,
-            int failed, bool force = false) {
+  // stepped by this process (the rate: not those a resumed trial restored);
+  // `left`: the seconds still to go, if they can be told.
+  void tick(std::int64_t done, std::int64_t fresh, std::optional<double> left, int ended,
+            int trials, int failed, bool force = false) {
     std::lock_guard lock(mutex_);
     const double t = std::chrono::duration<double>(Clock::now() - start_).count();
     if (!force && !tty_ && t < next_) return;
     next_ = t + 15;
-    const double rate = t > 0 ? double(fresh) / t : 0;
-    const double left = rate > 0 ? double(remaining) / rate : 0;
+    char rate[32] = "- it/s";
+    if (fresh > 0 && t > 0) std::snprintf(rate, sizeof rate, "%.0f it/s", double(fresh) / t);
+    const std::string to_go = left ? duration(*left) + " left" : "time left unknown";
     char line[256];
     std::snprintf(line, sizeof line,
-                  "sweep: %d/%d trials ended (%d failed), %lld/%lld iterations, %.0f it/s, "
-                  "%s left",
-                  ended, trials, failed, static_cast<long long>(done),
-                  static_cast<long long>(total_), rate, duration(left).c_str());
+                  "sweep: %d/%d trials ended (%d failed), %lld/%lld iterations, %s, %s", ended,
+                  trials, failed, static_cast<long long>(done), static_cast<long long>(total_),
+                  rate, to_go.c_str());
     if (tty_) {
       std::fprintf(stderr, "\r%s   ", line);
     } else {
@@ -211,18 +214,38 @@ void run_sweep(SweepCommandOptions& o) {
 
   std::atomic<std::size_t> next{0};
   std::atomic<int> ended{0}, failed{0};
+  const int workers = std::min<int>(o.jobs, static_cast<int>(plan.size()));
+  // How a trial's cost grows, from every trial's progress reports
+  // (apps/time_left_estimate.h): the time left is the work left of the
+  // unfinished trials (a pending one from its start: the cost of one that
+  // was resumed is overestimated until it runs), shared by the workers, but
+  // no less than the longest trial running has still to go.
+  TimeLeftEstimate estimate;
+  std::mutex estimate_mutex;
   auto tick = [&](bool force) {
-    std::int64_t done = 0, fresh = 0, remaining = 0;
-    for (const auto& st : states) {
-      const std::int64_t d = st->done.load(), from = st->start.load();
-      done += d;
-      if (from >= 0) fresh += d - from;
-      const TrialStatus status = st->status.load();
-      if (status == TrialStatus::pending || status == TrialStatus::running) {
-        remaining += per_trial - d;
+    std::int64_t done = 0, fresh = 0;
+    double work = 0, longest = 0;
+    int unfinished = 0;
+    bool known = true;
+    {
+      std::lock_guard lock(estimate_mutex);
+      for (const auto& st : states) {
+        const std::int64_t d = st->done.load();
+        done += d;
+        fresh += st->stepped.load();
+        const TrialStatus status = st->status.load();
+        if (status != TrialStatus::pending && status != TrialStatus::running) continue;
+        ++unfinished;
+        const std::optional<double> w = estimate.seconds(d, per_trial);
+        known = known && w.has_value();
+        if (!w) continue;
+        work += *w;
+        if (status == TrialStatus::running) longest = std::max(longest, *w);
       }
     }
-    progress.tick(done, fresh, remaining, ended, static_cast<int>(plan.size()), failed, force);
+    std::optional<double> left;
+    if (known) left = unfinished == 0 ? 0 : std::max(work / std::min(workers, unfinished), longest);
+    progress.tick(done, fresh, left, ended, static_cast<int>(plan.size()), failed, force);
   };
   // Workers own a trial's fields while it runs; the status, error and timings
   // are published under the manifest's lock (the manifest reads them all).
@@ -240,20 +263,33 @@ void run_sweep(SweepCommandOptions& o) {
       TrialState& st = *states[i];
       publish(st, TrialStatus::running, "", 0, 0);
       learning::RunOptions run = run_options(s, plan[i]);
-      run.progress = [&st](std::int64_t done, std::int64_t, double) {
-        std::int64_t unset = -1;
-        st.start.compare_exchange_strong(unset, done);
+      // This trial's reports: the first is where this process starts
+      // stepping it (its resume point), each next one a stretch measured.
+      struct Reports {
+        bool any = false;
+        std::int64_t first = 0, last = 0;
+        double last_seconds = 0;
+      } reports;
+      run.progress = [&st, &reports, &estimate, &estimate_mutex](std::int64_t done, std::int64_t,
+                                                                 double seconds) {
+        if (!reports.any) {
+          reports = {true, done, done, seconds};
+        } else {
+          std::lock_guard lock(estimate_mutex);
+          estimate.add(reports.last, done, seconds - reports.last_seconds);
+          reports.last = done;
+          reports.last_seconds = seconds;
+        }
+        st.stepped = done - reports.first;
         st.done = done;
       };
       try {
         learning::RunResult r = learning::run_experiment(run);
         if (r.already_complete) {
-          st.start = per_trial;
           st.done = per_trial;
           publish(st, TrialStatus::skipped, "", 0, 0);
         } else {
-          std::int64_t unset = -1;
-          st.start.compare_exchange_strong(unset, r.resumed_from);
+          if (!reports.any) st.stepped = per_trial - r.resumed_from;
           st.done = per_trial;
           publish(st, TrialStatus::finished, "", r.seconds, r.iterations_per_second);
           std::string msg = "sweep: " + plan[i].folder.string() + " finished in " +
@@ -272,7 +308,6 @@ void run_sweep(SweepCommandOptions& o) {
     }
   };
   std::vector<std::thread> pool;
-  const int workers = std::min<int>(o.jobs, static_cast<int>(plan.size()));
   std::cerr << "sweep: " << plan.size() << " trials (" << s.conditions.size() << " conditions x "
             << s.trials << ") of " << s.iterations << " iterations into '" << s.out.string()
             << "', " << workers << " at a time\n";

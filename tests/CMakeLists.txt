@@ -39,6 +39,8 @@ tooluse_test(apps_tests
   apps/fault_injection_test.cc
   apps/conditions_command_test.cc
   apps/main_test.cc
+  apps/time_left_estimate_test.cc
+  apps/run_command_test.cc
   apps/shell_words_test.cc
   apps/trial_sizing_test.cc
   apps/slurm_scripts_test.cc

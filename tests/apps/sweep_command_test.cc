@@ -3,11 +3,14 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cli_runner.h"
@@ -164,6 +167,30 @@ TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
     auto r = run_tooluse(args + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(result_files(out), result_files(reference));
+    // Its progress counted this process's iterations only: no time left of
+    // 0 before the end (what a rate of nothing gave), no rate above the
+    // trials' own.
+    double fastest = 0;
+    for (const char* t : {"H1/trial-00", "H1/trial-01"}) {
+      const auto p = nlohmann::json::parse(slurp((out / t / "provenance.json").string()));
+      fastest = std::max(fastest, p["iterations_per_second"].get<double>());
+    }
+    std::istringstream lines(r.err);
+    const std::regex progress(
+        R"(sweep: (\d)/2 trials ended .* iterations, (- it/s|(\d+) it/s), (.*) left)");
+    int seen = 0;
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, progress)) continue;
+      ++seen;
+      if (m[1] != "2") {
+        EXPECT_NE(m[4], "0.0s") << r.err;
+      }
+      if (m[3].matched) {
+        EXPECT_LT(std::stod(m[3]), 2.5 * fastest) << line << "\n" << r.err;
+      }
+    }
+    EXPECT_GT(seen, 0) << r.err;
   }
 }
 
