@@ -49,4 +49,25 @@ inline CLI::Validator index_validator(const std::string& what) {
       "INDEX");
 }
 
+// How many trials run at a time: 1..2147483647, or "auto" (all cores),
+// read as 0. 0 and negative numbers are refused rather than taken for
+// "all cores": a typo must not start a sweep on every core.
+inline CLI::Validator jobs_validator() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value == "auto") {
+          value = "0";
+          return "";
+        }
+        if (detail::unsigned_in_range(
+                value, static_cast<std::uint64_t>(std::numeric_limits<int>::max())) &&
+            value.find_first_not_of('0') != std::string::npos) {
+          return "";
+        }
+        return "expected a number of trials at a time (1 or more) or 'auto' (all cores), got '" +
+               value + "'";
+      },
+      "");  // the option's type_name says it: N|auto
+}
+
 }  // namespace tooluse::apps

@@ -38,7 +38,7 @@ using Clock = std::chrono::steady_clock;
 struct SweepCommandOptions {
   EnvironmentOptions environment;
   SweepSettings settings;
-  int jobs = 0;  // 0: all cores
+  int jobs = 0;  // 0: all cores (--jobs auto, the default)
   bool slurm = false;
   SlurmOptions cluster;
   int task = -1;  // >= 0: run only this trial of the plan (a cluster task)
@@ -189,7 +189,7 @@ void run_sweep(SweepCommandOptions& o) {
   if (o.task >= 0) return run_task(o);
   if (o.slurm) return prepare_slurm_sweep(s, o.cluster, std::cout, std::cerr);
   const std::vector<PlannedTrial> plan = plan_sweep(s);  // validates, checks an old manifest
-  if (o.jobs <= 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.jobs == 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   std::vector<std::unique_ptr<TrialState>> states;
   for (std::size_t i = 0; i < plan.size(); ++i) states.push_back(std::make_unique<TrialState>());
@@ -364,7 +364,10 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--iterations", o->settings.iterations, "N, iterations after the bootstrap")
       ->required();
   cmd->add_option("--out", o->settings.out, "sweep folder")->required();
-  cmd->add_option("--jobs", o->jobs, "trials run at a time (default: all cores)");
+  cmd->add_option("--jobs", o->jobs,
+                  "trials run at a time: a number >= 1, or 'auto' (all cores, the default)")
+      ->transform(jobs_validator())
+      ->type_name("N|auto");
   cmd->add_option("--seed-base", o->settings.seed_base, "seed of trial 0; trial k gets base + k")
       ->capture_default_str()
       ->check(seed_validator());

@@ -306,6 +306,30 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   EXPECT_NE(f.err.find("is not empty and holds no sweep manifest"), std::string::npos) << f.err;
 }
 
+// --jobs 0 and --jobs -3 meant "all cores" as the default does; they are
+// refused, and "auto" says "all cores" on purpose.
+TEST(SweepCommand, JobsIsANumberOfTrialsOrAuto) {
+  const fs::path out = fresh("jobs");
+  for (const std::string jobs : {"0", "-3", "1.5", "two", ""}) {
+    SCOPED_TRACE(jobs);
+    auto r = run_tooluse("sweep --conditions H0-MB --trials 1 --iterations 10 --jobs '" + jobs +
+                         "' --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err,
+              "tooluse: error: --jobs: expected a number of trials at a time (1 or more) "
+              "or 'auto' (all cores), got '" +
+                  jobs + "' (tooluse sweep --help lists the options)\n");
+    EXPECT_FALSE(fs::exists(out));
+  }
+  auto r = run_tooluse("sweep --conditions H0-MB --trials 1 --iterations 10 --jobs auto --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["jobs"], static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  auto help = run_tooluse("sweep --help");
+  EXPECT_NE(help.out.find("'auto'"), std::string::npos) << help.out;
+}
+
 TEST(ReportCommand, EmptyFolderIsAnError) {
   fs::path empty = fresh("empty_report");
   fs::create_directories(empty);
