@@ -3,6 +3,8 @@
 // step as a frame sequence for ffmpeg.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -132,6 +134,20 @@ std::string frame_name(int index) {
   return name;
 }
 
+// The picture is a PNG whatever it is called: a name that says another
+// format (x.jpg) would lie to whatever opens it by its extension, so only
+// .png is written. In any case (.PNG too): the name is then true, and
+// cameras and other systems write upper-case extensions.
+void check_png_name(const std::string& output) {
+  std::string ext = fs::path(output).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png") {
+    throw core::InputError("--output '" + output +
+                           "': tooluse render writes PNG pictures; name the file .png");
+  }
+}
+
 void run_render(const RenderOptions& o) {
   // Every option is checked before anything is computed or written.
   const bool snapshot = o.snapshots != -1;
@@ -143,6 +159,7 @@ void run_render(const RenderOptions& o) {
   if (o.frames.empty() && o.output.empty()) {
     throw core::InputError("--output FILE is required (or --frames DIR for a frame sequence)");
   }
+  if (!o.output.empty()) check_png_name(o.output);
   if (o.line != 0 && o.input.empty()) throw core::InputError("--line needs --input FILE");
   const auto [width, height] = parse_size(o.size);
   const render::Style style =
@@ -239,7 +256,8 @@ void add_render_command(CLI::App& app) {
                   "to the image's aspect, keeping discs round. Write --view=-1,1,0,1.5 when it "
                   "starts with a minus sign")
       ->type_name("XMIN,XMAX,YMIN,YMAX");
-  cmd->add_option("--output", options->output, "the PNG file (frame or snapshot)")
+  cmd->add_option("--output", options->output,
+                  "the PNG file (frame or snapshot), named .png (or .PNG)")
       ->type_name("FILE");
   cmd->add_option("--style", options->style, "a style file (default: assets/render/style.toml)")
       ->type_name("FILE");

@@ -157,6 +157,22 @@ TEST_F(RenderCommandTest, BadMovementsAndCombinations) {
   expect_error("--style /nonexistent.toml --step rest" + out, "style");
 }
 
+// The pictures are PNG: a name that says otherwise (x.jpg, or no extension)
+// is refused before anything is drawn. The extension's case is the file
+// system's business: X.PNG is a PNG named as one.
+TEST_F(RenderCommandTest, OutputIsNamedPng) {
+  for (const char* name : {"x.jpg", "x.jpeg", "x", "x.png.gif", "png", ".png.txt"}) {
+    const fs::path out = dir_ / name;
+    expect_error(
+        "--step rest --output " + out.string(),
+        "--output '" + out.string() + "': tooluse render writes PNG pictures; name the file .png");
+  }
+  const fs::path upper = dir_ / "X.PNG";
+  ASSERT_EQ(run("--step rest --size 32x32 --output " + upper.string()).status, 0);
+  EXPECT_EQ(read_png(upper).width, 32);
+  fs::remove(upper);
+}
+
 TEST_F(RenderCommandTest, FailedFramesLeaveNoPartialSequence) {
   // An unwritable place for the folder: nothing is created.
   const fs::path blocker = dir_ / "file";
