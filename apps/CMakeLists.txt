@@ -8,6 +8,8 @@ add_library(cli STATIC
   render_values.cc
   render_command.cc
   shell_words.cc
+  nearest_name.cc
+  unknown_option.cc
   time_left_estimate.cc
   sweep_plan.cc
   trial_sizing.cc

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "apps/unknown_option.h"
 #include "core/error.h"
 #include "core/host.h"
 #include "core/realloc_buffer.h"
@@ -103,10 +104,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return with_stdout_checked(code, errno);
   } catch (const CLI::ParseError& e) {
-    // One convention for every mistake (README): one line, exit 1.
+    // One convention for every mistake (README): one line, exit 1. A
+    // misspelt option first: CLI11 would name a required option it hid.
     std::string where = "tooluse";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    std::cerr << "tooluse: error: " << e.what() << " (" << where << " --help lists the options)\n";
+    const std::string unknown = tooluse::apps::unknown_option_message(app);
+    std::cerr << "tooluse: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << " ("
+              << where << " --help lists the options)\n";
     return 1;
   } catch (const tooluse::core::InputError& e) {
     std::cerr << "tooluse: error: " << e.what() << "\n";

@@ -39,6 +39,7 @@ tooluse_test(apps_tests
   apps/fault_injection_test.cc
   apps/conditions_command_test.cc
   apps/main_test.cc
+  apps/nearest_name_test.cc
   apps/time_left_estimate_test.cc
   apps/run_command_test.cc
   apps/shell_words_test.cc
