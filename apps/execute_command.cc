@@ -115,10 +115,12 @@ void add_execute_command(CLI::App& app) {
       app.add_subcommand("execute", "Execute motor vectors, print their sensory vectors (CSV)");
   cmd->footer(
       "Input: CSV, one motor vector (12 numbers in [-1,1]) a line; '#' comments and blank\n"
-      "lines allowed. Output: one CSV line of 25 numbers (17 significant digits) per movement,\n"
-      "in the order of the README (hand x, y, gripper at the 3 sample steps, stick 1 and 2 far\n"
-      "ends, sphere x, y, box id, distance to the nearest box; --header names them). A\n"
-      "malformed line stops the command with its line number; --output is then not created.\n"
+      "lines allowed, and as the first line the motor header m0,m1,...,m11 (the motor\n"
+      "columns' names in samples.columns.txt). Output: one CSV line of 25 numbers (17\n"
+      "significant digits) per movement, in the order of the README (hand x, y, gripper at the\n"
+      "3 sample steps, stick 1 and 2 far ends, sphere x, y, box id, distance to the nearest\n"
+      "box; --header names them). A malformed line stops the command with its line number;\n"
+      "--output is then not created.\n"
       "Example: tooluse execute --profile cogsci2016 --final-state < moves.csv");
   options->environment.add_to(*cmd);
   cmd->add_option("--input", options->input, "motor vectors CSV file (default: stdin)");

@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <string_view>
+#include <utility>
 
 #include "core/error.h"
+#include "sim/motor_columns.h"
 
 namespace tooluse::apps {
 
@@ -64,6 +66,17 @@ void parse_into(std::string_view text, const std::string& source, int line, int 
   if (static_cast<int>(values.size()) != dims) throw wrong_count(where(), dims, values.size());
 }
 
+// Whether the line's first field is not even the start of a number (a
+// name: the line is a header).
+bool begins_with_a_name(std::string_view text) {
+  const std::string_view field = trim(text.substr(0, text.find(',')));
+  double v = 0;
+  const char* first = field.data();
+  if (!field.empty() && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, field.data() + field.size(), v);
+  return !field.empty() && ec == std::errc::invalid_argument;
+}
+
 }  // namespace
 
 std::vector<double> parse_motor_line(const std::string& text, const std::string& source, int line,
@@ -93,6 +106,11 @@ std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& sourc
   if (in.bad()) throw InputError(source + ": read error");
   std::vector<MotorRow> rows;
   int line = 0;
+  // The first line that is not a comment or blank may be the motor header
+  // tooluse writes (sim/motor_columns.h), exactly; any other line of names
+  // there is refused, saying which header is meant.
+  bool first = true;
+  const std::string header = sim::motor_header(dims);
   for (std::size_t at = 0; at < all.size();) {
     std::size_t end = all.find('\n', at);
     if (end == std::string::npos) end = all.size();
@@ -103,6 +121,16 @@ std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& sourc
       text = text.substr(0, hash);
     }
     if (trim(text).empty()) continue;
+    if (std::exchange(first, false)) {
+      if (trim(text) == header) continue;
+      if (begins_with_a_name(text)) {
+        throw InputError(source + ":" + std::to_string(line) + ": value 1 '" +
+                         std::string(trim(text.substr(0, text.find(',')))) +
+                         "' is not a number (a first line of column names must be the motor "
+                         "header '" +
+                         header + "')");
+      }
+    }
     MotorRow row{line, {}};
     row.values.reserve(static_cast<std::size_t>(dims));
     parse_into(text, source, line, dims, row.values);

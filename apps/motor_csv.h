@@ -1,7 +1,8 @@
 #pragma once
 // Motor vectors as CSV text: one vector a line, numbers separated by commas,
-// '#' comments and blank lines allowed. Errors name the source, the line and
-// the value ("moves.csv:7: value 3 'abc' is not a number").
+// '#' comments and blank lines allowed, and tooluse's motor header first.
+// Errors name the source, the line and the value ("moves.csv:7: value 3
+// 'abc' is not a number").
 #include <istream>
 #include <span>
 #include <string>
@@ -14,7 +15,10 @@ struct MotorRow {
   std::vector<double> values;
 };
 
-// Reads every row; each must have exactly `dims` finite numbers.
+// Reads every row; each must have exactly `dims` finite numbers. The first
+// line that is not a comment or blank may be the motor header that tooluse
+// writes, "m0,m1,...,m11" (sim/motor_columns.h): that line exactly, and
+// there only.
 std::vector<MotorRow> read_motor_rows(std::istream& in, const std::string& source, int dims);
 
 // Parses one line's numbers (no comment handling); throws InputError with

@@ -7,6 +7,7 @@ add_library(sim STATIC
   kinematics.cc
   sensory.cc
   outcome.cc
+  motor_columns.cc
   engine_kind.cc
   catch_bound.cc
   analytic_engine.cc

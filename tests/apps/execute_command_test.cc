@@ -55,6 +55,27 @@ TEST(ExecuteCommand, FinalStateAndHeader) {
   EXPECT_EQ(v[31], v[21]) << "final sphere x, unclipped, equals the sensory value here";
 }
 
+// A motor CSV may begin with the motor columns' names, the header tooluse
+// writes for them (samples.columns.txt; a DataFrame of tooluse.load_samples'
+// motor columns written with to_csv(index=False)).
+TEST(ExecuteCommand, AcceptsTheMotorHeaderAsTheFirstLine) {
+  const std::string header = "m0,m1,m2,m3,m4,m5,m6,m7,m8,m9,m10,m11\n";
+  const std::string moves = testing::slurp(kExamples);
+  auto plain = run_tooluse("execute --final-state", moves);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  auto headed = run_tooluse("execute --final-state", header + moves);
+  ASSERT_EQ(headed.exit_code, 0) << headed.err;
+  EXPECT_EQ(headed.out, plain.out);
+  auto twice = run_tooluse("execute", header + header + moves);
+  EXPECT_EQ(twice.exit_code, 1);
+  EXPECT_EQ(twice.err, "tooluse: error: <stdin>:2: value 1 'm0' is not a number\n");
+  auto sensory = run_tooluse("execute", "hand_x_12,hand_x_25\n");
+  EXPECT_EQ(sensory.exit_code, 1);
+  EXPECT_EQ(sensory.err,
+            "tooluse: error: <stdin>:1: value 1 'hand_x_12' is not a number (a first line of "
+            "column names must be the motor header 'm0,m1,m2,m3,m4,m5,m6,m7,m8,m9,m10,m11')\n");
+}
+
 TEST(ExecuteCommand, SameInputSameBytesAcrossProcesses) {
   auto a = run_tooluse("execute --final-state --input " + kExamples);
   auto b = run_tooluse("execute --final-state --input " + kExamples);

@@ -55,6 +55,38 @@ TEST(MotorCsv, EachMalformedLineNamesItsLineAndValue) {
   EXPECT_EQ(error_of("1 2 3\n"), "m.csv:1: value 1 '1 2 3' is not a number");
 }
 
+// The motor columns' names, as tooluse writes them (samples.columns.txt,
+// sim/motor_columns.h), are accepted as the first line: that exact line,
+// there only.
+TEST(MotorCsv, TheMotorHeaderIsAcceptedAsTheFirstLine) {
+  std::istringstream plain("m0,m1,m2\n0.1,0.2,0.3\n");
+  auto rows = read_motor_rows(plain, "m.csv", 3);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].line, 2);
+  EXPECT_EQ(rows[0].values, (std::vector<double>{0.1, 0.2, 0.3}));
+  std::istringstream after_comments("# motor vectors\n\nm0,m1,m2 # the header\r\n1,2,3\r\n");
+  rows = read_motor_rows(after_comments, "m.csv", 3);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].line, 4);
+  std::istringstream only("m0,m1,m2\n");
+  EXPECT_TRUE(read_motor_rows(only, "m.csv", 3).empty());
+}
+
+TEST(MotorCsv, NoOtherHeaderAndNoHeaderElsewhere) {
+  const std::string hint = " (a first line of column names must be the motor header 'm0,m1,m2')";
+  EXPECT_EQ(error_of("1,2,3\nm0,m1,m2\n"), "m.csv:2: value 1 'm0' is not a number");
+  EXPECT_EQ(error_of("m0,m1,m2\nm0,m1,m2\n"), "m.csv:2: value 1 'm0' is not a number");
+  EXPECT_EQ(error_of("m1,m2,m3\n1,2,3\n"), "m.csv:1: value 1 'm1' is not a number" + hint);
+  EXPECT_EQ(error_of("M0,M1,M2\n"), "m.csv:1: value 1 'M0' is not a number" + hint);
+  EXPECT_EQ(error_of("m0, m1, m2\n"), "m.csv:1: value 1 'm0' is not a number" + hint);
+  EXPECT_EQ(error_of("m0,m1\n"), "m.csv:1: value 1 'm0' is not a number" + hint);
+  EXPECT_EQ(error_of("m0,m1,m2,m3\n"), "m.csv:1: value 1 'm0' is not a number" + hint);
+  EXPECT_EQ(error_of("\"m0\",\"m1\",\"m2\"\n"), "m.csv:1: value 1 '\"m0\"' is not a number" + hint);
+  EXPECT_EQ(error_of("hand_x_12,hand_x_25,hand_x_37\n"),
+            "m.csv:1: value 1 'hand_x_12' is not a number" + hint);
+  EXPECT_EQ(error_of("1,abc,3\n"), "m.csv:1: value 2 'abc' is not a number") << "not a header";
+}
+
 TEST(MotorCsv, SeventeenDigitsRoundTrip) {
   for (double v : {0.1, -1.1742640687119286, 1e-300, 123456789.123456789}) {
     EXPECT_EQ(std::stod(format_number(v)), v);
