@@ -137,7 +137,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--resume", o->run.resume, "continue the run in --out from its last snapshot");
   cmd->add_flag("--log-samples", o->run.log_samples,
                 "also write samples.npy: motor, sensory, babbling module, goal, tool per "
-                "iteration (numpy.load reads it)");
+                "iteration (numpy.load reads it), and samples.columns.txt, its column names");
   cmd->callback([o] { run(*o); });
 }
 

@@ -58,24 +58,25 @@ if SAVE:
 
 # %% A movement the learner found: the last one that put the sphere into a box
 # sphere_positions lists every iteration that moved the sphere; samples.npy
-# (log_samples=True) holds each iteration's motor and sensory vectors:
-# columns phase, iteration, module, tool, m0..m11, s0..s24, ... (docs/run-outputs.md).
+# (log_samples=True) holds each iteration's motor and sensory vectors, which
+# tooluse.load_samples names: phase, iteration, module, tool, m0..m11, the
+# sensory columns (hand_x_12, ..., box_id, box_distance), ... (docs/run-outputs.md).
 moves = run.sphere_positions
 in_box = moves[moves["box"] > 0]
-samples = run.samples
+samples = tooluse.load_samples(run)
 if len(moves):
     pick = (in_box if len(in_box) else moves).iloc[-1]
-    row = np.flatnonzero((samples[:, 0] == (pick["phase"] == "main")) &
-                         (samples[:, 1] == pick["iteration"]))[0]
+    row = samples[(samples["phase"] == (pick["phase"] == "main")) &
+                  (samples["iteration"] == pick["iteration"])].iloc[0]
 else:  # a very short trial may never have moved the sphere: show the last movement
-    row = len(samples) - 1
-chosen = samples[row, 4:4 + env.motor_dims]
-logged = samples[row, 4 + env.motor_dims:4 + env.motor_dims + env.sensory_dims]
+    row = samples.iloc[-1]
+chosen = row[env.motor_names].to_numpy()
+logged = row[env.sensory_names].to_numpy()
 # The simulator is deterministic: executing the movement again gives the logged outcome.
 assert np.array_equal(env.execute(chosen).sensory, logged)
-x, y, box = logged[[env.sensory_names.index(n) for n in ("sphere_x", "sphere_y", "box_id")]]
 print(f"{len(moves)} movements moved the sphere, {len(in_box)} into a box; showing "
-      f"iteration {int(samples[row, 1])}: sphere at ({x:.3f}, {y:.3f}), box {int(box)}")
+      f"iteration {int(row['iteration'])}: sphere at ({row['sphere_x']:.3f}, "
+      f"{row['sphere_y']:.3f}), box {int(row['box_id'])}")
 
 # %% A rendered snapshot of that movement (H x W x 3 uint8, as gymnasium's rgb_array)
 image = env.render(chosen, snapshots=8, size=(640, 640))

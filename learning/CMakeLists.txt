@@ -35,6 +35,7 @@ add_library(learning STATIC
   experiment/trial.cc
   experiment/run_writer.cc
   experiment/checkpoint.cc
+  experiment/sample_columns.cc
   experiment/experiment.cc
 )
 target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})

@@ -35,6 +35,7 @@
 #include "render/style.h"
 #include "render/view.h"
 #include "sim/environment.h"
+#include "sim/motor_columns.h"
 #include "sim/outcome.h"
 
 namespace tooluse::python {
@@ -356,6 +357,10 @@ void bind_environment(py::module_& m) {
            py::arg("style"))
       .def("render_frames", &PyEnvironment::render_frames, py::arg("m"), py::arg("width"),
            py::arg("height"), py::arg("view"), py::arg("caption"), py::arg("style"))
+      .def_property_readonly("motor_names",
+                             [](const PyEnvironment& e) {
+                               return sim::motor_column_names(e.environment().motor_dims());
+                             })
       .def_property_readonly("sensory_names", &PyEnvironment::sensory_names)
       .def_property_readonly("final_names", &PyEnvironment::final_names)
       .def_property_readonly("spaces", &PyEnvironment::spaces)

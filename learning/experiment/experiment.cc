@@ -18,6 +18,7 @@
 #include "core/host.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_writer.h"
+#include "learning/experiment/sample_columns.h"
 
 #ifndef TOOLUSE_VERSION
 #define TOOLUSE_VERSION "unknown"
@@ -212,6 +213,9 @@ RunResult run_experiment(const RunOptions& options) {
   if (options.log_samples) {
     write_sample_log(out, out / "samples.npy", trial.environment().motor_dims(),
                      trial.environment().layout().dims(), trial.choice_dims());
+    write_sample_columns(out / kSampleColumnsName,
+                         sample_columns(trial.environment().layout(),
+                                        trial.environment().motor_dims(), trial.choice_dims()));
   }
   nlohmann::json prov;
   prov["version"] = TOOLUSE_VERSION;

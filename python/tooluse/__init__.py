@@ -22,7 +22,7 @@ from pathlib import Path as _Path
 from . import _tooluse
 from ._tooluse import InputError, known_profiles
 from .environment import Environment, Execution
-from .runs import TABLES, Run, load_run, run
+from .runs import TABLES, Run, load_run, load_samples, run
 
 __version__: str = _tooluse.__version__
 
@@ -57,5 +57,6 @@ __all__ = [
     "assets_dir",
     "known_profiles",
     "load_run",
+    "load_samples",
     "run",
 ]

@@ -97,6 +97,13 @@ class Environment:
         return self._env.steps
 
     @property
+    def motor_names(self) -> list[str]:
+        """The motor columns' names (``"m0"``, ..., ``"m11"``), as ``samples.npy``'s
+        columns are named (:func:`tooluse.load_samples`); joined by commas, the
+        header line a motor CSV may begin with for ``tooluse execute``."""
+        return self._env.motor_names
+
+    @property
     def sensory_names(self) -> list[str]:
         """The sensory columns' names (``"hand_x_12"``, ..., ``"box_distance"``),
         as ``tooluse execute --header`` writes them."""

@@ -57,7 +57,8 @@ class Run:
     - ``sphere_positions``: phase, iteration, x, y, box
 
     ``samples``: ``samples.npy`` (float64, (100 + N) x 68) when the run was
-    made with ``log_samples=True``, else ``None``.
+    made with ``log_samples=True``, else ``None``; :func:`load_samples` gives
+    it as a DataFrame with named columns.
     """
 
     path: Path
@@ -186,6 +187,58 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
                  _checks.integer("checkpoint_every", checkpoint_every, *wide),
                  bool(resume), bool(log_samples), progress)
     return load_run(out)
+
+
+#: samples.npy's column names, one a line, beside it (docs/run-outputs.md).
+SAMPLE_COLUMNS = "samples.columns.txt"
+
+
+def load_samples(run: Union[Run, PathLike]) -> pd.DataFrame:
+    """``samples.npy`` of a run made with ``log_samples=True`` (``tooluse run
+    --log-samples``) as a DataFrame, one row per iteration, its columns named
+    as ``samples.columns.txt`` beside it names them (docs/run-outputs.md):
+    phase (0 bootstrap, 1 main) and iteration (integers), module, tool (NaN
+    where none), the motor command ``m0``..``m11``, the sensory columns as
+    :attr:`Environment.sensory_names` names them (``hand_x_12``, ...,
+    ``box_distance``), the goal ``g0``..``g24`` and the point the tool was
+    chosen for (``tool_goal_x``, ``tool_goal_y``).
+
+    ``run`` is a run folder or the :class:`Run` that :func:`load_run` gives.
+    Raises :class:`tooluse.InputError` if the folder holds no samples.npy,
+    or its column names are missing, unreadable, repeated or not as many as
+    the array's columns.
+    """
+    if isinstance(run, Run):
+        path, samples = run.path, run.samples
+    else:
+        path = Path(run)
+        if not path.is_dir():
+            raise _tooluse.InputError(f"'{path}' is not a folder")
+        npy = path / "samples.npy"
+        samples = _read_samples(npy) if npy.exists() else None
+    if samples is None:
+        raise _tooluse.InputError(f"'{path}' holds no samples.npy (the run was made without "
+                                  "log_samples=True)")
+    columns_path = path / SAMPLE_COLUMNS
+    try:
+        names = columns_path.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise _tooluse.InputError(f"'{columns_path}' is missing: samples.npy's columns are "
+                                  "not named (a run made by an earlier tooluse?)") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise _tooluse.InputError(f"'{columns_path}': cannot read the column names: {e}") from None
+    if len(names) != samples.shape[1]:
+        raise _tooluse.InputError(f"'{columns_path}' names {len(names)} columns, samples.npy has "
+                                  f"{samples.shape[1]}")
+    if len(set(names)) != len(names) or not all(names):
+        raise _tooluse.InputError(f"'{columns_path}': the column names must be distinct and "
+                                  "not empty")
+    frame = pd.DataFrame(samples, columns=names)
+    for name in ("phase", "iteration"):
+        column = frame[name] if name in frame else None
+        if column is not None and (column.abs() < 2**53).all() and (column % 1 == 0).all():
+            frame[name] = column.astype(np.int64)
+    return frame
 
 
 def _read_json(path: Path) -> dict[str, Any]:

@@ -21,6 +21,7 @@ tooluse_test(learning_tests
   experiment/trial_test.cc
   experiment/experiment_test.cc
   experiment/run_writer_test.cc
+  experiment/sample_columns_test.cc
 )
 target_link_libraries(learning_tests PRIVATE learning)
 

@@ -81,6 +81,14 @@ def check_load(folder: Path, damaged: list[Damage]) -> tooluse.Run | None:
             assert np.isfinite(table[column].to_numpy(float)).all(), (name, column)
     if run.samples is not None:
         assert run.samples.dtype == np.float64 and run.samples.ndim == 2
+        try:
+            samples = tooluse.load_samples(run)
+        except tooluse.InputError as e:
+            names = [Path(d.file).name for d in damaged]
+            assert any(name in str(e) for name in names), (str(e), names)
+        else:
+            assert samples.shape == run.samples.shape
+            assert samples.columns.is_unique
     return run
 
 
@@ -88,7 +96,8 @@ def test_the_pristine_folder_is_read(pristine):
     run = check_load(pristine, [])
     assert run is not None and run.samples.shape == (100 + ITERATIONS, 68)
     assert sorted(FILES) == sorted(
-        ["config.json", "provenance.json", "samples.npy"] + [f"{t}.csv" for t in tooluse.TABLES])
+        ["config.json", "provenance.json", "samples.npy", "samples.columns.txt"] +
+        [f"{t}.csv" for t in tooluse.TABLES])
 
 
 def damaged_copy(pristine: Path, damages: list[Damage]) -> Path:

@@ -4,6 +4,7 @@ the CLI's run folder, byte for byte, read into pandas."""
 from __future__ import annotations
 
 import filecmp
+import io
 
 import numpy as np
 import pandas as pd
@@ -41,6 +42,57 @@ def test_other_options_reach_the_trial(cli, tmp_path):
     for name in DETERMINED + ["samples.npy"]:
         assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
     assert run.samples.shape == (400, 68) and run.samples.dtype == np.float64
+
+
+def sample_columns(env: tooluse.Environment, goal_dims: int = 25) -> list[str]:
+    return (["phase", "iteration", "module", "tool"] + [f"m{j}" for j in range(env.motor_dims)] +
+            env.sensory_names + [f"g{j}" for j in range(goal_dims)] + ["tool_goal_x", "tool_goal_y"])
+
+
+def test_load_samples_names_the_columns(cli, tmp_path):
+    run = tooluse.run("H1", 300, 5, tmp_path / "py", profile="cogsci2016", log_samples=True)
+    env = tooluse.Environment("cogsci2016")
+    expected = sample_columns(env)
+    assert env.motor_names == [f"m{j}" for j in range(12)]
+    # The folder says what the columns are, one name a line.
+    assert (run.path / "samples.columns.txt").read_text() == "".join(n + "\n" for n in expected)
+    for source in (run, run.path, str(run.path)):
+        samples = tooluse.load_samples(source)
+        assert isinstance(samples, pd.DataFrame)
+        assert list(samples.columns) == expected
+        assert samples.shape == (400, 68)
+        np.testing.assert_array_equal(samples.to_numpy(float), np.load(run.path / "samples.npy"))
+    assert samples["phase"].dtype.kind == "i" and samples["iteration"].dtype.kind == "i"
+    assert (samples["phase"] == 0).sum() == 100
+    assert samples["module"].isna().sum() == 100, "motor babbling in the bootstrap"
+    # The sensory columns are execute's: the logged motor commands, written as a
+    # CSV with their header, executed again give them back.
+    motors = tmp_path / "motors.csv"
+    samples[env.motor_names].to_csv(motors, index=False)
+    assert motors.read_text().startswith(",".join(env.motor_names) + "\n")
+    r = cli("execute", "--profile", "cogsci2016", "--header", "--input", motors)
+    assert r.returncode == 0, r.stderr
+    again = pd.read_csv(io.StringIO(r.stdout), float_precision="round_trip")
+    assert list(again.columns) == env.sensory_names
+    np.testing.assert_array_equal(again.to_numpy(), samples[env.sensory_names].to_numpy())
+
+
+def test_load_samples_refuses_what_it_cannot_name(tmp_path):
+    run = tooluse.run("H0-MB", 50, 1, tmp_path / "r")
+    with pytest.raises(tooluse.InputError,
+                       match=r"holds no samples.npy \(the run was made without log_samples=True"):
+        tooluse.load_samples(run)
+    run = tooluse.run("H0-MB", 50, 1, tmp_path / "s", log_samples=True)
+    columns = run.path / "samples.columns.txt"
+    columns.write_text("phase\niteration\n")
+    with pytest.raises(tooluse.InputError,
+                       match=r"samples.columns.txt' names 2 columns, samples.npy has 68"):
+        tooluse.load_samples(run.path)
+    columns.unlink()
+    with pytest.raises(tooluse.InputError, match=r"samples.columns.txt' is missing"):
+        tooluse.load_samples(run.path)
+    with pytest.raises(tooluse.InputError, match=r"is not a folder"):
+        tooluse.load_samples(tmp_path / "nothing")
 
 
 def test_the_rule_options_reach_the_trial(cli, tmp_path):

@@ -75,7 +75,7 @@ TEST(Experiment, SameArgumentsSameFiles) {
     EXPECT_EQ(fa, contents(b));
     for (const char* f :
          {"config.json", "exploration.csv", "behaviours.csv", "interests.csv", "babbling.csv",
-          "tool_choices.csv", "sphere_positions.csv", "samples.npy"}) {
+          "tool_choices.csv", "sphere_positions.csv", "samples.npy", "samples.columns.txt"}) {
       EXPECT_TRUE(fa.count(f)) << f;
     }
     EXPECT_TRUE(fs::exists(a / "provenance.json"));
@@ -198,6 +198,12 @@ TEST(Experiment, SamplesOfAWideChoiceSpace) {
   const std::string npy = contents(out).at("samples.npy");
   EXPECT_NE(npy.find("'shape': (900, " + std::to_string(4 + 12 + 25 + 25 + 6) + ")"),
             std::string::npos);
+  const std::string columns = contents(out).at("samples.columns.txt");
+  EXPECT_EQ(std::count(columns.begin(), columns.end(), '\n'), 4 + 12 + 25 + 25 + 6);
+  EXPECT_NE(columns.find("\ng24\ntool_goal_1\ntool_goal_2\ntool_goal_3\ntool_goal_4\n"
+                         "tool_goal_5\ntool_goal_6\n"),
+            std::string::npos)
+      << columns;
   const std::string choices = contents(out).at("tool_choices.csv");
   EXPECT_EQ(choices.substr(0, choices.find('\n')),
             "iteration,tool,goal_1,goal_2,goal_3,goal_4,goal_5,goal_6");
