@@ -9,6 +9,7 @@ add_library(cli STATIC
   render_command.cc
   shell_words.cc
   nearest_name.cc
+  interrupt_notice.cc
   unknown_option.cc
   time_left_estimate.cc
   sweep_plan.cc

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/unknown_option.h"
@@ -74,8 +76,9 @@ int main(int argc, char** argv) {
       "tooluse — curiosity-driven development of tool use (Forestier & Oudeyer 2016):\n"
       "a 2-D arm, two sticks, a sphere and ten boxes; learners that explore them."};
   app.require_subcommand(1);
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
   tooluse::apps::add_execute_command(app);
-  tooluse::apps::add_run_command(app);
+  tooluse::apps::add_run_command(app, arguments);
   tooluse::apps::add_render_command(app);
   tooluse::apps::add_sweep_command(app);
   tooluse::apps::add_report_command(app);

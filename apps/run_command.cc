@@ -2,15 +2,20 @@
 // (docs/run-outputs.md), deterministic and resumable.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
+#include "apps/interrupt_notice.h"
 #include "apps/rule_options.h"
+#include "apps/shell_words.h"
 #include "apps/time_left_estimate.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/experiment.h"
@@ -94,7 +99,18 @@ class ProgressReport {
   TimeLeftEstimate estimate_;
 };
 
-void run(RunCommandOptions& o) {
+// The command that resumes this run: its own arguments, and --resume.
+std::string resume_command(const std::vector<std::string>& arguments) {
+  std::vector<std::string> words(arguments.begin() + (arguments.empty() ? 0 : 1), arguments.end());
+  const bool resumes = std::any_of(words.begin(), words.end(), [](const std::string& w) {
+    return w == "--resume" || w.starts_with("--resume=");
+  });
+  if (!resumes) words.push_back("--resume");
+  return "tooluse run " + shell_join(words);
+}
+
+void run(RunCommandOptions& o, const std::vector<std::string>& arguments) {
+  announce_resume_on_signal("tooluse run", resume_command(arguments));
   learning::TrialConfig& t = o.run.trial;
   t.profile = o.environment.profile;
   t.engine = o.environment.engine;
@@ -110,7 +126,7 @@ void run(RunCommandOptions& o) {
 
 }  // namespace
 
-void add_run_command(CLI::App& app) {
+void add_run_command(CLI::App& app, const std::vector<std::string>& arguments) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one trial of a condition into a run folder");
   cmd->footer(
@@ -138,7 +154,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--log-samples", o->run.log_samples,
                 "also write samples.npy: motor, sensory, babbling module, goal, tool per "
                 "iteration (numpy.load reads it), and samples.columns.txt, its column names");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, &arguments] { run(*o, arguments); });
 }
 
 }  // namespace tooluse::apps

@@ -18,6 +18,7 @@
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
+#include "apps/interrupt_notice.h"
 #include "apps/slurm_sweep.h"
 #include "apps/sweep_plan.h"
 #include "apps/time_left_estimate.h"
@@ -165,6 +166,9 @@ void run_task(SweepCommandOptions& o) {
                            std::to_string(plan.size()) + " trials, numbered 0.." +
                            std::to_string(plan.size() - 1));
   }
+  // A task is resumed by preparing the sweep again: the unfinished trials
+  // are submitted again, and resume from their snapshots.
+  announce_resume_on_signal("sweep", sweep_command_line(s) + " --slurm");
   const PlannedTrial& t = plan[static_cast<std::size_t>(o.task)];
   std::cerr << core::local_clock() << " sweep: task " << o.task << " on " << core::host_name()
             << ": " << t.condition << " trial " << t.trial << " (seed " << t.seed << ") into "
@@ -189,6 +193,7 @@ void run_sweep(SweepCommandOptions& o) {
   if (o.task >= 0) return run_task(o);
   if (o.slurm) return prepare_slurm_sweep(s, o.cluster, std::cout, std::cerr);
   const std::vector<PlannedTrial> plan = plan_sweep(s);  // validates, checks an old manifest
+  announce_resume_on_signal("sweep", sweep_command_line(s));
   if (o.jobs == 0) o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   std::vector<std::unique_ptr<TrialState>> states;

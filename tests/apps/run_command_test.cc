@@ -1,4 +1,5 @@
-// `tooluse run` as a user runs it: its progress lines after a resume.
+// `tooluse run` as a user runs it: its progress lines after a resume, and
+// what it says when it is stopped by a signal.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -85,6 +86,59 @@ TEST(RunCommand, ProgressAfterAResumeCountsOnlyThisProcesssIterations) {
       EXPECT_EQ(m[4], "0 s");
     }
   }
+}
+
+// Ctrl-C and SIGTERM stop a run at once, with the signal's status (the
+// shell's 130 and 143), and it says how to go on: the same arguments, shell
+// quoted, and --resume; that command continues it to the files of an
+// uninterrupted run.
+TEST(RunCommand, AStoppedRunSaysHowToResumeIt) {
+  const std::string options = "--condition H1 --iterations 40000 --seed 3 --checkpoint-every 500";
+  const fs::path reference = fresh("signal_reference");
+  ASSERT_EQ(run_tooluse("run " + options + " --out " + reference.string()).exit_code, 0);
+  for (int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const fs::path parent = fresh("signal " + std::to_string(sig));
+    const fs::path out = parent / "it's here";
+    const std::string log = fs::path(::testing::TempDir()) / "run_signal.log";
+    const pid_t pid = testing::spawn_tooluse(
+        "run " + options + " --out '" + parent.string() + "/it'\\''s here'", log);
+    ASSERT_TRUE(wait_for(out / ".checkpoint/state.bin"));
+    kill(-pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_FALSE(fs::exists(out / "provenance.json")) << "stopped mid-run";
+    const std::string said = slurp(log);
+    const std::string command =
+        "tooluse run " + options + " --out '" + parent.string() + "/it'\\''s here' --resume";
+    EXPECT_NE(
+        said.find(std::string("tooluse run: stopped by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                  "; resume it with: " + command + "\n"),
+        std::string::npos)
+        << said;
+    auto resumed = run_tooluse(command.substr(std::string("tooluse ").size()));
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_EQ(result_files(out), result_files(reference));
+    fs::remove_all(parent);
+  }
+}
+
+// Run with --resume already: it is not said twice.
+TEST(RunCommand, AResumedRunThatIsStoppedAgainSaysTheSameCommand) {
+  const fs::path out = fresh("resume_twice");
+  const std::string args =
+      "run --condition H1 --iterations 40000 --seed 4 --resume --out " + out.string();
+  const std::string log = out.string() + ".log";
+  const pid_t pid = testing::spawn_tooluse(args, log);
+  ASSERT_TRUE(wait_for(out / ".checkpoint/datasets.log"));
+  kill(-pid, SIGINT);
+  waitpid(pid, nullptr, 0);
+  EXPECT_NE(slurp(log).find("resume it with: tooluse " + args + "\n"), std::string::npos)
+      << slurp(log);
+  fs::remove(log);
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -164,7 +164,16 @@ TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
     ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
     EXPECT_EQ(WTERMSIG(status), sig);
     EXPECT_FALSE(fs::exists(out / "H1/trial-01/provenance.json")) << "stopped mid-sweep";
-    auto r = run_tooluse(args + out.string());
+    // It says how to go on: the manifest's command, which resumes it.
+    const std::string command =
+        nlohmann::json::parse(slurp((out / "sweep.json").string()))["command"];
+    const std::string said = slurp(log);
+    EXPECT_NE(said.find(std::string("sweep: stopped by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                        "; resume it with: " + command + "\n"),
+              std::string::npos)
+        << said;
+    ASSERT_EQ(command.rfind("tooluse sweep ", 0), 0u) << command;
+    auto r = run_tooluse(command.substr(std::string("tooluse ").size()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(result_files(out), result_files(reference));
     // Its progress counted this process's iterations only: no time left of
