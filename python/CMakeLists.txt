@@ -47,6 +47,7 @@ pybind11_add_module(_tooluse NO_EXTRAS
   assets_binding.cc
   environment_binding.cc
   run_binding.cc
+  python_terms.cc
 )
 target_include_directories(_tooluse PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_tooluse PRIVATE cli sim render learning core)

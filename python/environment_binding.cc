@@ -26,6 +26,7 @@
 #include "apps/motor_csv.h"
 #include "core/error.h"
 #include "python/bindings.h"
+#include "python/python_terms.h"
 #include "render/caption.h"
 #include "render/gl_context.h"
 #include "render/painter.h"
@@ -96,8 +97,7 @@ class Renderer {
 class PyEnvironment {
  public:
   PyEnvironment(std::string profile, std::string engine, std::optional<std::string> contact)
-      : env_(apps::EnvironmentOptions{std::move(profile), std::move(engine), contact.value_or("")}
-                 .make()) {}
+      : env_(make(std::move(profile), std::move(engine), contact.value_or(""))) {}
 
   // (sensory (S,), final (10,)) for one motor vector.
   py::tuple execute(const Motors& m) {
@@ -279,6 +279,17 @@ class PyEnvironment {
                              "): expected (width, height), each in " +
                              std::to_string(render::kMinImageSide) + ".." +
                              std::to_string(render::kMaxImageSide));
+    }
+  }
+
+  // The CLI's Environment, its messages in the parameters' words
+  // ("use engine='box2d'").
+  static sim::Environment make(std::string profile, std::string engine, std::string contact) {
+    try {
+      return apps::EnvironmentOptions{std::move(profile), std::move(engine), std::move(contact)}
+          .make();
+    } catch (const core::InputError& e) {
+      throw core::InputError(in_python_terms(e.what(), environment_names()));
     }
   }
 

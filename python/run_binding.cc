@@ -1,7 +1,8 @@
 // tooluse.run's C++ half: `tooluse run` without the command line. The
 // options fill the same learning::RunOptions the CLI fills, and
 // learning::run_experiment runs with the GIL released, so the folder, its
-// bytes and the error messages are the CLI's. Ctrl-C (or an exception in
+// bytes and the error messages are the CLI's, but for the names of the
+// options they mention, which become the parameters' (python_terms.h). Ctrl-C (or an exception in
 // the progress callback) stops the run as a kill would: the folder keeps
 // its last snapshot and `resume=True` continues it.
 #include <pybind11/functional.h>
@@ -11,9 +12,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/error.h"
 #include "learning/experiment/experiment.h"
 #include "python/bindings.h"
+#include "python/python_terms.h"
 
 namespace tooluse::python {
 
@@ -53,10 +57,25 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     if (!progress.is_none()) progress(done, total, seconds);
   };
+  // The library's messages name the CLI's options; these are the
+  // parameters they are said of here (python/python_terms.h).
+  std::vector<PythonName> names = environment_names();
+  names.insert(names.end(),
+               {{"--iterations", "iterations=" + std::to_string(iterations)},
+                {"--measure-every", "measure_every=" + std::to_string(measure_every)},
+                {"--checkpoint-every", "checkpoint_every=" + std::to_string(checkpoint_every)},
+                {"--competence-floor",
+                 competence_floor ? "competence_floor=" +
+                                        py::repr(py::float_(*competence_floor)).cast<std::string>()
+                                  : "competence_floor"},
+                {"--out", "out=" + py::repr(py::str(out)).cast<std::string>()},
+                {"--resume", "resume=True"}});
   learning::RunResult r;
-  {
+  try {
     py::gil_scoped_release release;
     r = learning::run_experiment(o);
+  } catch (const core::InputError& e) {
+    throw core::InputError(in_python_terms(e.what(), names));
   }
   py::dict d;
   d["already_complete"] = r.already_complete;

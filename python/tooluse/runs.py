@@ -112,7 +112,7 @@ def load_run(dir: PathLike) -> Run:
     if (path / ".checkpoint").exists():
         raise _tooluse.InputError(
             f"'{path}' holds an unfinished run (its .checkpoint folder is still there): "
-            "continue it with run(..., resume=True) or `tooluse run ... --resume`")
+            "continue it with run(..., resume=True)")
     config = _read_json(config_path)
     for key, kind, expected in (("condition", str, "text"), ("seed", int, "an integer")):
         value = config.get(key)
@@ -167,8 +167,10 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
     0.2 s. The run releases the GIL; Ctrl-C stops it as a kill would (the
     folder keeps its last snapshot: ``resume=True`` continues it).
 
-    Raises :class:`tooluse.InputError` with the CLI's messages (which name
-    the CLI's options, e.g. ``--iterations must be positive (got 0)``).
+    Raises :class:`tooluse.InputError` with the CLI's messages, in which
+    the parameters stand for the CLI's options: ``iterations=0: must be
+    positive`` for ``--iterations must be positive (got 0)``, ``pass
+    resume=True`` for ``pass --resume``.
     """
     for name, value in (("interest", interest), ("learning_rule", learning_rule),
                         ("neighbour_ties", neighbour_ties), ("choice_ties", choice_ties),

@@ -4,6 +4,7 @@ never a crash (python/errors_binding.cc and the checks of every binding)."""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -25,7 +26,6 @@ def message(f) -> str:
     (dict(profile="/nonexistent/p.toml"), ["--profile", "/nonexistent/p.toml"]),
     (dict(engine="bullet"), ["--engine", "bullet"]),
     (dict(engine="box2d", contact="soft"), ["--engine", "box2d", "--contact", "soft"]),
-    (dict(engine="analytic", contact="physical"), ["--contact", "physical"]),
 ])
 def test_environment_errors_are_the_clis(cli_error, kwargs, args):
     assert message(lambda: tooluse.Environment(**kwargs)) == cli_error("execute", *args, input="")
@@ -112,12 +112,9 @@ def test_render_style_error_is_the_clis(cli_error, tmp_path):
 def test_run_errors_are_the_clis(cli_error, tmp_path):
     cases = [
         (dict(condition="H9"), ["--condition", "H9"]),
-        (dict(iterations=0), ["--iterations", "0"]),
-        (dict(measure_every=0), ["--measure-every", "0"]),
         (dict(interest="boredom"), ["--interest", "boredom"]),
         (dict(learning_rule="greedy"), ["--learning-rule", "greedy"]),
         (dict(engine="box2d", contact="soft"), ["--engine", "box2d", "--contact", "soft"]),
-        (dict(checkpoint_every=-1), ["--checkpoint-every", "-1"]),
     ]
     for k, (kwargs, args) in enumerate(cases):
         py_out, cli_out = tmp_path / f"py{k}", tmp_path / f"cli{k}"
@@ -149,13 +146,72 @@ def test_run_takes_numpy_integers(tmp_path):
     assert r.seed == 3 and int(r.config["iterations"]) == 50
 
 
-def test_run_into_a_used_folder(cli_error, tmp_path):
+# What the CLI says of its options, Python says of its parameters: the CLI's
+# "--iterations must be positive (got 0)" is "iterations=0: must be positive".
+@pytest.mark.parametrize("kwargs,expected", [
+    (dict(iterations=0), "iterations=0: must be positive"),
+    (dict(iterations=-5), "iterations=-5: must be positive"),
+    (dict(measure_every=0), "measure_every=0: must be positive"),
+    (dict(checkpoint_every=-1), "checkpoint_every=-1: must be >= 0 (0: no snapshots)"),
+    (dict(profile="cogsci2016", competence_floor=-1.0),
+     "competence_floor=-1.0: must be a finite number >= 0"),
+    (dict(profile="cogsci2016", competence_floor=float("nan")),
+     "competence_floor=nan: must be a finite number >= 0"),
+    (dict(competence_floor=0.2),
+     "competence_floor=0.2: applies to the deviation interest measure only (the interest "
+     "measure in force is progress)"),
+    (dict(contact="physical"),
+     "the analytic engine has no contact mode (got 'physical'); use engine='box2d'"),
+])
+def test_run_errors_name_the_python_parameters(tmp_path, kwargs, expected):
+    call = {**dict(condition="H1", iterations=100, seed=1, out=tmp_path / "r"), **kwargs}
+    assert message(lambda: tooluse.run(**call)) == expected
+    assert not (tmp_path / "r").exists()
+
+
+def test_environment_errors_name_the_python_parameters():
+    assert message(lambda: tooluse.Environment(contact="kinematic")) == (
+        "the analytic engine has no contact mode (got 'kinematic'); use engine='box2d'")
+
+
+def test_run_into_a_used_folder(tmp_path):
     out = tmp_path / "used"
     out.mkdir()
     (out / "note.txt").write_text("x")
-    expected = cli_error("run", "--condition", "H1", "--iterations", "10", "--seed", "1",
-                         "--out", out)
-    assert message(lambda: tooluse.run("H1", 10, 1, out)) == expected
+    assert message(lambda: tooluse.run("H1", 10, 1, out)) == (
+        f"output folder '{out}' is not empty; pass resume=True to continue the run in it, or "
+        "choose a new folder")
+    afile = tmp_path / "file"
+    afile.write_text("x")
+    assert message(lambda: tooluse.run("H1", 10, 1, afile)) == (
+        f"out='{afile}': exists and is not a folder")
+
+
+def test_no_message_of_the_python_api_names_a_cli_option(tmp_path):
+    """Every error the run and Environment checks raise, across their
+    parameters: none names a --option."""
+    calls = [
+        lambda: tooluse.run("H9", 10, 1, tmp_path / "a"),
+        lambda: tooluse.run("H1", 0, 1, tmp_path / "a"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", measure_every=-1),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", checkpoint_every=-2),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", competence_floor=1.0),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", profile="cogsci2016",
+                            competence_floor=-2),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", contact="physical"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", engine="box2d", contact="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", interest="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", learning_rule="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", neighbour_ties="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", choice_ties="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", motor_clip="x"),
+        lambda: tooluse.run("H1", 10, 1, tmp_path / "a", profile="nope"),
+        lambda: tooluse.Environment(contact="physical"),
+        lambda: tooluse.Environment(engine="x"),
+    ]
+    for call in calls:
+        text = message(call)
+        assert re.search(r"(^|[\s('\"`])--?[a-z]", text) is None, text
 
 
 @pytest.mark.parametrize("m,expected", [

@@ -108,7 +108,7 @@ def test_the_rule_options_reach_the_trial(cli, tmp_path):
     assert run.config["neighbour_ties"] == "rebuild" and run.config["competence_floor"] == 0
     with pytest.raises(tooluse.InputError, match="competence_floor='x': expected a number"):
         tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor="x")
-    with pytest.raises(tooluse.InputError, match="--competence-floor must be a finite number"):
+    with pytest.raises(tooluse.InputError, match="competence_floor=-1.0: must be a finite number"):
         tooluse.run("H1", 10, 1, tmp_path / "bad", profile="cogsci2016", competence_floor=-1.0)
     with pytest.raises(tooluse.InputError, match="applies to the deviation interest measure"):
         tooluse.run("H1", 10, 1, tmp_path / "bad", competence_floor=0.2)  # paper: progress
@@ -180,7 +180,7 @@ def test_a_stopped_run_resumes_to_the_same_files(tmp_path):
     assert calls == [(256, 3100)]
     with pytest.raises(tooluse.InputError, match="unfinished run"):
         tooluse.load_run(tmp_path / "part")
-    with pytest.raises(tooluse.InputError, match="pass --resume"):
+    with pytest.raises(tooluse.InputError, match=r"pass resume=True"):
         tooluse.run("H1", 3000, 4, tmp_path / "part", **options)
     tooluse.run("H1", 3000, 4, tmp_path / "part", resume=True, **options)
     for name in DETERMINED:
