@@ -160,7 +160,7 @@ void run_task(SweepCommandOptions& o) {
     throw core::InputError("--task: '" + (s.out / kManifestName).string() +
                            "' is not found; prepare the sweep first (tooluse sweep ... --slurm)");
   }
-  const std::vector<PlannedTrial> plan = plan_sweep(s);
+  const std::vector<PlannedTrial> plan = plan_sweep(s, SweepGrowth::refused);
   if (o.task >= static_cast<int>(plan.size())) {
     throw core::InputError("--task " + std::to_string(o.task) + ": the sweep has " +
                            std::to_string(plan.size()) + " trials, numbered 0.." +

@@ -29,7 +29,7 @@ bool holds_only_a_lock_file(const fs::path& folder) {
 
 }  // namespace
 
-std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
+std::vector<PlannedTrial> plan_sweep(SweepSettings& s, SweepGrowth growth) {
   s.conditions.clear();
   // "H1,H1-CL" -> each name resolved; "paper" / "all" expand; a path to a
   // condition file is kept as given, its folder named after the file.
@@ -88,15 +88,32 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s) {
                              "JSON object, found " + old.type_name() + ")");
     }
     const nlohmann::json now = sweep_settings_json(s);
+    const auto command = old.find("command");
+    const std::string old_command =
+        command != old.end() && command->is_string() ? command->get<std::string>() : "?";
     for (const auto& [key, value] : now.items()) {
+      // More trials of the same settings grow the sweep: trials 0..k-1 are
+      // the same runs (seed_base + k), so the folders there stay as they
+      // are and the new ones are added. Fewer would drop finished trials
+      // from the manifest (and renumber a cluster sweep's tasks).
+      const auto was = old.find(key);
+      if (key == "trials" && was != old.end() && was->is_number_integer()) {
+        const auto recorded = was->get<std::int64_t>();
+        if (recorded > s.trials) {
+          throw core::InputError("'" + s.out.string() + "' holds a sweep of " +
+                                 std::to_string(recorded) + " trials per condition; --trials " +
+                                 std::to_string(s.trials) +
+                                 " would leave trials out of it (a sweep can grow, not shrink); "
+                                 "its command was: " +
+                                 old_command + "\nuse that command to resume it, or another --out");
+        }
+        if (recorded < s.trials && growth == SweepGrowth::allowed) continue;
+      }
       if (!old.contains(key) || old[key] != value) {
-        const auto command = old.find("command");
-        throw core::InputError(
-            "'" + s.out.string() + "' holds a sweep made with other settings (" + key + " was " +
-            (old.contains(key) ? old[key].dump() : "absent") + ", now " + value.dump() +
-            "); its command was: " +
-            (command != old.end() && command->is_string() ? command->get<std::string>() : "?") +
-            "\nuse another --out, or that command to resume it");
+        throw core::InputError("'" + s.out.string() + "' holds a sweep made with other settings (" +
+                               key + " was " + (old.contains(key) ? old[key].dump() : "absent") +
+                               ", now " + value.dump() + "); its command was: " + old_command +
+                               "\nuse another --out, or that command to resume it");
       }
     }
   } else if (fs::exists(s.out) && !holds_only_a_lock_file(s.out)) {

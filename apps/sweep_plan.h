@@ -37,12 +37,20 @@ struct PlannedTrial {
   std::filesystem::path folder;    // out/<condition name>/trial-<kk> (a file: its stem)
 };
 
+// Whether more trials than the manifest records may be planned: a sweep
+// (local or --slurm) grows by them; a cluster task runs only what the
+// manifest records.
+enum class SweepGrowth { allowed, refused };
+
 // Validates the settings (conditions, trials >= 1, iterations >= 1, and that
 // a trial of each condition can be built: profile, engine, contact, interest,
 // rule), resolves the condition list and, if `out` already holds a manifest,
 // checks that it was made with the same settings (else core::InputError
-// saying what differs). Writes nothing.
-std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
+// saying what differs), but for more trials than it records, if `growth`
+// allows them (fewer are refused: a sweep grows, it does not shrink).
+// Writes nothing.
+std::vector<PlannedTrial> plan_sweep(SweepSettings& settings,
+                                     SweepGrowth growth = SweepGrowth::allowed);
 
 // The settings that define the sweep's results (not jobs, not timings).
 nlohmann::json sweep_settings_json(const SweepSettings& settings);

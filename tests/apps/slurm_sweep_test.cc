@@ -189,6 +189,38 @@ TEST(SlurmSweep, ResubmittingWritesOnlyTheUnfinishedTrials) {
   EXPECT_NE(done.err.find("every trial is finished"), std::string::npos) << done.err;
 }
 
+// More trials on a prepared cluster sweep: the array holds only the new
+// ones, numbered in the grown plan; a task of the old, smaller plan is
+// refused rather than run under another number.
+TEST(SlurmSweep, MoreTrialsAddOnlyTheNewTasks) {
+  const fs::path dir = fresh("grow");
+  const std::string sweep = "sweep --conditions H1,H0-MB --iterations 300 --out s ";
+  ASSERT_EQ(run_in(dir, sweep + "--trials 2 --slurm --time 10 --mem 1G").exit_code, 0);
+  for (int i : {0, 1, 2, 3}) {
+    ASSERT_EQ(run_in(dir, sweep + "--trials 2 --task " + std::to_string(i)).exit_code, 0);
+  }
+  const auto before = result_files(dir / "s");
+  auto r = run_in(dir, sweep + "--trials 3 --slurm --time 10 --mem 1G");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("slurm: 2 of 6 trials to run (array 2,5,"), std::string::npos) << r.err;
+  auto m = nlohmann::json::parse(slurp((dir / "s/sweep.json").string()));
+  EXPECT_EQ(m["trials"], 3);
+  ASSERT_EQ(m["runs"].size(), 6u);
+  EXPECT_EQ(m["runs"][2]["folder"], "s/H1/trial-02");
+  EXPECT_EQ(m["runs"][2]["status"], "prepared");
+  EXPECT_EQ(m["runs"][3]["status"], "finished");
+  auto old = run_in(dir, sweep + "--trials 2 --task 2");
+  EXPECT_EQ(old.exit_code, 1);
+  EXPECT_NE(old.err.find("holds a sweep of 3 trials per condition; --trials 2 would leave"),
+            std::string::npos)
+      << old.err;
+  ASSERT_EQ(run_in(dir, sweep + "--trials 3 --task 5").exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp((dir / "s/H0-MB/trial-02/config.json").string()))["seed"],
+            2);
+  auto after = result_files(dir / "s");
+  for (const auto& [path, text] : before) EXPECT_EQ(after[path], text) << path;
+}
+
 // A stand-in sbatch in PATH: logs its arguments, prints ids 101, 102, ...
 class FakeSbatch {
  public:
@@ -300,11 +332,17 @@ TEST(SlurmSweep, BadOptionsAreRefusedClearly) {
   EXPECT_EQ(range.exit_code, 1);
   EXPECT_NE(range.err.find("--task 1: the sweep has 1 trials, numbered 0..0"), std::string::npos)
       << range.err;
-  auto other = run_in(dir, "sweep --conditions H1 --trials 2 --iterations 100 --out s --slurm");
+  auto other = run_in(dir, "sweep --conditions H1 --trials 1 --iterations 200 --out s --slurm");
   EXPECT_EQ(other.exit_code, 1);
-  EXPECT_NE(other.err.find("holds a sweep made with other settings (trials was 1, now 2)"),
+  EXPECT_NE(other.err.find("holds a sweep made with other settings (iterations was 100, now 200)"),
             std::string::npos)
       << other.err;
+  // More trials grow a sweep when it is prepared (MoreTrialsAddOnlyTheNewTasks), not by a task.
+  auto task = run_in(dir, "sweep --conditions H1 --trials 2 --iterations 100 --out s --task 1");
+  EXPECT_EQ(task.exit_code, 1);
+  EXPECT_NE(task.err.find("holds a sweep made with other settings (trials was 1, now 2)"),
+            std::string::npos)
+      << task.err;
   for (const char* odd : {"my sweep", "sw%A", "it's"}) {
     auto r = run_in(dir, std::string("sweep --conditions H1 --iterations 100 --out \"") + odd +
                              "\" --slurm");

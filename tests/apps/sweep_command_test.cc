@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
@@ -337,6 +338,65 @@ TEST(SweepCommand, JobsIsANumberOfTrialsOrAuto) {
   EXPECT_EQ(manifest["jobs"], static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   auto help = run_tooluse("sweep --help");
   EXPECT_NE(help.out.find("'auto'"), std::string::npos) << help.out;
+}
+
+// Every file under `root`, by relative path (timings included: what is
+// compared must not have been touched at all).
+std::map<std::string, std::string> every_file(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
+  }
+  return files;
+}
+
+// A sweep grows: more --trials on the same settings adds the missing trials
+// (seeds seed_base + k), leaving the finished ones as they were; fewer, or
+// any other change, is refused.
+TEST(SweepCommand, MoreTrialsGrowTheSweep) {
+  const std::string args =
+      "sweep --conditions H0-MB,H1 --iterations 300 --seed-base 7 --measure-every 100 --out ";
+  const fs::path out = fresh("grow");
+  ASSERT_EQ(run_tooluse(args + out.string() + " --trials 2").exit_code, 0);
+  std::map<std::string, std::string> before;
+  for (const char* c : {"H0-MB", "H1"}) {
+    for (const auto& [path, text] : every_file(out / c)) before[std::string(c) + "/" + path] = text;
+  }
+  auto grown = run_tooluse(args + out.string() + " --trials 3");
+  ASSERT_EQ(grown.exit_code, 0) << grown.err;
+  EXPECT_NE(grown.err.find("2 trials run, 4 already finished, 0 failed"), std::string::npos)
+      << grown.err;
+  for (const auto& [path, text] : before) {
+    EXPECT_EQ(slurp((out / path).string()), text) << path << " was touched";
+  }
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["trials"], 3);
+  ASSERT_EQ(manifest["runs"].size(), 6u);
+  EXPECT_NE(manifest["command"].get<std::string>().find("--trials 3"), std::string::npos);
+  for (const auto& run : manifest["runs"]) {
+    EXPECT_EQ(run["seed"], 7 + run["trial"].get<int>());
+    EXPECT_EQ(run["status"], run["trial"] == 2 ? "finished" : "skipped (already finished)");
+  }
+  const fs::path reference = fresh("grow_reference");
+  ASSERT_EQ(run_tooluse(args + reference.string() + " --trials 3").exit_code, 0);
+  EXPECT_EQ(result_files(out), result_files(reference)) << "as if made with --trials 3 at once";
+
+  auto fewer = run_tooluse(args + out.string() + " --trials 2");
+  EXPECT_EQ(fewer.exit_code, 1);
+  EXPECT_NE(fewer.err.find("holds a sweep of 3 trials per condition; --trials 2 would leave "
+                           "trials out of it (a sweep can grow, not shrink)"),
+            std::string::npos)
+      << fewer.err;
+  auto other = run_tooluse(
+      "sweep --conditions H0-MB,H1 --iterations 400 --seed-base 7 --measure-every 100 --trials 4 "
+      "--out " +
+      out.string());
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("other settings (iterations was 300, now 400)"), std::string::npos)
+      << other.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp((out / "sweep.json").string()))["trials"], 3);
+  EXPECT_FALSE(fs::exists(out / "H1/trial-03"));
 }
 
 TEST(ReportCommand, EmptyFolderIsAnError) {
