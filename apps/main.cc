@@ -7,8 +7,11 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/commands.h"
+#include "apps/unknown_option.h"
 #include "core/error.h"
 #include "core/host.h"
 #include "core/realloc_buffer.h"
@@ -73,8 +76,9 @@ int main(int argc, char** argv) {
       "tooluse — curiosity-driven development of tool use (Forestier & Oudeyer 2016):\n"
       "a 2-D arm, two sticks, a sphere and ten boxes; learners that explore them."};
   app.require_subcommand(1);
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
   tooluse::apps::add_execute_command(app);
-  tooluse::apps::add_run_command(app);
+  tooluse::apps::add_run_command(app, arguments);
   tooluse::apps::add_render_command(app);
   tooluse::apps::add_sweep_command(app);
   tooluse::apps::add_report_command(app);
@@ -103,10 +107,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return with_stdout_checked(code, errno);
   } catch (const CLI::ParseError& e) {
-    // One convention for every mistake (README): one line, exit 1.
+    // One convention for every mistake (README): one line, exit 1. A
+    // misspelt option first: CLI11 would name a required option it hid.
     std::string where = "tooluse";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    std::cerr << "tooluse: error: " << e.what() << " (" << where << " --help lists the options)\n";
+    const std::string unknown = tooluse::apps::unknown_option_message(app);
+    std::cerr << "tooluse: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << " ("
+              << where << " --help lists the options)\n";
     return 1;
   } catch (const tooluse::core::InputError& e) {
     std::cerr << "tooluse: error: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -192,6 +193,24 @@ std::string frame_name(int index) {
   return name;
 }
 
+// The picture is a PNG whatever it is called: a file whose name says
+// another format (x.jpg) would lie to whatever opens it by its extension,
+// so only .png is written. In any case (.PNG too): the name is then true,
+// and cameras and other systems write upper-case extensions. A pipe or a
+// device (/dev/stdout, a FIFO) is not a file that a name describes: any.
+void check_png_name(const std::string& output) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(output, ec);
+  if (fs::is_fifo(st) || fs::is_character_file(st)) return;
+  std::string ext = fs::path(output).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png") {
+    throw core::InputError("--output '" + output +
+                           "': tooluse render writes PNG pictures; name the file .png");
+  }
+}
+
 void run_render(const RenderOptions& o) {
   // Every option is checked before anything is computed or written.
   const bool snapshot = o.snapshots != -1;
@@ -203,6 +222,7 @@ void run_render(const RenderOptions& o) {
   if (o.frames.empty() && o.output.empty()) {
     throw core::InputError("--output FILE is required (or --frames DIR for a frame sequence)");
   }
+  if (!o.output.empty()) check_png_name(o.output);
   if (o.line != 0 && o.input.empty()) throw core::InputError("--line needs --input FILE");
   const auto [width, height] = parse_size(o.size);
   const render::Style style =
@@ -312,7 +332,8 @@ void add_render_command(CLI::App& app) {
                   "starts with a minus sign")
       ->type_name("XMIN,XMAX,YMIN,YMAX");
   cmd->add_option("--output", options->output,
-                  "the PNG file (frame or snapshot): new, or one tooluse render wrote (replaced)")
+                  "the PNG file (frame or snapshot), named .png (or .PNG): new, or one tooluse "
+                  "render wrote (replaced)")
       ->type_name("FILE");
   cmd->add_option("--style", options->style, "a style file (default: assets/render/style.toml)")
       ->type_name("FILE");

@@ -2,14 +2,21 @@
 // (docs/run-outputs.md), deterministic and resumable.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "apps/integer_validators.h"
+#include "apps/interrupt_notice.h"
 #include "apps/rule_options.h"
+#include "apps/shell_words.h"
+#include "apps/time_left_estimate.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/experiment.h"
 
@@ -39,16 +46,36 @@ std::string condition_help() {
 
 // A terminal gets one line rewritten in place; a log file gets a
 // timestamped line every ~10 seconds.
+//
+// The rate and the time left are of this process's own iterations: the
+// first report (the first 256 iterations stepped here, after a resume the
+// iterations restored first) is where they start, so until a second one
+// there is no rate. The time left comes from how the cost per iteration
+// grows (apps/time_left_estimate.h): "unknown" until it can be told.
 class ProgressReport {
  public:
   ProgressReport() : tty_(isatty(STDERR_FILENO) != 0) {}
   void operator()(std::int64_t done, std::int64_t total, double seconds) {
-    const double rate = seconds > 0 ? double(done - first_) / seconds : 0;
-    const double left = rate > 0 ? double(total - done) / rate : 0;
+    if (reports_++ == 0) {
+      first_done_ = done;
+      first_seconds_ = seconds;
+    } else {
+      estimate_.add(last_done_, done, seconds - last_seconds_);
+    }
+    last_done_ = done;
+    last_seconds_ = seconds;
     const bool end = done >= total;
+    char rate[32] = "- it/s";
+    if (done > first_done_ && seconds > first_seconds_) {
+      std::snprintf(rate, sizeof rate, "%.0f it/s",
+                    double(done - first_done_) / (seconds - first_seconds_));
+    }
+    char left[32] = "time left unknown";
+    const std::optional<double> to_go = end ? 0.0 : estimate_.seconds(done, total);
+    if (to_go) std::snprintf(left, sizeof left, "%.0f s left", *to_go);
     if (tty_) {
-      std::fprintf(stderr, "\r%lld/%lld iterations  %.0f it/s  %.0f s left   ",
-                   static_cast<long long>(done), static_cast<long long>(total), rate, left);
+      std::fprintf(stderr, "\r%lld/%lld iterations  %s  %s   ", static_cast<long long>(done),
+                   static_cast<long long>(total), rate, left);
       if (end) std::fprintf(stderr, "\n");
       return;
     }
@@ -59,18 +86,31 @@ class ProgressReport {
     std::tm tm{};
     localtime_r(&t, &tm);
     std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", &tm);
-    std::fprintf(stderr, "%s tooluse run: %lld/%lld iterations, %.0f it/s, %.0f s left\n", stamp,
+    std::fprintf(stderr, "%s tooluse run: %lld/%lld iterations, %s, %s\n", stamp,
                  static_cast<long long>(done), static_cast<long long>(total), rate, left);
   }
-  void set_first(std::int64_t f) { first_ = f; }
 
  private:
   bool tty_;
   double next_ = 0;
-  std::int64_t first_ = 0;
+  std::int64_t reports_ = 0;
+  std::int64_t first_done_ = 0, last_done_ = 0;
+  double first_seconds_ = 0, last_seconds_ = 0;
+  TimeLeftEstimate estimate_;
 };
 
-void run(RunCommandOptions& o) {
+// The command that resumes this run: its own arguments, and --resume.
+std::string resume_command(const std::vector<std::string>& arguments) {
+  std::vector<std::string> words(arguments.begin() + (arguments.empty() ? 0 : 1), arguments.end());
+  const bool resumes = std::any_of(words.begin(), words.end(), [](const std::string& w) {
+    return w == "--resume" || w.starts_with("--resume=");
+  });
+  if (!resumes) words.push_back("--resume");
+  return "tooluse run " + shell_join(words);
+}
+
+void run(RunCommandOptions& o, const std::vector<std::string>& arguments) {
+  announce_resume_on_signal("tooluse run", resume_command(arguments));
   learning::TrialConfig& t = o.run.trial;
   t.profile = o.environment.profile;
   t.engine = o.environment.engine;
@@ -86,7 +126,7 @@ void run(RunCommandOptions& o) {
 
 }  // namespace
 
-void add_run_command(CLI::App& app) {
+void add_run_command(CLI::App& app, const std::vector<std::string>& arguments) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one trial of a condition into a run folder");
   cmd->footer(
@@ -113,8 +153,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--resume", o->run.resume, "continue the run in --out from its last snapshot");
   cmd->add_flag("--log-samples", o->run.log_samples,
                 "also write samples.npy: motor, sensory, babbling module, goal, tool per "
-                "iteration (numpy.load reads it)");
-  cmd->callback([o] { run(*o); });
+                "iteration (numpy.load reads it), and samples.columns.txt, its column names");
+  cmd->callback([o, &arguments] { run(*o, arguments); });
 }
 
 }  // namespace tooluse::apps

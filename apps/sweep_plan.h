@@ -38,12 +38,20 @@ struct PlannedTrial {
   std::int64_t total = 0;          // its iterations, the condition's bootstrap included
 };
 
+// Whether more trials than the manifest records may be planned: a sweep
+// (local or --slurm) grows by them; a cluster task runs only what the
+// manifest records.
+enum class SweepGrowth { allowed, refused };
+
 // Validates the settings (conditions, trials >= 1, iterations >= 1, and that
 // a trial of each condition can be built: profile, engine, contact, interest,
 // rule), resolves the condition list and, if `out` already holds a manifest,
 // checks that it was made with the same settings (else core::InputError
-// saying what differs). Writes nothing.
-std::vector<PlannedTrial> plan_sweep(SweepSettings& settings);
+// saying what differs), but for more trials than it records, if `growth`
+// allows them (fewer are refused: a sweep grows, it does not shrink).
+// Writes nothing.
+std::vector<PlannedTrial> plan_sweep(SweepSettings& settings,
+                                     SweepGrowth growth = SweepGrowth::allowed);
 
 // Throws InputError unless the trial's folder is new, empty (but for a lock
 // file) or a run folder (holding config.json; run_experiment then compares

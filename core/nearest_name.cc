@@ -1,6 +1,7 @@
 #include "core/nearest_name.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace tooluse::core {
@@ -26,29 +27,26 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 namespace {
 
-template <class Name>
-std::string nearest(std::string_view name, std::span<const Name> known) {
-  const std::size_t limit = std::max<std::size_t>(1, name.size() / 3);
-  std::string best;
-  std::size_t best_distance = limit + 1;
-  for (const Name& k : known) {
-    const std::size_t d = edit_distance(name, k);
-    if (d < best_distance) {
-      best_distance = d;
-      best = std::string(k);
-    }
-  }
-  return best;
+std::string_view without_dashes(std::string_view s) {
+  return s.substr(std::min(s.find_first_not_of('-'), s.size()));
 }
 
 }  // namespace
 
 std::string nearest_name(std::string_view name, std::span<const std::string> known) {
-  return nearest(name, known);
-}
-
-std::string nearest_name(std::string_view name, std::span<const std::string_view> known) {
-  return nearest(name, known);
+  const std::string_view bare = without_dashes(name);
+  const std::size_t size = bare.size();
+  const std::size_t allowed = std::max<std::size_t>(1, size / 4);
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(bare, without_dashes(k));
+    if (d <= allowed && 2 * d < size && d < best_distance) {
+      best = k;
+      best_distance = d;
+    }
+  }
+  return best;
 }
 
 std::string did_you_mean(std::string_view name, std::span<const std::string> known) {

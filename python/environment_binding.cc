@@ -26,6 +26,7 @@
 #include "apps/motor_csv.h"
 #include "core/error.h"
 #include "python/bindings.h"
+#include "python/python_terms.h"
 #include "render/caption.h"
 #include "render/gl_context.h"
 #include "render/painter.h"
@@ -35,6 +36,7 @@
 #include "render/style.h"
 #include "render/view.h"
 #include "sim/environment.h"
+#include "sim/motor_columns.h"
 #include "sim/outcome.h"
 
 namespace tooluse::python {
@@ -95,8 +97,7 @@ class Renderer {
 class PyEnvironment {
  public:
   PyEnvironment(std::string profile, std::string engine, std::optional<std::string> contact)
-      : env_(apps::EnvironmentOptions{std::move(profile), std::move(engine), contact.value_or("")}
-                 .make()) {}
+      : env_(make(std::move(profile), std::move(engine), contact.value_or(""))) {}
 
   // (sensory (S,), final (10,)) for one motor vector.
   py::tuple execute(const Motors& m) {
@@ -281,6 +282,17 @@ class PyEnvironment {
     }
   }
 
+  // The CLI's Environment, its messages in the parameters' words
+  // ("use engine='box2d'").
+  static sim::Environment make(std::string profile, std::string engine, std::string contact) {
+    try {
+      return apps::EnvironmentOptions{std::move(profile), std::move(engine), std::move(contact)}
+          .make();
+    } catch (const core::InputError& e) {
+      throw core::InputError(in_python_terms(e.what(), environment_names()));
+    }
+  }
+
   // None: the last state; "rest": 0; an int T: T + 1.
   static std::optional<int> state_index(const py::object& step, int steps) {
     if (step.is_none()) return std::nullopt;
@@ -356,6 +368,10 @@ void bind_environment(py::module_& m) {
            py::arg("style"))
       .def("render_frames", &PyEnvironment::render_frames, py::arg("m"), py::arg("width"),
            py::arg("height"), py::arg("view"), py::arg("caption"), py::arg("style"))
+      .def_property_readonly("motor_names",
+                             [](const PyEnvironment& e) {
+                               return sim::motor_column_names(e.environment().motor_dims());
+                             })
       .def_property_readonly("sensory_names", &PyEnvironment::sensory_names)
       .def_property_readonly("final_names", &PyEnvironment::final_names)
       .def_property_readonly("spaces", &PyEnvironment::spaces)

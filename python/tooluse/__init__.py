@@ -23,7 +23,7 @@ from pathlib import Path as _Path
 from . import _tooluse
 from ._tooluse import InputError, known_profiles
 from .environment import Environment, Execution
-from .runs import TABLES, Run, load_run, run
+from .runs import TABLES, Run, load_run, load_samples, run
 from .compare import compare
 
 __version__: str = _tooluse.__version__
@@ -60,5 +60,6 @@ __all__ = [
     "compare",
     "known_profiles",
     "load_run",
+    "load_samples",
     "run",
 ]

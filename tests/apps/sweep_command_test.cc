@@ -3,11 +3,15 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cli_runner.h"
@@ -150,7 +154,7 @@ TEST(SweepCommand, ATrialFolderOfAUsersFilesIsRefusedBeforeAnythingIsWritten) {
 
   // The condition's folder made a run folder: its trials would lie inside it.
   fs::remove_all(out / "H0-MB" / "trial-01");
-  std::ofstream(out / "H0-MB" / "config.json") << "{}\n";
+  std::ofstream(out / "H0-MB" / "config.json") << "{\"condition\": \"H1\", \"seed\": 0}\n";
   before = tree_snapshot(out);
   EXPECT_TRUE(refused(run_tooluse(kSmallSweep + out.string()),
                       "lies inside the run folder '" + (out / "H0-MB").string() + "'"));
@@ -217,9 +221,42 @@ TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
     ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
     EXPECT_EQ(WTERMSIG(status), sig);
     EXPECT_FALSE(fs::exists(out / "H1/trial-01/provenance.json")) << "stopped mid-sweep";
-    auto r = run_tooluse(args + out.string());
+    // It says how to go on: the manifest's command, which resumes it.
+    const std::string command =
+        nlohmann::json::parse(slurp((out / "sweep.json").string()))["command"];
+    const std::string said = slurp(log);
+    EXPECT_NE(said.find(std::string("sweep: stopped by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                        "; resume it with: " + command + "\n"),
+              std::string::npos)
+        << said;
+    ASSERT_EQ(command.rfind("tooluse sweep ", 0), 0u) << command;
+    auto r = run_tooluse(command.substr(std::string("tooluse ").size()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(result_files(out), result_files(reference));
+    // Its progress counted this process's iterations only: no time left of
+    // 0 before the end (what a rate of nothing gave), no rate above the
+    // trials' own.
+    double fastest = 0;
+    for (const char* t : {"H1/trial-00", "H1/trial-01"}) {
+      const auto p = nlohmann::json::parse(slurp((out / t / "provenance.json").string()));
+      fastest = std::max(fastest, p["iterations_per_second"].get<double>());
+    }
+    std::istringstream lines(r.err);
+    const std::regex progress(
+        R"(sweep: (\d)/2 trials ended .* iterations, (- it/s|(\d+) it/s), (.*) left)");
+    int seen = 0;
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, progress)) continue;
+      ++seen;
+      if (m[1] != "2") {
+        EXPECT_NE(m[4], "0.0s") << r.err;
+      }
+      if (m[3].matched) {
+        EXPECT_LT(std::stod(m[3]), 2.5 * fastest) << line << "\n" << r.err;
+      }
+    }
+    EXPECT_GT(seen, 0) << r.err;
   }
 }
 
@@ -333,6 +370,89 @@ TEST(SweepCommand, BadInputIsRefusedClearly) {
   auto f = run_tooluse("sweep --conditions H1 --iterations 10 --out " + foreign.string());
   EXPECT_EQ(f.exit_code, 1);
   EXPECT_NE(f.err.find("is not empty and holds no sweep manifest"), std::string::npos) << f.err;
+}
+
+// --jobs 0 and --jobs -3 meant "all cores" as the default does; they are
+// refused, and "auto" says "all cores" on purpose.
+TEST(SweepCommand, JobsIsANumberOfTrialsOrAuto) {
+  const fs::path out = fresh("jobs");
+  for (const std::string jobs : {"0", "-3", "1.5", "two", ""}) {
+    SCOPED_TRACE(jobs);
+    auto r = run_tooluse("sweep --conditions H0-MB --trials 1 --iterations 10 --jobs '" + jobs +
+                         "' --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err,
+              "tooluse: error: --jobs: expected a number of trials at a time (1 or more) "
+              "or 'auto' (all cores), got '" +
+                  jobs + "' (tooluse sweep --help lists the options)\n");
+    EXPECT_FALSE(fs::exists(out));
+  }
+  auto r = run_tooluse("sweep --conditions H0-MB --trials 1 --iterations 10 --jobs auto --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["jobs"], static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  auto help = run_tooluse("sweep --help");
+  EXPECT_NE(help.out.find("'auto'"), std::string::npos) << help.out;
+}
+
+// Every file under `root`, by relative path (timings included: what is
+// compared must not have been touched at all).
+std::map<std::string, std::string> every_file(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), root).string()] = slurp(e.path().string());
+  }
+  return files;
+}
+
+// A sweep grows: more --trials on the same settings adds the missing trials
+// (seeds seed_base + k), leaving the finished ones as they were; fewer, or
+// any other change, is refused.
+TEST(SweepCommand, MoreTrialsGrowTheSweep) {
+  const std::string args =
+      "sweep --conditions H0-MB,H1 --iterations 300 --seed-base 7 --measure-every 100 --out ";
+  const fs::path out = fresh("grow");
+  ASSERT_EQ(run_tooluse(args + out.string() + " --trials 2").exit_code, 0);
+  std::map<std::string, std::string> before;
+  for (const char* c : {"H0-MB", "H1"}) {
+    for (const auto& [path, text] : every_file(out / c)) before[std::string(c) + "/" + path] = text;
+  }
+  auto grown = run_tooluse(args + out.string() + " --trials 3");
+  ASSERT_EQ(grown.exit_code, 0) << grown.err;
+  EXPECT_NE(grown.err.find("2 trials run, 4 already finished, 0 failed"), std::string::npos)
+      << grown.err;
+  for (const auto& [path, text] : before) {
+    EXPECT_EQ(slurp((out / path).string()), text) << path << " was touched";
+  }
+  auto manifest = nlohmann::json::parse(slurp((out / "sweep.json").string()));
+  EXPECT_EQ(manifest["trials"], 3);
+  ASSERT_EQ(manifest["runs"].size(), 6u);
+  EXPECT_NE(manifest["command"].get<std::string>().find("--trials 3"), std::string::npos);
+  for (const auto& run : manifest["runs"]) {
+    EXPECT_EQ(run["seed"], 7 + run["trial"].get<int>());
+    EXPECT_EQ(run["status"], run["trial"] == 2 ? "finished" : "skipped (already finished)");
+  }
+  const fs::path reference = fresh("grow_reference");
+  ASSERT_EQ(run_tooluse(args + reference.string() + " --trials 3").exit_code, 0);
+  EXPECT_EQ(result_files(out), result_files(reference)) << "as if made with --trials 3 at once";
+
+  auto fewer = run_tooluse(args + out.string() + " --trials 2");
+  EXPECT_EQ(fewer.exit_code, 1);
+  EXPECT_NE(fewer.err.find("holds a sweep of 3 trials per condition; --trials 2 would leave "
+                           "trials out of it (a sweep can grow, not shrink)"),
+            std::string::npos)
+      << fewer.err;
+  auto other = run_tooluse(
+      "sweep --conditions H0-MB,H1 --iterations 400 --seed-base 7 --measure-every 100 --trials 4 "
+      "--out " +
+      out.string());
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("other settings (iterations was 300, now 400)"), std::string::npos)
+      << other.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp((out / "sweep.json").string()))["trials"], 3);
+  EXPECT_FALSE(fs::exists(out / "H1/trial-03"));
 }
 
 TEST(ReportCommand, EmptyFolderIsAnError) {

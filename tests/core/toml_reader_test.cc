@@ -94,26 +94,34 @@ TEST_F(Fixture, UnreadKeysAreUnknown) {
   EXPECT_NE(e.find("f.toml:4: t.n: unknown key"), std::string::npos) << e;
 }
 
-TEST_F(Fixture, UnknownKeysSuggestTheNearestKnownOne) {
+TEST(TableReader, UnknownKeysSuggestTheNearestKnownOne) {
+  const char* doc = R"(colour = 1
+[t]
+rate = 1.5
+numbr = 3
+falg = true
+)";
+  toml::table parsed = toml::parse(std::string_view(doc), std::string_view("g.toml"));
+  TableReader root(parsed, "g.toml", "");
   // finish(): among the keys read and those asked for with has().
   TableReader t = root.table("t");
-  t.number("x");
-  t.boolean("flag");
-  EXPECT_FALSE(t.has("m"));
-  const std::string e = error_of([&] { t.finish(); });
-  // x and m are both one edit from n: the first known (read keys first).
-  EXPECT_NE(e.find("f.toml:4: t.n: unknown key (did you mean 'x'?)"), std::string::npos) << e;
-  TableReader w = root.table("t");
-  w.boolean("flag");
-  EXPECT_FALSE(w.has("m"));
-  const std::string g = error_of([&] { w.finish(); });
-  EXPECT_NE(g.find("f.toml:3: t.x: unknown key (did you mean 'm'?)"), std::string::npos) << g;
+  t.number("rate");
+  t.boolean("falg");
+  EXPECT_FALSE(t.has("number"));
+  std::string e = error_of([&] { t.finish(); });
+  EXPECT_NE(e.find("g.toml:4: t.numbr: unknown key (did you mean 'number'?)"), std::string::npos)
+      << e;
   // expect_keys(): before anything is read, the first unknown key in file order.
   TableReader u = root.table("t");
-  const std::string f = error_of([&] { u.expect_keys({"nn", "x", "flag", "name", "pair"}); });
-  EXPECT_NE(f.find("f.toml:4: t.n: unknown key (did you mean 'nn'?)"), std::string::npos) << f;
+  e = error_of([&] { u.expect_keys({"rate", "number", "flag"}); });
+  EXPECT_NE(e.find("g.toml:4: t.numbr: unknown key (did you mean 'number'?)"), std::string::npos)
+      << e;
   TableReader v = root.table("t");
-  v.expect_keys({"x", "n", "flag", "name", "pair", "rows", "ints", "sub", "s"});
+  v.expect_keys({"rate", "numbr", "falg"});
+  // Another word: no suggestion.
+  e = error_of([&] { root.expect_keys({"t", "color_scheme"}); });
+  EXPECT_NE(e.find("g.toml:1: colour: unknown key"), std::string::npos) << e;
+  EXPECT_EQ(e.find("did you mean"), std::string::npos) << e;
 }
 
 TEST(TableReader, SyntaxErrorsCarryTheLine) {

@@ -160,6 +160,22 @@ TEST_F(RenderCommandTest, BadMovementsAndCombinations) {
   expect_error("--style /nonexistent.toml --step rest" + out, "style");
 }
 
+// The pictures are PNG: a name that says otherwise (x.jpg, or no extension)
+// is refused before anything is drawn. The extension's case is the file
+// system's business: X.PNG is a PNG named as one.
+TEST_F(RenderCommandTest, OutputIsNamedPng) {
+  for (const char* name : {"x.jpg", "x.jpeg", "x", "x.png.gif", "png", ".png.txt"}) {
+    const fs::path out = dir_ / name;
+    expect_error(
+        "--step rest --output " + out.string(),
+        "--output '" + out.string() + "': tooluse render writes PNG pictures; name the file .png");
+  }
+  const fs::path upper = dir_ / "X.PNG";
+  ASSERT_EQ(run("--step rest --size 32x32 --output " + upper.string()).status, 0);
+  EXPECT_EQ(read_png(upper).width, 32);
+  fs::remove(upper);
+}
+
 TEST_F(RenderCommandTest, FailedFramesLeaveNoPartialSequence) {
   // An unwritable place for the folder: nothing is created.
   const fs::path blocker = dir_ / "file";
@@ -202,10 +218,10 @@ bool has_render_text_chunk(const fs::path& png) {
 const fs::path kOldPng = fs::path(TOOLUSE_SOURCE_DIR) / "docs/gallery/rest.png";
 
 TEST_F(RenderCommandTest, OutputOntoAFileItDidNotWriteIsRefused) {
-  std::ofstream(dir_ / "notes.txt") << "my notes\n";
+  std::ofstream(dir_ / "notes.png") << "my notes\n";  // a user's file of a PNG's name
   fs::copy_file(kOldPng, dir_ / "photo.png");  // a PNG, but not one this render wrote
   const auto before = tooluse::test_tree::tree_snapshot(dir_);
-  for (const char* name : {"notes.txt", "photo.png"}) {
+  for (const char* name : {"notes.png", "photo.png"}) {
     EXPECT_TRUE(refused(run("--step rest --size 32x32 --output " + (dir_ / name).string()),
                         "exists and is not a PNG written by tooluse render"))
         << name;
@@ -249,7 +265,7 @@ TEST_F(RenderCommandTest, FramesIntoAFolderOfOtherFilesAreRefused) {
   fs::copy_file(kOldPng, lookalike / "frame_0003.png");
   const fs::path run_folder = dir_ / "run";
   fs::create_directories(run_folder);
-  std::ofstream(run_folder / "config.json") << "{}\n";
+  std::ofstream(run_folder / "config.json") << "{\"condition\": \"H1\", \"seed\": 0}\n";
   const auto before = tooluse::test_tree::tree_snapshot(dir_);
   EXPECT_TRUE(refused(run(movement + user.string()), "holds 'notes.txt', which is not a frame"));
   EXPECT_TRUE(refused(run(movement + lookalike.string()),
