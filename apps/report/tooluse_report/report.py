@@ -231,10 +231,11 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
         md += section
         uncovered = authors.without_reference(by_condition, reference)
         if uncovered:
+            one = len(uncovered) == 1
             md += ["Not compared: " + ", ".join(uncovered) + ": the authors' published data "
-                   "hold no runs of " + ("this condition" if len(uncovered) == 1 else
-                                         "these conditions") +
-                   " (their saved configurations name it, their results do not).", ""]
+                   f"hold no runs of {'this condition' if one else 'these conditions'} (their "
+                   f"saved configurations name {'it' if one else 'them'}, their results do "
+                   "not).", ""]
         out_tables.update(tabs)
         if d:
             out_tables["authors_distance"] = pd.DataFrame([d])

@@ -190,3 +190,28 @@ def test_the_shipped_reference():
     # Moved after the bootstrap: more than the rest cell (which the bootstrap
     # alone may have left too: F-RmB trial 35 by 1000).
     assert (ref[ref["object_moved"] > 0]["object_cells"] > 1).all()
+
+
+def test_conditions_without_reference_data_are_named(sweep, assets, tmp_path):
+    """F-AGB and H-RGB-P-AMB-RTC: the authors saved their configurations but
+    published no runs of them. Was: left out of the comparison without a word."""
+    root, moves = sweep
+    for cond in ("F-AGB", "H-RGB-P-AMB-RTC"):
+        for seed, m in moves.items():
+            write_authors_run(root / cond / f"trial-{seed:02d}", cond, seed, m)
+    text = report.write_report(root, tmp_path / "r", tooluse=None, assets=assets).read_text()
+    assert ("Not compared: F-AGB, H-RGB-P-AMB-RTC: the authors' published data hold no runs "
+            "of these conditions (their saved configurations name them, their results do "
+            "not).") in text
+
+
+def test_a_users_file_named_like_the_authors_condition_is_not_compared(sweep, assets, tmp_path):
+    """A user's H-RGB-RMB.toml is another condition than the authors' one."""
+    root, moves = sweep
+    for seed, m in moves.items():
+        folder = root / "H-RGB-RMB" / f"trial-{seed:02d}"
+        config = json.loads((folder / "config.json").read_text())
+        config["condition_file"] = "mine/H-RGB-RMB.toml"
+        (folder / "config.json").write_text(json.dumps(config))
+    text = report.write_report(root, tmp_path / "r", tooluse=None, assets=assets).read_text()
+    assert "### Comparison with the authors' runs" not in text

@@ -180,3 +180,24 @@ def test_a_full_standard_output_is_one_error_line_not_a_traceback(sweep):
     assert r.returncode == 1
     assert r.stderr == "tooluse: error: cannot write to standard output: No space left on device\n"
     assert (root / "report" / "report.md").exists()
+
+
+def test_fig5_dots_are_large_enough_to_read_and_the_waves_show_every_condition(sweep, tmp_path,
+                                                                              monkeypatch):
+    """Was: dots of size 2 at alpha 0.35; waves of the hierarchies only."""
+    from tooluse_report import figures
+    root, _, _ = sweep
+    drawn = {}
+    monkeypatch.setattr(figures.plt, "close", lambda fig: drawn.setdefault(len(drawn), fig))
+    waves = []
+    original = figures.behaviour_waves
+    monkeypatch.setattr(figures, "behaviour_waves",
+                        lambda runs, path, **k: (waves.append(sorted(runs)), original(runs, path)))
+    text = report.write_report(root, tmp_path / "r", tooluse=None).read_text()
+    assert waves == [sorted(["H0-MB", "H0-GB", "H1", "H1-CL"])]
+    assert "every condition of the setting" in text
+    fig5 = next(f for f in drawn.values() if "tool chosen" in f.axes[0].get_title())
+    for ax in fig5.axes:
+        for dots in ax.collections:
+            if len(dots.get_offsets()) and dots.get_sizes().size:
+                assert dots.get_sizes()[0] >= 6 and dots.get_alpha() >= 0.5
