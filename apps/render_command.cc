@@ -110,7 +110,7 @@ bool is_frame_name(const std::string& name) {
 // created it). DIR must be new, empty, or hold nothing but the frames of an
 // earlier --frames (regular files frame_NNNN.png whose PNG names tooluse
 // render): those are replaced, and those the new sequence does not have
-// (a profile with more steps) removed, so that DIR holds one movement.
+// (after a profile with more steps) removed, so that DIR holds one movement.
 class FrameStaging {
  public:
   explicit FrameStaging(fs::path dir) : dir_(std::move(dir)) {

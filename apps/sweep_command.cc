@@ -168,7 +168,9 @@ void run_task(SweepCommandOptions& o) {
   }
   // A task is resumed by preparing the sweep again: the unfinished trials
   // are submitted again, and resume from their snapshots.
-  announce_resume_on_signal("sweep", sweep_command_line(s) + " --slurm");
+  announce_resume_on_signal("sweep", sweep_command_line(s) +
+                                         " --slurm (with the --partition, --time and --mem it "
+                                         "was prepared with)");
   const PlannedTrial& t = plan[static_cast<std::size_t>(o.task)];
   check_trial_folder(t);
   std::cerr << core::local_clock() << " sweep: task " << o.task << " on " << core::host_name()

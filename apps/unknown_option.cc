@@ -31,9 +31,7 @@ std::string message_for(const CLI::App& app) {
   for (const std::string& arg : app.remaining(false)) {
     if (!looks_like_an_option(arg)) continue;
     const std::string name = arg.substr(0, arg.find('='));
-    const std::string nearest = core::nearest_name(name, option_names(app));
-    return "unknown option '" + name + "'" +
-           (nearest.empty() ? "" : " (did you mean " + nearest + "?)");
+    return "unknown option '" + name + "'" + core::did_you_mean(name, option_names(app));
   }
   return "";
 }

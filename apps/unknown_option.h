@@ -12,7 +12,7 @@ namespace tooluse::apps {
 // After a failed parse of `app`: the first argument that CLI11 read as an
 // option and that the command it was given to (tooluse, or its subcommand)
 // does not have, with the nearest of that command's options:
-// "unknown option '--conditon' (did you mean --condition?)". Empty if none
+// "unknown option '--conditon' (did you mean '--condition'?)". Empty if none
 // (the mistake is then CLI11's to say). `--opt=value` is named as `--opt`;
 // values and positional arguments are CLI11's to tell apart, as it does in
 // parsing (a value beginning with '-' is taken by its option; "-1" alone is

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/output_folder.h"
 
 namespace tooluse::core {
 
@@ -15,6 +16,9 @@ OutputFile::OutputFile(const fs::path& path, const std::string& option,
                        const std::string& ours_text)
     : path_(path) {
   const std::string named = option + " '" + path.string() + "'";
+  // A run's files are its own (its .checkpoint is removed whole when it
+  // ends), and a report folder is replaced whole by the next report.
+  refuse_inside_run_or_report(path, option);
   std::error_code ec;
   const fs::file_status target = fs::status(path, ec);  // through symbolic links
   if (!fs::exists(target)) {

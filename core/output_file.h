@@ -5,8 +5,8 @@
 // replaces; a character device or a FIFO (/dev/null, a named pipe) is
 // written into, as standard output would be, never replaced by a file.
 // Anything else (a folder, a file the command did not write, a block
-// device, a symbolic link to nothing) is refused before anything is
-// written. A symbolic link to a file the command wrote stays a link: the
+// device, a symbolic link to nothing, a file inside a run or report folder)
+// is refused before anything is written. A symbolic link to a file the command wrote stays a link: the
 // file it points to is replaced.
 #include <filesystem>
 #include <fstream>

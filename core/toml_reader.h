@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
+
 namespace tooluse::core {
 
 class TableReader {
@@ -39,6 +41,19 @@ class TableReader {
   std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t width);
   TableReader table(std::string_view key);
   std::vector<TableReader> tables(std::string_view key);  // array of tables
+
+  // A string naming a value, turned into it by `parse`, whose InputError
+  // (an unknown name, listing the known ones) is put at the key: a wrong
+  // type is the reader's own message, said once.
+  template <class Parse>
+  auto named(std::string_view key, Parse parse) {
+    const std::string value = string(key);
+    try {
+      return parse(value);
+    } catch (const InputError& e) {
+      fail(key, e.what());
+    }
+  }
 
   // Constrained reads (the constraint is part of the message).
   double positive(std::string_view key);      // > 0

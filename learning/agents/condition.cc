@@ -39,18 +39,6 @@ std::string architecture_path(const std::string& condition_file, const std::stri
   return sim::assets_dir() + "/architectures/" + value + ".toml";
 }
 
-// The string is read first: a wrong type is the reader's own message; only
-// the parse's message is put at the key.
-template <class F>
-auto read_or_fail(core::TableReader& t, std::string_view key, F parse) {
-  const std::string value = t.string(key);
-  try {
-    return parse(value);
-  } catch (const core::InputError& e) {
-    t.fail(key, e.what());
-  }
-}
-
 double epsilon_at(core::TableReader& t, std::string_view key) {
   const double e = t.number(key);
   if (!(e >= 0 && e <= 1)) t.fail(key, "must be in [0, 1]");
@@ -155,7 +143,7 @@ Condition load_condition(const std::string& path) {
   }
   if (t.has("goals")) {
     c.kind = AgentKind::flat;
-    c.flat_goals = read_or_fail(t, "goals", [](const std::string& s) {
+    c.flat_goals = t.named("goals", [](const std::string& s) {
       return core::parse_named(std::span<const core::NamedValue<FlatGoals>>(kGoals), s, "goals");
     });
     if (g.modules.size() != 1 || g.modules[0].input != "motor") {
@@ -170,7 +158,7 @@ Condition load_condition(const std::string& path) {
     }
   } else {
     c.kind = AgentKind::hierarchical;
-    c.module_choice = read_or_fail(t, "module_choice", parse_module_choice);
+    c.module_choice = t.named("module_choice", parse_module_choice);
     if (t.has("epsilon")) c.module_epsilon = epsilon_at(t, "epsilon");
     c.choice = g.choice;
     c.choice_epsilon = g.choice_epsilon;
@@ -180,7 +168,7 @@ Condition load_condition(const std::string& path) {
                       "' is produced by several modules, so there is nothing to choose");
       }
     }
-    if (t.has("choice")) c.choice = read_or_fail(t, "choice", parse_producer_choice);
+    if (t.has("choice")) c.choice = t.named("choice", parse_producer_choice);
     if (t.has("choice_epsilon")) c.choice_epsilon = epsilon_at(t, "choice_epsilon");
   }
   if (t.has("equals")) c.equals = t.string("equals");

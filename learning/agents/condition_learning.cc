@@ -8,18 +8,6 @@ namespace tooluse::learning {
 
 namespace {
 
-// A named value checked by `parse` and kept as written.
-template <class Parse>
-std::string checked_name(core::TableReader& t, std::string_view key, Parse parse) {
-  const std::string value = t.string(key);
-  try {
-    parse(value);
-  } catch (const core::InputError& e) {
-    t.fail(key, e.what());
-  }
-  return value;
-}
-
 std::optional<int> optional_integer(core::TableReader& t, std::string_view key, int lo, int hi) {
   if (!t.has(key)) return std::nullopt;
   return static_cast<int>(t.integer_in(key, lo, hi));
@@ -30,8 +18,10 @@ std::optional<int> optional_integer(core::TableReader& t, std::string_view key, 
 ConditionLearning read_condition_learning(core::TableReader& t, bool hierarchical,
                                           bool sagg_riac) {
   ConditionLearning c;
-  if (t.has("rule")) c.rule = checked_name(t, "rule", parse_learning_rule);
-  if (t.has("interest")) c.interest = checked_name(t, "interest", parse_interest_measure);
+  // Checked by name, kept as written (resolved with the run's options).
+  auto kept = [](auto parse) { return [parse](const std::string& s) { parse(s); return s; }; };
+  if (t.has("rule")) c.rule = t.named("rule", kept(parse_learning_rule));
+  if (t.has("interest")) c.interest = t.named("interest", kept(parse_interest_measure));
   c.interest_window = optional_integer(t, "interest_window", 1, 100000000);
   if (t.has("exploration_noise")) {
     const double v = t.number("exploration_noise");

@@ -24,17 +24,6 @@ constexpr std::array<core::NamedValue<MotorClip>, 2> kClips = {{
     {"execution", MotorClip::execution},
 }};
 
-// A named value of the table, parsed by `parse`; its error gets file:line.
-template <class Parse>
-auto read_named(core::TableReader& t, std::string_view key, Parse parse) {
-  const std::string name = t.string(key);
-  try {
-    return parse(name);
-  } catch (const core::InputError& e) {
-    t.fail(key, e.what());
-  }
-}
-
 std::vector<int> read_exploration_steps(core::TableReader& t, const sim::EnvironmentDef& env) {
   const std::vector<int>& samples = env.sensory.sample_steps;
   const int last = env.dmp.steps - 1;
@@ -75,14 +64,14 @@ std::string_view to_string(MotorClip c) { return core::name_of<MotorClip>(kClips
 LearningParams read_learning_params(const sim::Profile& profile) {
   core::TableReader t(profile.learning(), profile.source, "learning");
   LearningParams p;
-  p.rule = read_named(t, "rule", parse_learning_rule);
-  p.interest = read_named(t, "interest", parse_interest_measure);
+  p.rule = t.named("rule", parse_learning_rule);
+  p.interest = t.named("interest", parse_interest_measure);
   p.progress_window = static_cast<int>(t.integer_in("progress_window", 1, 100000000));
   p.deviation_window = static_cast<int>(t.integer_in("deviation_window", 1, 100000000));
   p.competence_floor = t.non_negative("competence_floor");
-  p.neighbour_ties = read_named(t, "neighbour_ties", parse_neighbour_ties);
-  p.choice_ties = read_named(t, "choice_ties", parse_choice_ties);
-  p.motor_clip = read_named(t, "motor_clip", parse_motor_clip);
+  p.neighbour_ties = t.named("neighbour_ties", parse_neighbour_ties);
+  p.choice_ties = t.named("choice_ties", parse_choice_ties);
+  p.motor_clip = t.named("motor_clip", parse_motor_clip);
   p.exploration_steps = read_exploration_steps(t, profile.environment);
   t.finish();
   return p;

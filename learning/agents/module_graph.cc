@@ -183,12 +183,7 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
   g->choice_line = root.line("choice");
   if (root.has("choice")) {
     core::TableReader c = root.table("choice");
-    const std::string rule = c.string("rule");
-    try {
-      g->choice = parse_producer_choice(rule);
-    } catch (const core::InputError& e) {
-      c.fail("rule", e.what());
-    }
+    g->choice = c.named("rule", parse_producer_choice);
     if (c.has("epsilon")) {
       g->choice_epsilon = c.number("epsilon");
       if (!(g->choice_epsilon >= 0 && g->choice_epsilon <= 1)) {

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "learning/experiment/trial.h"
 
@@ -66,6 +67,9 @@ std::string profile_values(const Trial& trial);
 
 // FNV-1a, 64 bits, continued from `h`.
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull);
+// "fnv1a64:<16 hex digits>" of a text: the fingerprints a run records (of
+// its profile's values, of its condition).
+std::string fingerprint(std::string_view text);
 
 // The dataset log's hash (checkpoint format 3), continued from `h`: FNV-1a's
 // step on 8-byte words, each followed by a shift that carries its high bits

@@ -69,7 +69,10 @@ void differences(const nlohmann::json& old, const nlohmann::json& now, const std
   }
 }
 
-std::string config_differences(const nlohmann::json& old, const nlohmann::json& now) {
+// `finished`: the folder holds a finished run (an unfinished one of an
+// earlier version can only be finished by that version).
+std::string config_differences(const nlohmann::json& old, const nlohmann::json& now,
+                               bool finished = false) {
   if (!old.is_object() || !now.is_object()) return "was " + old.dump() + ", now " + now.dump();
   std::vector<std::string> changed;
   bool only_added = true;
@@ -77,7 +80,11 @@ std::string config_differences(const nlohmann::json& old, const nlohmann::json& 
   std::string list;
   for (std::size_t k = 0; k < changed.size() && k < 8; ++k) list += (k ? "; " : "") + changed[k];
   if (changed.size() > 8) list += "; and " + std::to_string(changed.size() - 8) + " more";
-  if (only_added) {
+  if (only_added && finished) {
+    list += " (the run was finished by an earlier tooluse, whose configuration had no such "
+            "keys, and a condition file's [learning] now sets values it did not have: use a "
+            "new folder for this condition)";
+  } else if (only_added) {
     list += " (the folder was started by an earlier tooluse, whose configuration had no such "
             "keys: finish it with that version, or start over in a new folder)";
   }
@@ -91,6 +98,27 @@ bool only_profile_values_differ(nlohmann::json old, nlohmann::json now) {
   old.erase("profile_values");
   now.erase("profile_values");
   return old == now;
+}
+
+// A finished run an earlier tooluse made of these arguments: every key its
+// config.json has equals this run's, and the keys added since hold what that
+// version did without them. It had none of a condition file's knobs (so the
+// study's values are in force only when the file's [learning] sets none but
+// the rule, measure and window, which the old keys record), and no grids
+// beyond the five (its exploration.csv lacks their rows: the report reads a
+// space only where every trial of a condition measured it). Such a run is
+// final: a sweep grown or re-run by this version skips it.
+bool finished_by_an_earlier_tooluse(const nlohmann::json& old, const nlohmann::json& now) {
+  if (!old.is_object() || !now.is_object()) return false;
+  for (const auto& [key, value] : old.items()) {
+    if (!now.contains(key) || now[key] != value) return false;
+  }
+  const auto own = now.find("condition_learning");
+  if (own == now.end() || !own->is_object()) return false;
+  for (const auto& [key, value] : own->items()) {
+    if (key != "rule" && key != "interest" && key != "interest_window") return false;
+  }
+  return true;
 }
 
 nlohmann::json read_json(const fs::path& p) {
@@ -109,13 +137,7 @@ bool empty_folder(const fs::path& p) { return core::FolderLock::holds_only_a_loc
 // FNV-1a of the profile's canonical values (core/toml_canonical.h), in hex:
 // a finished run records it, so that a sweep resumed after the profile was
 // edited does not mix trials of two profiles under one name.
-std::string profile_fingerprint(const Trial& trial) {
-  const std::string values = profile_values(trial);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(fnv1a(values.data(), values.size())));
-  return std::string("fnv1a64:") + hex;
-}
+std::string profile_fingerprint(const Trial& trial) { return fingerprint(profile_values(trial)); }
 
 }  // namespace
 
@@ -182,7 +204,7 @@ RunResult run_experiment(const RunOptions& options) {
   if (existing) {
     if (!fs::exists(config_path)) throw no_config();
     const nlohmann::json old = read_json(config_path);
-    if (old != config) {
+    if (old != config && !(run_finished(out) && finished_by_an_earlier_tooluse(old, config))) {
       const sim::Profile& profile = trial.environment().profile();
       if (only_profile_values_differ(old, config)) {
         const std::string list = config_differences(old["profile_values"], config["profile_values"]);
@@ -197,7 +219,7 @@ RunResult run_experiment(const RunOptions& options) {
       }
       throw core::InputError("cannot resume in '" + out.string() +
                              "': its config.json differs from these arguments: " +
-                             config_differences(old, config));
+                             config_differences(old, config, run_finished(out)));
     }
   } else {
     write_json(config_path, config);

@@ -53,8 +53,8 @@ class SpaceGrid {
   std::vector<double> width_;
   std::uint64_t total_ = 1;
   std::int64_t reached_count_ = 0;
-  // Small grids: one bit a cell; large ones (a 25-D space's 2^25): the
-  // reached cells' indices, at most one per iteration.
+  // Up to 2^26 cells one bit a cell (a 25-D space's 2^25: 4 MB); larger
+  // ones, the reached cells' indices, at most one per iteration.
   std::vector<std::uint64_t> bits_;
   std::unordered_set<std::uint64_t> reached_;
 };

@@ -1,12 +1,12 @@
 #include "learning/experiment/trial.h"
 
 #include <cmath>
-#include <cstdio>
 #include <istream>
 #include <ostream>
 
 #include "core/error.h"
 #include "core/toml_canonical.h"
+#include "learning/experiment/checkpoint.h"
 #include "learning/agents/flat_agent.h"
 #include "learning/agents/hierarchical_agent.h"
 
@@ -48,16 +48,6 @@ nlohmann::json options_json(const RuleOptions& o) {
           {"motor_clip", text(o.motor_clip)},
           {"competence_floor",
            o.competence_floor ? nlohmann::json(*o.competence_floor) : nlohmann::json()}};
-}
-
-// FNV-1a 64 of a JSON value's compact text (keys sorted), in hex.
-std::string json_fingerprint(const nlohmann::json& j) {
-  const std::string text = j.dump();
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return std::string("fnv1a64:") + hex;
 }
 
 }  // namespace
@@ -195,7 +185,7 @@ std::string condition_fingerprint(const nlohmann::json& config) {
   for (const char* key : {"rule", "interest", "interest_window"}) {
     c[key] = own.contains(key) ? own[key] : nlohmann::json();
   }
-  return json_fingerprint(c);
+  return fingerprint(c.dump());  // the compact text, keys sorted
 }
 
 void Trial::step() {

@@ -76,10 +76,13 @@ def compare(runs: Union[PathLike, Run, Iterable[Union[PathLike, Run]]], *,
         raise _tooluse.InputError("runs=[]: give a folder of runs, a Run, or a list of them")
     if reference is not None and pairs is not None:
         raise _tooluse.InputError("reference= and pairs=: give one of them")
-    pairs = [tuple(p) for p in pairs] if pairs is not None else None
-    for p in pairs or []:
-        if len(p) != 2 or p[0] == p[1]:
-            raise _tooluse.InputError(f"pairs: {p!r} is not a pair of two conditions")
+    if pairs is not None:
+        for p in pairs:
+            if isinstance(p, str) or len(p) != 2 or p[0] == p[1] or \
+                    not all(isinstance(c, str) for c in p):
+                raise _tooluse.InputError(f"pairs: {p!r} is not a pair of two conditions' "
+                                          "names, such as ('H1', 'mine')")
+        pairs = [tuple(p) for p in pairs]
     code = _report_code()
     try:
         return code.compare(folders, reference=reference, pairs=pairs)

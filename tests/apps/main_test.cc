@@ -36,36 +36,36 @@ TEST(Main, ParseMistakesAreOneLineAndExitOne) {
 // the required ones before it reports what it did not expect).
 TEST(Main, AnUnknownOptionIsNamedWithTheNearestKnownOne) {
   expect_error("run --conditon H1 --iterations 10 --seed 1 --out x",
-               "unknown option '--conditon' (did you mean --condition?) (tooluse run --help "
+               "unknown option '--conditon' (did you mean '--condition'?) (tooluse run --help "
                "lists the options)");
   expect_error("run --conditon=H1 --iterations 10 --seed 1 --out x",
-               "unknown option '--conditon' (did you mean --condition?) (tooluse run --help "
+               "unknown option '--conditon' (did you mean '--condition'?) (tooluse run --help "
                "lists the options)");
   expect_error("run --condition H1 --iterations 10 --sede 1 --out x --resmue",
-               "unknown option '--sede' (did you mean --seed?) (tooluse run --help lists the "
+               "unknown option '--sede' (did you mean '--seed'?) (tooluse run --help lists the "
                "options)");
   expect_error("sweep --conditions H1 --trails 2 --iterations 10 --out x",
-               "unknown option '--trails' (did you mean --trials?) (tooluse sweep --help lists "
+               "unknown option '--trails' (did you mean '--trials'?) (tooluse sweep --help lists "
                "the options)");
   // The options of the command given: --trials is sweep's, not run's.
   expect_error("run --condition H1 --iterations 10 --seed 1 --out x --trials 2",
                "unknown option '--trials' (tooluse run --help lists the options)");
   expect_error("execute --finalstate",
                "unknown option '--finalstate' (did you mean "
-               "--final-state?) (tooluse execute --help lists the options)");
+               "'--final-state'?) (tooluse execute --help lists the options)");
   expect_error("render --step rest --ouput x.png",
-               "unknown option '--ouput' (did you mean --output?) (tooluse render --help lists "
+               "unknown option '--ouput' (did you mean '--output'?) (tooluse render --help lists "
                "the options)");
   expect_error("run --frobnicate",
                "unknown option '--frobnicate' (tooluse run --help lists the "
                "options)");
   expect_error("run -x", "unknown option '-x' (tooluse run --help lists the options)");
   expect_error("--verison",
-               "unknown option '--verison' (did you mean --version?) (tooluse --help "
+               "unknown option '--verison' (did you mean '--version'?) (tooluse --help "
                "lists the options)");
   // Positional arguments and values that begin with '-' are not options.
   expect_error("report /nonexistent/sweep --outt y",
-               "unknown option '--outt' (did you mean --out?) (tooluse report --help lists the "
+               "unknown option '--outt' (did you mean '--out'?) (tooluse report --help lists the "
                "options)");
   expect_error("sweep --conditions H1 --iterations 10 --seed-base -1 --out x",
                "--seed-base: a seed is an integer in 0..18446744073709551615, got '-1' (tooluse "

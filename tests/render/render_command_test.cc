@@ -229,6 +229,25 @@ TEST_F(RenderCommandTest, OutputOntoAFileItDidNotWriteIsRefused) {
   EXPECT_EQ(tooluse::test_tree::tree_snapshot(dir_), before);
 }
 
+TEST_F(RenderCommandTest, OutputInsideARunOrReportFolderIsRefused) {
+  // A run's .checkpoint is removed whole when the run ends; a report folder
+  // is replaced whole by the next report. Was: written there.
+  const fs::path run_folder = dir_ / "run";
+  fs::create_directories(run_folder / ".checkpoint");
+  std::ofstream(run_folder / "config.json") << "{\"condition\": \"H1\", \"seed\": 0}\n";
+  const fs::path report = dir_ / "rep";
+  fs::create_directories(report / "figures");
+  std::ofstream(report / ".tooluse-report") << "{}\n";
+  const auto before = tooluse::test_tree::tree_snapshot(dir_);
+  EXPECT_TRUE(refused(run("--step rest --size 16x16 --output " +
+                          (run_folder / ".checkpoint" / "mine.png").string()),
+                      "lies inside the run folder"));
+  EXPECT_TRUE(refused(run("--step rest --size 16x16 --output " +
+                          (report / "figures" / "x.png").string()),
+                      "lies inside the report folder"));
+  EXPECT_EQ(tooluse::test_tree::tree_snapshot(dir_), before);
+}
+
 TEST_F(RenderCommandTest, OutputReplacesItsOwnPng) {
   const fs::path png = dir_ / "x.png";
   ASSERT_EQ(run("--step rest --size 32x32 --output " + png.string()).status, 0);

@@ -25,9 +25,9 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from .runs import ReportError
+from .runs import REPORT_MARKER, ReportError
 
-MARKER = ".tooluse-report"
+MARKER = REPORT_MARKER  # runs.py: what the report skips when it reads runs
 WRITTEN_BY = "tooluse report"
 RUN_CONFIG = "config.json"
 
@@ -76,18 +76,6 @@ def _read_marker(folder: Path) -> dict | None:
 
 def is_report_folder(folder: Path) -> bool:
     return _read_marker(folder) is not None
-
-
-def inside_a_report(folder: Path, root: Path) -> bool:
-    """Whether folder, under root, lies in a report folder below root: what
-    the report reads as runs is never a report's own files."""
-    folder, root = Path(folder), Path(root)
-    for above in [folder, *folder.parents]:
-        if above == root or root not in above.parents:
-            return False
-        if (above / MARKER).exists():
-            return True
-    return False
 
 
 class ReportOutput:

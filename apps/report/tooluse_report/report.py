@@ -210,6 +210,12 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     wide["trials"] = [trials[c] for c in conds]
     md.append("Each cell: mean ± std (median) over trials, in % of the space's cells; empty "
               "where a condition has no such goal space.")
+    for space in others:
+        apart = tables.other_grids(by_condition, space)
+        if apart:
+            md.append(f"`{space}`: left empty for {', '.join(apart)}, whose trials measured it "
+                      "on another grid (or not all of them measured it): their cells are not "
+                      "those of the others.")
     md.append("")
     md.append(tables.markdown(wide))
     md.append("")

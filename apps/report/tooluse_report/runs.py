@@ -154,6 +154,7 @@ class Run:
     provenance: dict
     tables: dict[str, pd.DataFrame] = field(default_factory=dict)
     _final: dict[str, float] | None = field(default=None, repr=False)
+    _identity: tuple | None = field(default=None, repr=False)
 
     @property
     def condition(self) -> str:
@@ -187,12 +188,29 @@ class Run:
     def condition_identity(self) -> tuple:
         """The condition's name and what it is: config.json's
         condition_fingerprint, or for older runs a fingerprint of the keys that
-        decide it (the architecture, the policy, ...)."""
+        decide it (the architecture, the policy, ...), unless count_once()
+        found the built-in it ran (_identity)."""
+        if self._identity is not None:
+            return self._identity
         fp = self.config.get("condition_fingerprint")
         if not isinstance(fp, str):
             rest = {k: v for k, v in self.config.items() if k not in NOT_CONDITION_KEYS}
             fp = "config:" + fingerprint(rest)
         return (self.condition, fp)
+
+    @property
+    def builtin(self) -> bool:
+        """A run of a built-in condition (named, not a user's file)."""
+        return "condition_file" not in self.config
+
+    @property
+    def in_force_key(self) -> tuple:
+        """What decides the trial's numbers, whatever options chose it: the
+        profile's values, engine, contact, N, the condition, the rules in
+        force (two runs equal in these ran the same trial for one seed)."""
+        c = self.config
+        return ((c.get("profile"), self.profile_identity, c.get("engine"), c.get("contact"),
+                 c.get("iterations")) + self.condition_identity + self.rules_in_force)
 
     @property
     def rules_in_force(self) -> tuple:
@@ -247,7 +265,10 @@ def setting_rules(run: Run) -> dict:
         names = {"learning_rule": "rule"}
         out = {k: options.get(k) if options.get(k) is not None else
                profile.get(names.get(k, k)) for k in OPTION_KEYS}
-        if out["interest"] != "deviation":
+        # The profile's floor counts only under its deviation measure; a
+        # floor given as an option is the setting's whatever the measure (a
+        # condition file may switch to deviation).
+        if out["interest"] != "deviation" and options.get("competence_floor") is None:
             out["competence_floor"] = None
         return out
     return {k: c.get(k) for k in OPTION_KEYS}
@@ -362,8 +383,13 @@ def _manifest_gaps(manifests: list[Path], finished: set) -> list[str]:
             if os.path.realpath(trial) in finished:
                 continue
             status = e.get("status", "?")
-            why = ("never started" if status == "pending" or not trial.exists() else
-                   "failed" if status == "failed" else "unfinished")
+            if status == "failed":
+                why = "failed"
+            elif not trial.exists():
+                why = ("never started" if status in ("pending", "prepared", "running") else
+                       "missing (its folder is gone)")
+            else:
+                why = "unfinished"
             gaps.append(f"{trial}: {why} (sweep {folder}, status '{status}')")
     return gaps
 
@@ -396,12 +422,31 @@ def find_runs(root: Path) -> Found:
     return Found(kept, warnings, duplicates, missing)
 
 
+def _reconcile_builtins(runs: list[Run]) -> None:
+    """A built-in's runs made before config.json held condition_fingerprint
+    are taken as that built-in where every newer run of its name agrees on
+    one fingerprint: the built-ins give the same files across versions
+    (tests/learning/agents/builtin_identity_test.py), so an older sweep grown
+    by a newer tooluse is one experiment, not two."""
+    newer: dict[str, set] = {}
+    for r in runs:
+        if r.builtin and isinstance(r.config.get("condition_fingerprint"), str):
+            newer.setdefault(r.condition, set()).add(r.config["condition_fingerprint"])
+    for r in runs:
+        fps = newer.get(r.condition, set())
+        if (r.builtin and not isinstance(r.config.get("condition_fingerprint"), str)
+                and len(fps) == 1):
+            r._identity = (r.condition, next(iter(fps)))
+
+
 def count_once(runs: list[Run]) -> tuple[list[Run], list[str]]:
     """The runs with each trial once (the first of those that ran the same
-    thing with the same seed), and a sentence for each one left out."""
+    thing with the same seed, whatever options chose it), and a sentence for
+    each one left out."""
+    _reconcile_builtins(runs)
     kept, duplicates, seen = [], [], {}
     for run in runs:
-        key = run.setting + run.condition_identity + run.rules_in_force + (run.seed,)
+        key = run.in_force_key + (run.seed,)
         if key in seen:
             first = seen[key]
             same = os.path.realpath(first.path) == os.path.realpath(run.path)
@@ -468,12 +513,21 @@ def group_by_setting(runs: list[Run]) -> dict[str, dict[str, list[Run]]]:
         for run in settings[key]:
             name = conditions[run.condition_identity]
             if len(variants[name]) > 1:
-                name += f" ({run.config.get('learning_rule')}/{run.config.get('interest')})"
+                name += " (" + _rules_that_differ(run, variants[name]) + ")"
             by_condition.setdefault(name, []).append(run)
         for rs in by_condition.values():
             rs.sort(key=lambda r: (r.seed, str(r.path)))
         groups[label] = by_condition
     return groups
+
+
+def _rules_that_differ(run: Run, variants: set) -> str:
+    """'interest deviation, competence_floor 0.5': the run's values of the
+    rules in force that differ among `variants` (tuples of rules_in_force)."""
+    names = ["learning_rule", "interest", "interest_window"] + RULE_KEYS
+    mine = run.rules_in_force
+    return ", ".join(f"{n} {mine[i]}" for i, n in enumerate(names)
+                     if len({v[i] for v in variants}) > 1)
 
 
 def seeds_text(seeds) -> str:

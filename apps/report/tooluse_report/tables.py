@@ -36,6 +36,14 @@ def spaces_of(by_condition: dict[str, list[Run]]) -> list[str]:
     return out
 
 
+def other_grids(by_condition: dict[str, list[Run]], space: str) -> list[str]:
+    """The conditions whose trials measured `space` on another grid than the
+    conditions final_values() keeps: their cells are not comparable."""
+    kept = final_values(by_condition, space)
+    return [c for c in ordered_conditions(by_condition) if c not in kept and
+            any(space in r.final_exploration() for r in by_condition[c])]
+
+
 def final_values(by_condition: dict[str, list[Run]], space: str) -> dict[str, list[float]]:
     """Per condition that measured `space` (every trial of it), the final
     fractions; a space measured on other grids by other conditions is kept
@@ -77,9 +85,12 @@ def choose_pairs(conditions: list[str], reference: str | None = None,
     of the draft's conditions ran)."""
     ordered = ordered_conditions(conditions)
     if pairs:
-        here = [p for p in dict.fromkeys(pairs) if p[0] in ordered and p[1] in ordered]
+        # A:B and B:A are one test (one member of the Holm family).
+        once = list({frozenset(p): p for p in reversed(pairs)}.values())[::-1]
+        pairs = once
+        here = [p for p in pairs if p[0] in ordered and p[1] in ordered]
         return here, "the pairs given (--pairs)" + (
-            "" if len(here) == len(set(pairs)) else ", those whose two conditions ran here")
+            "" if len(here) == len(pairs) else ", those whose two conditions ran here")
     if reference is not None:
         if reference not in ordered:
             return [], f"every condition against {reference} (--reference), which did not run here"

@@ -216,3 +216,64 @@ def test_runs_of_an_earlier_tooluse_are_not_pooled_with_new_ones_by_name(tooluse
         config_path.write_text(json.dumps(config))
     text, err, _ = report_of(ext)
     assert text.count(" x 1") == 2 and "left out a duplicate" not in err
+
+
+def strip_newer_keys(folder: Path) -> None:
+    """config.json as a tooluse from before condition fingerprints wrote it."""
+    path = folder / "config.json"
+    config = json.loads(path.read_text())
+    for key in ("condition_fingerprint", "profile_values", "rule_options", "architecture",
+                "goals", "module_epsilon", "choice_epsilon", "condition_learning",
+                "exploration_noise", "deviation_neighbours", "local_interest_neighbours",
+                "sagg_riac", "exploration_grids"):
+        config.pop(key, None)
+    path.write_text(json.dumps(config))
+
+
+def test_a_built_in_s_older_runs_pool_with_its_newer_ones(tooluse, tmp_path):
+    """A sweep made by an earlier tooluse and grown by this one is one experiment."""
+    ext = tmp_path / "ext"
+    sweep(tooluse, ext, "H1,H0-MB", 3)
+    for cond in ("H1", "H0-MB"):
+        for k in (0, 1):
+            strip_newer_keys(ext / cond / f"trial-{k:02d}")
+    text, err, tests = report_of(ext)
+    assert "H1 x 3" in text and "H0-MB x 3" in text
+    assert set(zip(tests["a"], tests["b"])) == {("H0-MB", "H1")}  # the draft's pair, by name
+    # Was: H1 [..] x 2, H1 [..] x 1, H0-MB [..] x 2, H0-MB [..] x 1, every pair tested.
+
+
+def deviation_condition(tmp_path: Path) -> Path:
+    path = tmp_path / "D.toml"
+    path.write_text((ROOT / "assets/conditions/H1.toml").read_text().replace(
+        'architecture = "hierarchy"',
+        f'architecture = "{ROOT / "assets/architectures/hierarchy.toml"}"') +
+        '\n[learning]\ninterest = "deviation"\n')
+    return path
+
+
+def test_a_floor_given_to_some_runs_is_never_pooled(tooluse, tmp_path):
+    """A condition file switching to the deviation measure, run with and
+    without --competence-floor 0.5: two experiments. Was: one group, seeds
+    0-2 twice."""
+    d = deviation_condition(tmp_path)
+    sweep(tooluse, tmp_path / "s" / "a", str(d), 3)
+    sweep(tooluse, tmp_path / "s" / "b", str(d), 3, "--competence-floor", "0.5")
+    text, err, _ = report_of(tmp_path / "s")
+    assert "left out a duplicate" not in err
+    assert text.count("D x 3") == 2 and "D x 6" not in text
+    assert "floor 0.5" in text
+
+
+def test_one_trial_reached_by_two_options_is_counted_once(tooluse, tmp_path):
+    """The same file and seed with --interest deviation given, or not (the
+    file sets it): the same trial, byte for byte, counted once."""
+    d = deviation_condition(tmp_path)
+    for out, extra in (("a", []), ("b", ["--interest", "deviation"])):
+        tooluse("run", "--condition", d, "--iterations", ITERATIONS, "--seed", 4, "--out",
+                tmp_path / "s" / out, *extra)
+    assert (tmp_path / "s/a/exploration.csv").read_bytes() == \
+        (tmp_path / "s/b/exploration.csv").read_bytes()
+    text, err, _ = report_of(tmp_path / "s")
+    assert f"{tmp_path / 's' / 'b'}: ran what {tmp_path / 's' / 'a'} ran" in err
+    assert text.count("D x 1") == 1

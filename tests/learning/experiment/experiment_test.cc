@@ -329,6 +329,59 @@ TEST(Experiment, BadInput) {
 // naming the keys; the run resumes once the file says the same again
 // (spelling and comments aside). A finished run records a fingerprint, so a
 // sweep resumed after an edit does not mix two profiles under one name.
+// A sweep made by an earlier tooluse, grown or re-run by this one: a
+// finished run whose config.json lacks only the keys added since, all at
+// what that version did, is final and skipped; one this version would run
+// with a knob the earlier one had not is refused, saying so.
+TEST(Experiment, AFinishedRunOfAnEarlierToolUseIsFinal) {
+  // A built-in's run, then a user file's, as an earlier tooluse recorded them.
+  auto strip = [](const fs::path& dir, std::vector<const char*> added) {
+    nlohmann::json config = nlohmann::json::parse(std::ifstream(dir / "config.json"));
+    for (const char* key : added) {
+      EXPECT_TRUE(config.contains(key)) << key;
+      config.erase(key);
+    }
+    std::ofstream(dir / "config.json") << config.dump(2) << "\n";
+  };
+  const std::vector<const char*> added = {
+      "condition_fingerprint", "profile_values", "rule_options", "condition_learning",
+      "exploration_noise", "deviation_neighbours", "local_interest_neighbours", "sagg_riac",
+      "exploration_grids"};
+  const fs::path builtin = fresh("earlier_builtin");
+  run_experiment(options(builtin, "H1", 500));
+  std::vector<const char*> builtin_added = added;
+  for (const char* key : {"architecture", "goals", "module_epsilon", "choice_epsilon"}) {
+    builtin_added.push_back(key);  // recorded for user files only, then
+  }
+  strip(builtin, builtin_added);
+  const auto builtin_before = contents(builtin);
+  RunOptions again = options(builtin, "H1", 500);
+  again.resume = true;
+  EXPECT_TRUE(run_experiment(again).already_complete);
+  EXPECT_EQ(contents(builtin), builtin_before);  // config.json included
+
+  const fs::path mine = fresh("earlier_file_condition") / "mine.toml";
+  fs::create_directories(mine.parent_path());
+  const std::string text = "description = \"mine\"\narchitecture = \"" + sim::assets_dir() +
+                           "/architectures/hierarchy.toml\"\nmodule_choice = \"epsilon-prop\"\n";
+  std::ofstream(mine) << text;
+  const fs::path dir = mine.parent_path() / "run";
+  run_experiment(options(dir, mine.string(), 500));
+  strip(dir, added);
+  const auto before = contents(dir);
+  RunOptions same = options(dir, mine.string(), 500);
+  same.resume = true;
+  EXPECT_TRUE(run_experiment(same).already_complete);
+  // The file now sets a knob the earlier version did not have.
+  std::ofstream(mine) << text << "[learning]\nexploration_noise = 0.05\n";
+  const std::string e = error_of(same);
+  EXPECT_NE(e.find("finished by an earlier tooluse"), std::string::npos) << e;
+  EXPECT_NE(e.find("condition_learning: absent, now {\"exploration_noise\":0.05}"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(contents(dir), before);
+}
+
 TEST(Experiment, AProfileEditedBetweenARunAndItsResumeIsRefused) {
   const fs::path home = fresh("edited_profile");
   fs::create_directories(home);
