@@ -67,10 +67,10 @@ def fig3_exploration(by_condition: dict[str, list[Run]], path: Path, title: str,
     axes = axes[0]
     for ax, space in zip(axes, spaces):
         for cond in ordered_conditions(by_condition):
+            if not all(space in r.final_exploration() for r in by_condition[cond]):
+                continue  # as in the tables: a space every trial of the condition measured
             c = exploration_curves(by_condition[cond])
             c = c[c["space"] == space]
-            if c.empty:
-                continue
             colour = colour_of(cond)
             ax.plot(c["iteration"], c["mean"], label=cond, color=colour, lw=1.6)
             ax.fill_between(c["iteration"], c["mean"] - c["std"], c["mean"] + c["std"],
