@@ -22,6 +22,7 @@ import hashlib
 import json
 import os
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 
@@ -110,11 +111,11 @@ class ReportOutput:
                                    "report into it replaces whole; choose a folder outside it")
         self._check_replaceable()
 
-    def _check_replaceable(self) -> None:
-        """An existing --out is replaced only if it is empty, or a report
-        folder holding nothing but what its marker lists, each file as the
-        report wrote it."""
-        target = self.target
+    def _check_replaceable(self, folder: Path | None = None) -> None:
+        """An existing --out (or `folder`) is replaced only if it is empty, or a
+        report folder holding nothing but what its marker lists, each file as
+        the report wrote it."""
+        target = folder or self.target
         if not os.path.lexists(target):
             return
         if target.is_symlink() or not target.is_dir():
@@ -212,7 +213,16 @@ class ReportOutput:
                 self._check_replaceable()
                 if not _exchange(self.staging, self.target):
                     _swap_in_two_steps(self.staging, self.target)
-                shutil.rmtree(self.staging)  # now the old report
+                # Now the old report, checked once more: a file written into
+                # it between the check and the swap is kept, with the folder.
+                try:
+                    self._check_replaceable(self.staging)
+                except ReportError:
+                    print(f"tooluse report: the old report folder held a file it did not "
+                          f"write by the time it was replaced: it is kept, whole, at "
+                          f"'{self.staging}'", file=sys.stderr)
+                else:
+                    shutil.rmtree(self.staging)
             else:
                 os.rename(self.staging, self.target)
         except OSError as e:

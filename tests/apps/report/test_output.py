@@ -269,3 +269,25 @@ def test_a_single_run_folder_gets_its_report_beside_it(tmp_path):
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "runs" / "h1-report" / "report.md").exists()
     assert snapshot(tmp_path / "runs" / "h1") == before
+
+
+def test_a_file_written_into_the_old_report_while_it_is_replaced_is_kept(tmp_path, monkeypatch,
+                                                                         capsys):
+    """The old report is checked once more after the swap: a file that
+    appeared in it in between is kept, with the old folder, not deleted."""
+    make_sweep(tmp_path / "ext")
+    out = tmp_path / "ext" / "report"
+    report.write_report(tmp_path / "ext", out, tooluse=None)
+    real = output._exchange
+
+    def exchange_after_a_user_wrote(a, b):
+        (Path(b) / "late-notes.txt").write_text("written while the report ran\n")
+        return real(a, b)
+    monkeypatch.setattr(output, "_exchange", exchange_after_a_user_wrote)
+    report.write_report(tmp_path / "ext", out, tooluse=None)
+    err = capsys.readouterr().err
+    assert "the old report folder held a file it did not write" in err
+    kept = [p for p in (tmp_path / "ext").iterdir() if (p / "late-notes.txt").exists()]
+    assert len(kept) == 1 and kept[0] != out
+    assert (kept[0] / "late-notes.txt").read_text() == "written while the report ran\n"
+    assert (out / "report.md").exists() and not (out / "late-notes.txt").exists()
