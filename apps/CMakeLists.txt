@@ -3,6 +3,8 @@ add_library(cli STATIC
   motor_csv.cc
   environment_options.cc
   rule_options.cc
+  evaluation_options.cc
+  evaluate_command.cc
   execute_command.cc
   run_command.cc
   render_values.cc

@@ -12,6 +12,7 @@ void add_execute_command(CLI::App& app);
 void add_run_command(CLI::App& app, const std::vector<std::string>& arguments);
 void add_render_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_conditions_command(CLI::App& app);
 

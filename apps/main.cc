@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
   tooluse::apps::add_run_command(app, arguments);
   tooluse::apps::add_render_command(app);
   tooluse::apps::add_sweep_command(app);
+  tooluse::apps::add_evaluate_command(app);
   tooluse::apps::add_report_command(app);
   tooluse::apps::add_conditions_command(app);
   app.set_version_flag("--version", std::string("tooluse ") + TOOLUSE_VERSION);

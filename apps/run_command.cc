@@ -12,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "apps/environment_options.h"
+#include "apps/evaluation_options.h"
 #include "apps/integer_validators.h"
 #include "apps/interrupt_notice.h"
 #include "apps/rule_options.h"
@@ -28,6 +29,7 @@ struct RunCommandOptions {
   EnvironmentOptions environment;
   learning::RunOptions run;
   std::string out;
+  EvaluationTexts evaluation;
 };
 
 std::string condition_help() {
@@ -116,11 +118,14 @@ void run(RunCommandOptions& o, const std::vector<std::string>& arguments) {
   t.engine = o.environment.engine;
   t.contact = o.environment.contact;
   o.run.out = o.out;
+  o.run.evaluation = evaluation_plan(o.evaluation, "--evaluate-at");
   auto report = std::make_shared<ProgressReport>();
   o.run.progress = [report](std::int64_t d, std::int64_t n, double s) { (*report)(d, n, s); };
   const learning::RunResult r = learning::run_experiment(o.run);
   if (r.already_complete) {
-    std::cerr << "tooluse run: '" << o.out << "' already holds the finished run; nothing to do\n";
+    std::cerr << "tooluse run: '" << o.out << "' already holds the finished run; "
+              << (r.evaluated_after ? "it was evaluated after the fact (competence.csv)\n"
+                                    : "nothing to do\n");
   }
 }
 
@@ -154,6 +159,7 @@ void add_run_command(CLI::App& app, const std::vector<std::string>& arguments) {
   cmd->add_flag("--log-samples", o->run.log_samples,
                 "also write samples.npy: motor, sensory, babbling module, goal, tool per "
                 "iteration (numpy.load reads it), and samples.columns.txt, its column names");
+  add_evaluation_options(*cmd, o->evaluation, "--evaluate-at");
   cmd->callback([o, &arguments] { run(*o, arguments); });
 }
 

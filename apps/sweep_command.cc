@@ -389,6 +389,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->settings.checkpoint_every,
                   "iterations between resume snapshots of each trial (0: none)")
       ->capture_default_str();
+  add_evaluation_options(*cmd, o->settings.evaluation, "--evaluate-at");
   CLI::Option* slurm =
       cmd->add_flag("--slurm", o->slurm,
                     "write Slurm scripts into DIR/slurm instead of running (see docs/slurm.md)");

@@ -59,7 +59,8 @@ std::vector<PlannedTrial> plan_sweep(SweepSettings& s, SweepGrowth growth) {
   std::vector<std::int64_t> totals;
   for (const std::string& c : s.conditions) {
     learning::RunOptions r = run_options(s, {c, 0, s.seed_base, s.out});
-    const learning::Trial check(r.trial);
+    learning::Trial check(r.trial);
+    if (r.evaluation) check.evaluate(*r.evaluation);
     totals.push_back(check.total());
   }
 
@@ -193,6 +194,7 @@ std::vector<std::string> sweep_arguments(const SweepSettings& s) {
   for (const std::string& a : rule_arguments(s.rules)) args.push_back(a);
   args.insert(args.end(), {"--measure-every", std::to_string(s.measure_every),
                            "--checkpoint-every", std::to_string(s.checkpoint_every)});
+  for (const std::string& a : evaluation_arguments(s.evaluation, "--evaluate-at")) args.push_back(a);
   return args;
 }
 
@@ -213,6 +215,7 @@ learning::RunOptions run_options(const SweepSettings& s, const PlannedTrial& t) 
   r.out = t.folder;
   r.checkpoint_every = s.checkpoint_every;
   r.resume = true;  // a fresh folder starts, a killed one resumes, a finished one is skipped
+  r.evaluation = evaluation_plan(s.evaluation, "--evaluate-at");
   return r;
 }
 

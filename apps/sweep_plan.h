@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/evaluation_options.h"
 #include "learning/experiment/experiment.h"
 
 namespace tooluse::apps {
@@ -28,6 +29,10 @@ struct SweepSettings {
   learning::RuleOptions rules;  // unset: the profile's
   std::int64_t measure_every = 5000;
   std::int64_t checkpoint_every = 10000;
+  // Competence on test goals in every trial: not part of what the trials
+  // are (a sweep may be evaluated otherwise later), but of the command that
+  // goes on with it.
+  EvaluationTexts evaluation;
 };
 
 struct PlannedTrial {

@@ -31,6 +31,9 @@ add_library(learning STATIC
   agents/condition.cc
   agents/flat_agent.cc
   agents/hierarchical_agent.cc
+  evaluation/test_goal_set.cc
+  evaluation/goal_answer.cc
+  evaluation/competence_evaluation.cc
   experiment/exploration_measure.cc
   experiment/space_grid.cc
   experiment/goal_space_grids.cc
@@ -38,6 +41,7 @@ add_library(learning STATIC
   experiment/trial.cc
   experiment/run_writer.cc
   experiment/checkpoint.cc
+  experiment/run_evaluation.cc
   experiment/sample_columns.cc
   experiment/experiment.cc
 )

@@ -18,6 +18,7 @@
 #include "core/output_folder.h"
 #include "core/host.h"
 #include "learning/experiment/checkpoint.h"
+#include "learning/experiment/run_evaluation.h"
 #include "learning/experiment/run_writer.h"
 #include "learning/experiment/sample_columns.h"
 
@@ -157,6 +158,8 @@ RunResult run_experiment(const RunOptions& options) {
     throw core::InputError("--checkpoint-every must be >= 0 (0: no snapshots)");
   }
   Trial trial(options.trial);
+  // Before anything is written: a plan that does not fit is refused here.
+  if (options.evaluation) trial.evaluate(*options.evaluation);
   const nlohmann::json config = run_config_json(trial, options);
   const fs::path& out = options.out;
   const fs::path config_path = out / "config.json";
@@ -243,6 +246,15 @@ RunResult run_experiment(const RunOptions& options) {
                              now + "\"); it was edited since: restore it, or use a new folder");
     }
     result.already_complete = true;
+    if (options.evaluation && !competence_written(*trial.evaluation(), out / "competence.csv")) {
+      RunEvaluationOptions e;
+      e.run = out;
+      e.plan = *options.evaluation;
+      e.profile = options.trial.profile;
+      e.condition = options.trial.condition;
+      evaluate_run(e);
+      result.evaluated_after = true;
+    }
     return result;
   } else {
     checkpoint.start();
@@ -278,6 +290,7 @@ RunResult run_experiment(const RunOptions& options) {
   // to rewriting them.
   checkpoint.snapshot(trial);
   write_tables(trial, out);
+  if (trial.evaluation()) write_competence(*trial.evaluation(), out / "competence.csv");
   if (options.log_samples) {
     write_sample_log(out, out / "samples.npy", trial.environment().motor_dims(),
                      trial.environment().layout().dims(), trial.choice_dims());

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "learning/evaluation/competence_evaluation.h"
 #include "learning/experiment/trial.h"
 
 namespace tooluse::learning {
@@ -20,6 +22,9 @@ struct RunOptions {
   std::int64_t checkpoint_every = 10000;  // iterations between snapshots; 0: none
   bool resume = false;
   bool log_samples = false;               // write samples.npy
+  // Competence on test goals (competence.csv, docs/competence.md); a
+  // finished run without it is evaluated after the fact.
+  std::optional<EvaluationPlan> evaluation;
   // Called about every 0.2 s and at the end: (iterations done, total, seconds).
   std::function<void(std::int64_t, std::int64_t, double)> progress;
   // Tests: stop (as if killed) once this many iterations are done; 0 = never.
@@ -29,6 +34,7 @@ struct RunOptions {
 struct RunResult {
   bool already_complete = false;
   std::int64_t resumed_from = 0;   // iterations restored from a checkpoint
+  bool evaluated_after = false;    // a finished run was evaluated after the fact
   double seconds = 0;              // stepping time of this process
   double iterations_per_second = 0;
 };

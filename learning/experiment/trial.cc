@@ -9,6 +9,7 @@
 #include "learning/experiment/checkpoint.h"
 #include "learning/agents/flat_agent.h"
 #include "learning/agents/hierarchical_agent.h"
+#include "learning/evaluation/competence_evaluation.h"
 
 namespace tooluse::learning {
 
@@ -105,6 +106,13 @@ Trial::Trial(const TrialConfig& config)
     tables_.goal_spaces.push_back(g.space.name);
     tables_.goal_totals.push_back(g.grid.total());
   }
+}
+
+Trial::~Trial() = default;
+
+void Trial::evaluate(const EvaluationPlan& plan) {
+  evaluation_ = std::make_unique<CompetenceEvaluation>(plan, condition_, env_, *agent_,
+                                                       config_.iterations);
 }
 
 nlohmann::json Trial::resolved_json() const {
@@ -215,8 +223,12 @@ void Trial::replay(const IterationRecord& r) {
 void Trial::measure(const IterationRecord& r, bool replaying) {
   // Without a bootstrap, iteration 0's rows (nothing reached, no interest
   // yet) come before the first iteration is counted.
-  if (completed_ == 0 && bootstrap() == 0) measure_rows(0, replaying);
+  if (completed_ == 0 && bootstrap() == 0) {
+    measure_rows(0, replaying);
+    if (evaluation_) evaluation_->reached(0);
+  }
   ++completed_;
+  if (evaluation_) evaluation_->observe(r.production.motor, r.sensory);
   exploration_.observe(r.final, r.sensory);
   for (GoalSpaceGrid& g : goal_grids_) {
     g.grid.observe(g.space.values(r.production.motor, r.sensory, scratch_));
@@ -245,6 +257,7 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
   const bool end_of_bootstrap = r.bootstrap && r.iteration == bootstrap();
   if (end_of_bootstrap) {
     measure_rows(0, replaying);
+    if (evaluation_) evaluation_->reached(0);
   } else if (!r.bootstrap) {
     const bool exploration_row =
         main_iteration % config_.measure_every == 0 || main_iteration == config_.iterations;
@@ -252,6 +265,7 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
     if (main_iteration % kInterestEvery == 0 || main_iteration == config_.iterations) {
       push_interest_row(main_iteration, replaying);
     }
+    if (evaluation_) evaluation_->reached(main_iteration);
   }
 }
 

@@ -21,6 +21,9 @@
 
 namespace tooluse::learning {
 
+class CompetenceEvaluation;
+struct EvaluationPlan;
+
 struct TrialConfig {
   std::string profile = "paper";  // name or path
   std::string condition = "H1";
@@ -105,6 +108,14 @@ class Trial {
   static constexpr int kInterestEvery = 100;
 
   explicit Trial(const TrialConfig& config);
+  ~Trial();
+
+  // Competence on test goals at the plan's checkpoints (docs/competence.md),
+  // set before the first step or replay: the same rows whether the models
+  // grow by steps or by a replayed log. Throws core::InputError on a plan
+  // that does not fit this trial. It draws nothing and changes no model.
+  void evaluate(const EvaluationPlan& plan);
+  const CompetenceEvaluation* evaluation() const { return evaluation_.get(); }
 
   // The configuration with every default resolved (profile's rule, ...).
   const TrialConfig& config() const { return config_; }
@@ -163,6 +174,7 @@ class Trial {
   sim::Outcome outcome_;
   std::vector<double> scratch_;
   int choice_dims_ = 2;
+  std::unique_ptr<CompetenceEvaluation> evaluation_;
 };
 
 }  // namespace tooluse::learning
