@@ -13,7 +13,13 @@ struct CompetenceEvaluation::Set {
   std::shared_ptr<const TestGoalSet> goals;
   SpaceDef space;
   std::unique_ptr<ExploitAnswer> exploit;
+  // A learner that keeps no model (motor babbling reads none): the model it
+  // would have is every iteration's outcome, as its module learns them all.
+  std::unique_ptr<DatasetAnswer> exploit_data;
   std::unique_ptr<DatasetAnswer> dataset;
+  bool answers(AnswerRule rule) const {
+    return rule == AnswerRule::exploit ? exploit || exploit_data : bool(dataset);
+  }
 };
 
 std::vector<std::int64_t> parse_checkpoints(std::string_view text, std::string_view option) {
@@ -101,6 +107,8 @@ CompetenceEvaluation::CompetenceEvaluation(const EvaluationPlan& plan, const Con
   for (const Module* m : view_.modules) module_names_.push_back(m->name);
   for (const Module* m : view_.modules) tool_names_.push_back(m->input().name);
   const bool defaults = plan_.sets.empty();
+  const bool no_model =
+      condition.kind == AgentKind::flat && condition.flat_goals == FlatGoals::none;
   std::vector<std::shared_ptr<const TestGoalSet>> sets =
       defaults ? default_test_goal_sets() : plan_.sets;
   if (sets.empty()) throw core::InputError("no goal set to evaluate (assets/test-goals is empty)");
@@ -120,11 +128,13 @@ CompetenceEvaluation::CompetenceEvaluation(const EvaluationPlan& plan, const Con
             goals->name + "'; --answer dataset asks the trial's data instead";
         if (!defaults) throw core::InputError(goals->file + ": " + why);
         not_evaluated_.push_back(why);
+      } else if (no_model) {
+        s->exploit_data = std::make_unique<DatasetAnswer>(s->space, environment.motor_dims());
       } else {
         s->exploit = std::make_unique<ExploitAnswer>(view_, s->space, environment.motor_dims());
       }
     }
-    if (!s->exploit && !s->dataset) continue;
+    if (!s->answers(AnswerRule::exploit) && !s->answers(AnswerRule::dataset)) continue;
     sets_.push_back(std::move(s));
   }
   if (sets_.empty()) {
@@ -141,6 +151,7 @@ void CompetenceEvaluation::observe(std::span<const double> motor,
                                    std::span<const double> sensory) {
   for (auto& s : sets_) {
     if (s->dataset) s->dataset->observe(motor, sensory);
+    if (s->exploit_data) s->exploit_data->observe(motor, sensory);
   }
 }
 
@@ -153,10 +164,12 @@ void CompetenceEvaluation::reached(std::int64_t main_iteration) {
     const auto& points = s.goals->points;
     for (const AnswerRule rule : plan_.rules) {
       const bool exploit = rule == AnswerRule::exploit;
-      if (exploit ? !s.exploit : !s.dataset) continue;
+      if (!s.answers(rule)) continue;
       for (std::size_t g = 0; g < points.size(); ++g) {
-        if (exploit) {
+        if (exploit && s.exploit) {
           s.exploit->answer(points[g], answer);
+        } else if (exploit) {
+          s.exploit_data->answer(points[g], answer);  // module 0: the flat module
         } else {
           s.dataset->answer(points[g], answer);
         }
@@ -193,7 +206,7 @@ nlohmann::json CompetenceEvaluation::describe() const {
     for (int c : s->space.columns()) columns.push_back(names.at(c));
     nlohmann::json answers = nlohmann::json::array();
     for (const AnswerRule rule : plan_.rules) {
-      if (rule == AnswerRule::exploit ? bool(s->exploit) : bool(s->dataset)) {
+      if (s->answers(rule)) {
         answers.push_back(std::string(to_string(rule)));
       }
     }

@@ -17,6 +17,9 @@ tooluse_test(learning_tests
   agents/condition_test.cc
   agents/condition_examples_test.cc
   agents/hierarchical_agent_test.cc
+  evaluation/test_goal_set_test.cc
+  evaluation/goal_answer_test.cc
+  evaluation/competence_evaluation_test.cc
   experiment/exploration_measure_test.cc
   experiment/space_grid_test.cc
   experiment/goal_space_grids_test.cc
@@ -24,6 +27,7 @@ tooluse_test(learning_tests
   experiment/trial_test.cc
   experiment/experiment_test.cc
   experiment/run_writer_test.cc
+  experiment/run_evaluation_test.cc
   experiment/sample_columns_test.cc
 )
 target_link_libraries(learning_tests PRIVATE learning)
