@@ -4,6 +4,7 @@ add_executable(tooluse_bench
   box2d_engine_bench.cc
   render_bench.cc
   learning_bench.cc
+  evaluation_bench.cc
   memory_bench.cc
 )
 target_link_libraries(tooluse_bench PRIVATE sim render learning benchmark::benchmark_main)

@@ -84,8 +84,8 @@ void ExploitAnswer::catch_up(Candidate& c) {
   const NearestNeighbourModel& model = view_.modules[c.module]->model;
   projected_.resize(c.positions.size());
   for (std::size_t i = c.index->size(); i < model.size(); ++i) {
-    const std::vector<double> y = model.y(i);
-    for (std::size_t j = 0; j < c.positions.size(); ++j) projected_[j] = y[c.positions[j]];
+    model.output_of_value(model.output_value(static_cast<std::uint32_t>(i)), point_);
+    for (std::size_t j = 0; j < c.positions.size(); ++j) projected_[j] = point_[c.positions[j]];
     c.index->add(projected_);
   }
 }

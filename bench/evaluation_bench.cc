@@ -1,0 +1,53 @@
+// Competence on test goals (learning/evaluation/): the cost of one
+// checkpoint of a set of 1000 goals, against the trial it measures. An H1
+// trial is run to 300 000 iterations once; each benchmark iteration then
+// evaluates one checkpoint from scratch: the answering modules' outcomes
+// indexed on the goals' columns (a whole run's catching up at once), 1000
+// answers and 1000 executions. Figures in docs/benchmarks.md, section
+// "Competence on test goals".
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "learning/evaluation/competence_evaluation.h"
+#include "learning/experiment/trial.h"
+
+namespace {
+
+using namespace tooluse::learning;
+
+Trial& trained(const char* condition) {
+  static std::map<std::string, std::unique_ptr<Trial>> cache;
+  auto& t = cache[condition];
+  if (!t) {
+    TrialConfig c;
+    c.condition = condition;
+    c.iterations = 300000;
+    c.seed = 0;
+    t = std::make_unique<Trial>(c);
+    while (!t->finished()) t->step();
+  }
+  return *t;
+}
+
+void BM_CompetenceCheckpoint(benchmark::State& state, const char* condition, const char* set) {
+  Trial& t = trained(condition);
+  EvaluationPlan plan;
+  plan.at = {300000};
+  plan.sets = load_goal_sets(set);
+  for (auto _ : state) {
+    CompetenceEvaluation e(plan, t.condition(), t.environment(), t.agent(), 300000);
+    e.reached(300000);
+    benchmark::DoNotOptimize(e.rows().back().error);
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+
+BENCHMARK_CAPTURE(BM_CompetenceCheckpoint, H1_object, "H1", "object")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CompetenceCheckpoint, H1_hand, "H1", "hand")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CompetenceCheckpoint, H0_GB_object, "H0-GB", "object")
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
