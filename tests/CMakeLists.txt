@@ -48,6 +48,7 @@ tooluse_test(apps_tests
   apps/trial_sizing_test.cc
   apps/slurm_scripts_test.cc
   apps/slurm_sweep_test.cc
+  apps/evaluate_command_test.cc
 )
 target_link_libraries(apps_tests PRIVATE cli)
 add_dependencies(apps_tests tooluse)
