@@ -11,6 +11,7 @@
 #include "core/output_folder.h"
 #include "learning/experiment/experiment.h"
 #include "learning/experiment/run_writer.h"
+#include "sim/profile.h"
 
 namespace tooluse::learning {
 
@@ -172,7 +173,26 @@ RunEvaluationResult evaluate_run(const RunEvaluationOptions& options) {
                            "there): finish it with tooluse run --resume, then evaluate it");
   }
   const nlohmann::json config = read_config(config_path);
-  Trial trial(trial_config_of(config, config_path, options.profile, options.condition));
+  const TrialConfig trial_config =
+      trial_config_of(config, config_path, options.profile, options.condition);
+  // A user's profile is recorded by name, a condition file by the path it
+  // was given as: say which option finds them.
+  if (options.profile.empty()) {
+    try {
+      sim::load_profile(trial_config.profile);
+    } catch (const core::InputError& e) {
+      throw core::InputError("the run in '" + run.string() + "' used the profile '" +
+                             trial_config.profile + "', which is not a shipped one (" + e.what() +
+                             "): give its file with --profile");
+    }
+  }
+  if (options.condition.empty() && config.contains("condition_file") &&
+      !fs::exists(trial_config.condition)) {
+    throw core::InputError("the run in '" + run.string() + "' used the condition file '" +
+                           trial_config.condition +
+                           "', which is not there (from this folder): give it with --condition");
+  }
+  Trial trial(trial_config);
   nlohmann::json rebuilt = trial.resolved_json();
   rebuilt["log_samples"] = config.value("log_samples", false);
   // Every key the run recorded must be what this trial is (a run of an
