@@ -26,8 +26,8 @@ TEST(Main, ParseMistakesAreOneLineAndExitOne) {
   expect_error("run --condition H1 --iterations abc --seed 1 --out x",
                "Could not convert: --iterations = abc (tooluse run --help lists the options)");
   expect_error("", "A subcommand is required (tooluse --help lists the options)");
-  expect_error("bogus", "unknown command 'bogus' (known: execute, run, render, sweep, report, "
-                        "conditions)");
+  expect_error("bogus", "unknown command 'bogus' (known: execute, run, render, sweep, evaluate, "
+                        "report, conditions)");
   expect_error("report", "dir is required (tooluse report --help lists the options)");
 }
 
