@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import authors, claims, figures, tables
+from . import authors, claims, competence, figures, tables
 from .output import ReportOutput
 from .runs import (SPACES, ReportError, Run, check_number, find_runs, group_by_setting,
                    median_trial, read_json, seeds_text)
@@ -165,9 +165,11 @@ def _conditions_table(by_condition: dict[str, list[Run]], conds: list[str]) -> l
 
 def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
              profile: str = "", reference: pd.DataFrame | None = None,
-             choice: dict | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
+             choice: dict | None = None,
+             notes: list[str] | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
     """One setting's section. `choice`: the pairs to test (--reference,
-    --pairs), else the draft's where its conditions ran, and all others."""
+    --pairs), else the draft's where its conditions ran, and all others.
+    What the user must hear of on stderr is added to `notes`."""
     slug = _slug(label)
     md = [f"## {label}", ""]
     conds = figures.ordered_conditions(by_condition)
@@ -245,6 +247,16 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
         out_tables.update(tabs)
         if d:
             out_tables["authors_distance"] = pd.DataFrame([d])
+
+    # Only where trials measured it: a sweep without competence files is
+    # reported as it was before competence was measured.
+    if competence.present(by_condition):
+        section, tabs, said = competence.section(label, slug, by_condition, out, fig_dir,
+                                                 choice)
+        md += section
+        out_tables.update(tabs)
+        if notes is not None:
+            notes += said
 
     babbling = tables.babbling_counts(by_condition)
     tools = tables.tool_counts(by_condition)
@@ -410,9 +422,10 @@ def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None
                else [f"(not rendered: {error})"]) + [""]
         all_tables = []
         distances = []
+        notes: list[str] = []
         for label, by_condition in groups.items():
             section, tabs = _section(label, by_condition, tmp, fig_dir, profile_of[label],
-                                     reference, choice)
+                                     reference, choice, notes)
             md += section
             if "authors_distance" in tabs:
                 distances.append((label, tabs.pop("authors_distance").iloc[0].to_dict()))
@@ -446,6 +459,8 @@ def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None
         output.discard()
         raise
     _tell(found)
+    for note in notes:
+        print(f"tooluse report: {note}", file=sys.stderr)
     return out / "report.md"
 
 

@@ -109,11 +109,13 @@ def choose_pairs(conditions: list[str], reference: str | None = None,
 
 
 def mann_whitney_table(groups: dict[str, list[float]] | dict[str, dict[str, list[float]]],
-                       pairs: list[tuple[str, str]], holm_over: str = "pairs") -> pd.DataFrame:
+                       pairs: list[tuple[str, str]], holm_over: str = "pairs",
+                       scale: float = 100.0) -> pd.DataFrame:
     """groups: space -> condition -> values. One row per (space, pair) present.
     Holm's adjustment runs over the pairs of one space (holm_over="pairs":
     one family per space), or over every row of the table (holm_over="all",
-    e.g. the spaces of one pair)."""
+    e.g. the spaces of one pair). The medians are the values' times `scale`
+    (fractions of cells in %; 1 for values that are not fractions)."""
     if holm_over not in ("pairs", "all"):
         raise ValueError(f"holm_over: 'pairs' or 'all', not {holm_over!r}")
     rows = []
@@ -124,8 +126,8 @@ def mann_whitney_table(groups: dict[str, list[float]] | dict[str, dict[str, list
                 continue
             r = stats.mann_whitney(values[a], values[b])
             family.append({"space": space, "a": a, "b": b, "n_a": r.n1, "n_b": r.n2,
-                           "median_a": float(np.median(values[a])) * 100,
-                           "median_b": float(np.median(values[b])) * 100,
+                           "median_a": float(np.median(values[a])) * scale,
+                           "median_b": float(np.median(values[b])) * scale,
                            "U": r.u, "p": r.p, "method": r.method,
                            "rank_biserial": r.rank_biserial})
         rows.extend(family)

@@ -4,6 +4,7 @@ report shows can be checked against them."""
 
 import json
 import sys
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -52,6 +53,36 @@ def write_run(folder: Path, condition: str, seed: int, final: dict, iterations=1
     pd.DataFrame([("main", 5, 0.3, 0.9, 0), ("main", 9, 0.6, 0.6, 9)],
                  columns=["phase", "iteration", "x", "y", "box"]).to_csv(
         folder / "sphere_positions.csv", index=False)
+
+
+def fingerprint_of(name: str) -> str:
+    """The goal set fingerprint write_competence gives a set by default."""
+    return f"fnv1a64:{zlib.crc32(name.encode()):016x}"
+
+
+def write_competence(folder: Path, errors: dict, evaluate_at=None, fingerprints=None,
+                     spaces=None, answer="exploit"):
+    """competence.csv and competence.json as a run writes them (docs/run-outputs.md):
+    errors = {set name: {iteration: [the error of goal 0, goal 1, ...]}}, the
+    sets in that order; evaluate_at (default: the iterations given),
+    fingerprints and spaces by set name (default: one per name, the name)."""
+    fingerprints = fingerprints or {}
+    spaces = spaces or {}
+    iterations = sorted({it for by_it in errors.values() for it in by_it})
+    sets = [{"name": name, "space": spaces.get(name, name), "columns": ["x", "y"],
+             "count": len(next(iter(by_it.values()))),
+             "fingerprint": fingerprints.get(name, fingerprint_of(name))}
+            for name, by_it in errors.items()]
+    (folder / "competence.json").write_text(json.dumps(
+        {"evaluate_at": iterations if evaluate_at is None else evaluate_at, "sets": sets,
+         "answer": answer}))
+    lines = ["iteration,set,space,goal,error,module,tool"]
+    for it in iterations:
+        for s in sets:
+            for goal, error in enumerate(errors[s["name"]].get(it, [])):
+                module, tool = ("none", "") if it == 0 else ("mod3", "stick1")
+                lines.append(f"{it},{s['name']},{s['space']},{goal},{error!r},{module},{tool}")
+    (folder / "competence.csv").write_text("\n".join(lines) + "\n")
 
 
 @pytest.fixture

@@ -1,0 +1,414 @@
+"""Competence on test goals: how close a condition's learners come to goals
+they are given at checkpoints, answered without exploration noise and
+without learning from them (a run's competence.csv and competence.json,
+docs/run-outputs.md).
+
+Per trial, the median error over a goal set's goals at each checkpoint; per
+condition, the median and the IQR (25th-75th percentile) of those per-trial
+medians, per checkpoint; at the last checkpoint common to the pooled
+trials, two-sided Mann-Whitney U tests between conditions on the per-trial
+medians, of the exploration tests' pairs, Holm over the pairs of one set.
+
+Trials pool only what measured the same thing: a goal set is its name, its
+fingerprint (its goals) and how they were answered, so two sets of one name
+that differ are reported apart, tagged, never pooled; and at a checkpoint
+only the trials evaluated at it pool. A trial evaluated at checkpoints
+without the comparison's is left out of it, named."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import tables
+from .figures import DPI, SPACE_TITLES, colour_of, ordered_conditions, plt
+from .runs import ReportError, Run, read_json
+
+TABLE = "competence.csv"
+EVALUATION = "competence.json"
+COLUMNS = ["iteration", "set", "space", "goal", "error", "module", "tool"]
+# Goals and iterations are small non-negative integers: 18 digits always fit
+# in an int64, so a longer one is refused rather than overflowing.
+NON_NEGATIVE_INTEGER = r"[0-9]{1,18}"
+
+
+@dataclass
+class Evaluation:
+    """One trial's competence: what was evaluated (competence.json) and the
+    per-trial median error of each set at each checkpoint (the rows
+    themselves are not kept: a report reads hundreds of trials)."""
+    run: Run
+    config: dict
+    sets: dict[str, dict]      # name -> its entry of competence.json's sets
+    medians: pd.DataFrame      # set, iteration, goals, median
+
+
+def present(by_condition: dict[str, list[Run]]) -> bool:
+    """Whether any trial holds competence files (else the report is what it
+    was before competence was measured)."""
+    return any((r.path / TABLE).exists() or (r.path / EVALUATION).exists()
+               for rs in by_condition.values() for r in rs)
+
+
+def load(run: Run) -> Evaluation | None:
+    """The run's competence, checked; None when it has neither file. A file
+    without the other, or a damaged one, is a ReportError naming it."""
+    table, evaluation = run.path / TABLE, run.path / EVALUATION
+    if not table.exists() and not evaluation.exists():
+        return None
+    if not evaluation.exists():
+        raise ReportError(f"{evaluation}: cannot read the competence evaluation: no such file "
+                          f"({TABLE} beside it says what was measured, not how)")
+    if not table.exists():
+        raise ReportError(f"{table}: cannot read the table: no such file ({EVALUATION} "
+                          "beside it says it was measured)")
+    config = read_json(evaluation, "the competence evaluation")
+    sets = _check_evaluation(evaluation, config)
+    rows = read_table(table, sets, config["evaluate_at"], int(run.config["iterations"]))
+    g = rows.groupby(["set", "iteration"], sort=False)["error"]
+    medians = pd.DataFrame({"goals": g.size(), "median": g.median()}).reset_index()
+    return Evaluation(run=run, config=config, sets=sets, medians=medians)
+
+
+def _check_evaluation(path: Path, config: dict) -> dict[str, dict]:
+    """competence.json's keys the report reads: evaluate_at (iterations >= 0,
+    increasing) and sets (each a name, a space, a count and a fingerprint;
+    names distinct). Returns the sets by name."""
+    def refuse(key: str, value, expected: str) -> ReportError:
+        return ReportError(f"{path}: '{key}' is {json.dumps(value)}, expected {expected}")
+
+    def count(value) -> bool:
+        return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+    at = config.get("evaluate_at")
+    if (not isinstance(at, list) or not all(count(v) for v in at)
+            or any(a >= b for a, b in zip(at, at[1:]))):
+        raise refuse("evaluate_at", at, "a list of iterations >= 0 in increasing order")
+    listed = config.get("sets")
+    if not isinstance(listed, list):
+        raise refuse("sets", listed, "a list of goal sets")
+    sets: dict[str, dict] = {}
+    for k, entry in enumerate(listed):
+        if not isinstance(entry, dict):
+            raise refuse(f"sets[{k}]", entry, "an object")
+        for key, ok, expected in (
+                ("name", lambda v: isinstance(v, str) and v != "", "a name"),
+                ("space", lambda v: isinstance(v, str) and v != "", "a space's name"),
+                ("count", lambda v: count(v) and v > 0, "a number of goals >= 1"),
+                ("fingerprint", lambda v: isinstance(v, str) and v != "", "a fingerprint")):
+            if not ok(entry.get(key)):
+                raise refuse(f"sets[{k}].{key}", entry.get(key), expected)
+        if entry["name"] in sets:
+            raise refuse(f"sets[{k}].name", entry["name"], "a name no other set has")
+        sets[entry["name"]] = entry
+    return sets
+
+
+def read_table(path: Path, sets: dict[str, dict], evaluate_at: list[int],
+               iterations: int) -> pd.DataFrame:
+    """competence.csv with its columns converted (iteration and goal int64,
+    error float64, the others text), checked line by line against the
+    format and against competence.json: each row's set one of its sets, in
+    its space, at one of its checkpoints; each (checkpoint, set) with the
+    set's goals 0..count-1 once each; every checkpoint up to the run's
+    iterations there. A damaged line is named with its value."""
+    try:
+        # As text first: a damaged value is then named as the file has it.
+        df = pd.read_csv(path, dtype=str, keep_default_na=False, skip_blank_lines=False)
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError,
+            pd.errors.EmptyDataError) as e:
+        # One line: pandas ends some of its messages with a line break.
+        raise ReportError(f"{path}: cannot read the table: {' '.join(str(e).split())}")
+    if list(df.columns) != COLUMNS:
+        raise ReportError(f"{path}: unexpected header {list(df.columns)} (expected {COLUMNS})")
+
+    def refuse_at(bad: pd.Series, what) -> None:
+        """The first line where `bad` holds, said by what(row)."""
+        if bad.any():
+            i = int(np.flatnonzero(bad.to_numpy())[0])  # the header is line 1
+            raise ReportError(f"{path}:{i + 2}: {what(df.iloc[i])}")
+
+    for name in ("iteration", "goal"):
+        refuse_at(~df[name].str.fullmatch(NON_NEGATIVE_INTEGER),
+                  lambda r: f"column '{name}' holds a value that is not an integer >= 0 "
+                            f"('{r[name]}')")
+        df[name] = df[name].astype(np.int64)
+    error = pd.to_numeric(df["error"], errors="coerce").astype(np.float64)
+    refuse_at(~np.isfinite(error), lambda r: "column 'error' holds a value that is not a finite "
+                                             f"number ('{r['error']}')")
+    refuse_at(error < 0, lambda r: f"column 'error' holds a negative value ('{r['error']}'): an "
+                                   "error is a distance, >= 0")
+    df["error"] = error
+    refuse_at(~df["set"].isin(list(sets)),
+              lambda r: f"set '{r['set']}' is not one of the sets of {EVALUATION} "
+                        f"({', '.join(sets) or 'none'})")
+    refuse_at(df["space"] != df["set"].map({n: s["space"] for n, s in sets.items()}),
+              lambda r: f"set '{r['set']}' is in space '{r['space']}', {EVALUATION} puts it in "
+                        f"'{sets[r['set']]['space']}'")
+    refuse_at(~df["iteration"].isin(evaluate_at),
+              lambda r: f"iteration {r['iteration']} is not one of {EVALUATION}'s evaluate_at")
+    refuse_at(df["goal"] >= df["set"].map({n: s["count"] for n, s in sets.items()}),
+              lambda r: f"goal {r['goal']} of set '{r['set']}': the set has "
+                        f"{sets[r['set']]['count']} goals ({EVALUATION}), 0.."
+                        f"{sets[r['set']]['count'] - 1}")
+    refuse_at(df.duplicated(["iteration", "set", "goal"]),
+              lambda r: f"goal {r['goal']} of set '{r['set']}' at iteration {r['iteration']} "
+                        "appears twice")
+    # With no goal beyond the count and none twice, a complete checkpoint has
+    # exactly `count` rows of the set.
+    sizes = df.groupby(["iteration", "set"]).size()
+    for iteration in [c for c in evaluate_at if c <= iterations]:
+        for name, s in sets.items():
+            n = int(sizes.get((iteration, name), 0))
+            if n != s["count"]:
+                raise ReportError(f"{path}: iteration {iteration} holds {n} of the "
+                                  f"{s['count']} goals of set '{name}' ({EVALUATION} lists "
+                                  "the checkpoint)")
+    return df
+
+
+@dataclass
+class GoalSet:
+    """A goal set as the report pools it: one name, one fingerprint, one
+    way of answering; `label` tells it apart from others of its name."""
+    name: str
+    fingerprint: str
+    answer: object
+    space: str
+    count: int
+    label: str = ""
+
+
+def _goal_sets(evaluations: list[Evaluation]) -> dict[tuple, GoalSet]:
+    """The distinct goal sets of the evaluations, in the order first met,
+    labelled: the name, with a tag of what differs where a name has several."""
+    found: dict[tuple, GoalSet] = {}
+    for e in evaluations:
+        for name, s in e.sets.items():
+            key = (name, s["fingerprint"], json.dumps(e.config.get("answer")))
+            if key not in found:
+                found[key] = GoalSet(name, s["fingerprint"], e.config.get("answer"), s["space"],
+                                     s["count"])
+    for g in found.values():
+        others = [o for o in found.values() if o.name == g.name]
+        tags = []
+        if len({o.fingerprint for o in others}) > 1:
+            tags.append(g.fingerprint.split(":")[-1][:8])
+        if len({json.dumps(o.answer) for o in others}) > 1:
+            tags.append(f"answer {g.answer}")
+        g.label = g.name + (f" [{', '.join(tags)}]" if tags else "")
+    return found
+
+
+def _key(e: Evaluation, name: str) -> tuple:
+    return (name, e.sets[name]["fingerprint"], json.dumps(e.config.get("answer")))
+
+
+def _trial(e: Evaluation, condition: str) -> str:
+    return f"{e.run.path} ({condition}, seed {e.run.seed})"
+
+
+def _checkpoint(per_trial: pd.DataFrame) -> int:
+    """The comparison's checkpoint: the last checkpoint most trials reached
+    (ties: the later); the trials that were evaluated at it pool."""
+    last = per_trial.groupby("trial")["iteration"].max()
+    counts = Counter(last.tolist())
+    return max(counts, key=lambda c: (counts[c], c))
+
+
+def _fmt(v: float) -> str:
+    return format(v, ".3g")
+
+
+def _spread(values) -> dict:
+    """The median and the IQR (numpy's linear percentiles, as pandas' quantile)."""
+    q25, median, q75 = np.percentile(np.asarray(values, float), [25, 50, 75])
+    return {"median": float(median), "q25": float(q25), "q75": float(q75)}
+
+
+def _per_trial(label: str, conds: list[str], evaluations: dict[str, list[Evaluation]],
+               goal_sets: dict[tuple, GoalSet]) -> pd.DataFrame:
+    """One row per trial, goal set and checkpoint: the median error over the set's goals."""
+    rows = []
+    for c in conds:
+        for e in evaluations[c]:
+            for name in e.sets:
+                g = goal_sets[_key(e, name)]
+                m = e.medians[e.medians["set"] == name].sort_values("iteration")
+                rows += [{"setting": label, "condition": c, "seed": e.run.seed,
+                          "trial": str(e.run.path), "set": g.label, "space": g.space,
+                          "iteration": int(it), "goals": int(n), "median": float(v)}
+                         for it, n, v in zip(m["iteration"], m["goals"], m["median"])]
+    return pd.DataFrame(rows, columns=["setting", "condition", "seed", "trial", "set", "space",
+                                       "iteration", "goals", "median"])
+
+
+def _curves(label: str, per_trial: pd.DataFrame, conds: list[str],
+            goal_sets: dict[tuple, GoalSet]) -> pd.DataFrame:
+    """Per set, condition and checkpoint: the trials evaluated there and the
+    median and IQR of their per-trial medians."""
+    rows = []
+    for g in goal_sets.values():
+        mine = per_trial[per_trial["set"] == g.label]
+        for c in conds:
+            for it, v in mine[mine["condition"] == c].groupby("iteration")["median"]:
+                rows.append({"setting": label, "condition": c, "set": g.label, "space": g.space,
+                             "iteration": int(it), "trials": len(v), **_spread(v)})
+    return pd.DataFrame(rows, columns=["setting", "condition", "set", "space", "iteration",
+                                       "trials", "median", "q25", "q75"])
+
+
+def _apart(goal_sets: dict[tuple, GoalSet], conds: list[str],
+           evaluations: dict[str, list[Evaluation]], per_trial: pd.DataFrame) -> list[str]:
+    """The trials whose goal set of a name is not the one most trials of that
+    name had: a sentence each, saying under which label they are reported."""
+    lines = []
+    trials = per_trial.groupby("set")["trial"].nunique()
+    for g in goal_sets.values():
+        same_name = [o for o in goal_sets.values() if o.name == g.name]
+        main = max(same_name, key=lambda o: trials.get(o.label, 0))  # the first of the largest
+        if g is main:
+            continue
+        for c in conds:
+            for e in evaluations[c]:
+                if g.name in e.sets and goal_sets[_key(e, g.name)] is g:
+                    lines.append(f"{_trial(e, c)}: its goal set '{g.name}' ({g.fingerprint}, "
+                                 f"answer {g.answer}) is not that of the other "
+                                 f"{trials.get(main.label, 0)} trial(s) ({main.fingerprint}, "
+                                 f"answer {main.answer}): reported apart, as `{g.label}`")
+    return lines
+
+
+def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path,
+            fig_dir: Path, choice: dict | None) -> tuple[list[str], dict[str, pd.DataFrame],
+                                                         list[str]]:
+    """The setting's competence part: report.md's lines, its tables
+    (competence_per_trial, competence_curves, competence_final,
+    competence_tests) and the notes for stderr (the trials left out of a
+    comparison, the sets reported apart)."""
+    conds = ordered_conditions(by_condition)
+    evaluations = {c: [e for e in (load(r) for r in by_condition[c]) if e is not None]
+                   for c in conds}
+    goal_sets = _goal_sets([e for c in conds for e in evaluations[c]])
+    md = ["### Competence on test goals", "",
+          "At each checkpoint of a trial (main iterations done; 0: right after the bootstrap) "
+          "the learner was given every goal of each test set and answered it without "
+          "exploration noise and without learning from it; its error is the distance between "
+          "the goal and what it reached, in the goal's space. **Lower error is better.** Per "
+          "trial, the median error over the set's goals; per condition, the median and the "
+          "IQR (25th-75th percentile) of these per-trial medians. A checkpoint pools the "
+          "trials evaluated at it on the same set (the same goals, answered the same way).", "",
+          "Trials with competence data: " + ", ".join(
+              f"{c} {len(evaluations[c])} of {len(by_condition[c])}" for c in conds) + ".", ""]
+    if not goal_sets:
+        return md + [f"No goal sets: their {EVALUATION} lists none.", ""], {}, []
+    md += ["Goal sets: " + "; ".join(
+        f"`{g.label}` ({g.count} goals in `{g.space}`, `{g.fingerprint}`, answer "
+        f"`{g.answer}`)" for g in goal_sets.values()) + ".", ""]
+    per_trial = _per_trial(label, conds, evaluations, goal_sets)
+    curves = _curves(label, per_trial, conds, goal_sets)
+    fig = fig_dir / f"competence-{slug}.png"
+    figure(curves, [(g.label, g.space) for g in goal_sets.values()], fig,
+           f"Competence on test goals ({label})")
+    md += [f"![Competence]({fig.relative_to(out)})", "",
+           "Median over trials of the per-trial median error, with the IQR as a band; one "
+           "curve per condition (`competence_curves.csv`; each trial's medians: "
+           "`competence_per_trial.csv`).", ""]
+
+    finals, tests, left_out, hows = [], [], [], []
+    for g in goal_sets.values():
+        rows = per_trial[per_trial["set"] == g.label]
+        at = _checkpoint(rows)
+        pooled = rows[rows["iteration"] == at]
+        for trial, mine in rows[~rows["trial"].isin(pooled["trial"])].groupby("trial",
+                                                                              sort=False):
+            left_out.append(f"{trial} ({mine['condition'].iloc[0]}, seed "
+                            f"{mine['seed'].iloc[0]}): goal set `{g.label}` evaluated at "
+                            f"{', '.join(map(str, mine['iteration']))}, not at {at}: left "
+                            "out of its comparison")
+        values = {c: pooled[pooled["condition"] == c]["median"].tolist()
+                  for c in conds if (pooled["condition"] == c).any()}
+        finals += [{"setting": label, "set": g.label, "space": g.space, "iteration": at,
+                    "condition": c, "trials": len(v), **_spread(v)} for c, v in values.items()]
+        pairs, how = _pairs(list(values), conds, choice or {})
+        if how not in hows:
+            hows.append(how)
+        t = tables.mann_whitney_table({g.label: values}, pairs, scale=1.0)
+        if not t.empty:
+            t = t.rename(columns={"space": "set"})
+            t.insert(1, "space", g.space)
+            t.insert(2, "iteration", at)
+            t.insert(0, "setting", label)
+            tests.append(t)
+    final = pd.DataFrame(finals, columns=["setting", "set", "space", "iteration", "condition",
+                                          "trials", "median", "q25", "q75"])
+    test_table = pd.concat(tests, ignore_index=True) if tests else pd.DataFrame()
+
+    md += ["At the last checkpoint common to the pooled trials (of each set, the last "
+           "checkpoint most of its trials reached), each condition's median error over its "
+           "trials [IQR] (`competence_final.csv`):", ""]
+    shown = final.assign(**{"median [IQR]": [f"{_fmt(m)} [{_fmt(a)}, {_fmt(b)}]" for m, a, b in
+                                             zip(final["median"], final["q25"], final["q75"])]})
+    md += [tables.markdown(shown[["set", "space", "iteration", "condition", "trials",
+                                  "median [IQR]"]]), ""]
+    if not test_table.empty:
+        md += ["Mann-Whitney U tests of the per-trial median errors at that checkpoint "
+               f"(`competence_tests.csv`). Pairs: {'; '.join(hows)}. Two-sided, "
+               "`scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`, as for the "
+               "exploration; `p_holm`: Holm-adjusted over the pairs of one set. `median_a`, "
+               "`median_b`: median errors (lower is better). `rank_biserial` = 2U/(n_a n_b) - 1: "
+               "-1 when every trial of a erred less than every trial of b (a better), +1 when "
+               "every one erred more.", "",
+               tables.markdown(test_table.drop(columns=["setting"])), ""]
+    elif sum(1 for c in conds if evaluations[c]) > 1:
+        md += [f"Mann-Whitney U tests: pairs {'; '.join(hows)}: none could be tested.", ""]
+    not_pooled = _apart(goal_sets, conds, evaluations, per_trial) + left_out
+    if not_pooled:
+        md += ["Not pooled:", ""] + [f"- {line}" for line in not_pooled] + [""]
+    return md, {"competence_per_trial": per_trial, "competence_curves": curves,
+                "competence_final": final, "competence_tests": test_table}, [
+        f"competence ({label}): {line}" for line in not_pooled]
+
+
+def _pairs(here: list[str], conds: list[str], choice: dict) -> tuple[list[tuple[str, str]], str]:
+    """The exploration tests' pairs (tables.choose_pairs) among the conditions
+    with competence data at the checkpoint, said of them."""
+    reference = choice.get("reference")
+    pairs, how = tables.choose_pairs(here, reference, choice.get("pairs"))
+    if reference is not None and reference in conds and reference not in here:
+        how = (f"every condition against {reference} (--reference), whose trials have no "
+               "competence data at the checkpoint")
+    return pairs, how
+
+
+def figure(curves: pd.DataFrame, sets: list[tuple[str, str]], path: Path, title: str) -> None:
+    """One panel per goal set (label, space): the median over trials of the
+    per-trial median error against iterations, one line per condition with
+    its IQR as a band."""
+    fig, axes = plt.subplots(1, len(sets), figsize=(4.4 * len(sets), 3.4), squeeze=False)
+    axes = axes[0]
+    for ax, (label, space) in zip(axes, sets):
+        rows = curves[curves["set"] == label]
+        for cond in ordered_conditions(set(rows["condition"])):
+            c = rows[rows["condition"] == cond].sort_values("iteration")
+            colour = colour_of(cond)
+            # Markers: the checkpoints are few, and a line between two hides where they are.
+            ax.plot(c["iteration"], c["median"], label=cond, color=colour, lw=1.6, marker="o",
+                    ms=3)
+            ax.fill_between(c["iteration"], c["q25"], c["q75"], color=colour, alpha=0.18, lw=0)
+        ax.set_title(f"{label}: {SPACE_TITLES.get(space, space)}")
+        ax.set_xlabel("iterations")
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+        ax.ticklabel_format(axis="x", style="sci", scilimits=(3, 3))
+    axes[0].set_ylabel("median error (lower is better)")
+    max(axes, key=lambda ax: len(ax.get_lines())).legend(loc="best", fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
