@@ -39,6 +39,11 @@ _COLUMNS = {
                          "box": "int"},
 }
 _SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
+# competence.csv (docs/run-outputs.md): written by runs that evaluated test
+# goals, absent from the others; its columns and their dtypes in Run.competence.
+_COMPETENCE_COLUMNS = {"iteration": "int", "set": "text", "space": "text", "goal": "int",
+                       "error": "real", "module": "text", "tool": "text"}
+_DTYPES = {"int": np.int64, "real": np.float64, "text": object}
 
 
 @dataclass
@@ -59,6 +64,14 @@ class Run:
     ``samples``: ``samples.npy`` (float64, (100 + N) x 68) when the run was
     made with ``log_samples=True``, else ``None``; :func:`load_samples` gives
     it as a DataFrame with named columns.
+
+    ``competence``: ``competence.csv``, the errors on test goals at each
+    checkpoint of a run that evaluated them: iteration (int64), set, space
+    (str), goal (int64), error (float64, >= 0), module, tool (str; tool is
+    ``""`` where the hierarchy chose no producer); empty, with these
+    columns, when the run has no competence.csv. ``competence_config``:
+    ``competence.json`` (what was evaluated: evaluate_at, sets, answer), or
+    ``None``.
     """
 
     path: Path
@@ -71,6 +84,8 @@ class Run:
     tool_choices: pd.DataFrame
     sphere_positions: pd.DataFrame
     samples: Optional[np.ndarray] = field(default=None, repr=False)
+    competence: pd.DataFrame = field(default_factory=lambda: _empty_competence())
+    competence_config: Optional[dict[str, Any]] = None
 
     @property
     def condition(self) -> str:
@@ -136,7 +151,14 @@ def load_run(dir: PathLike) -> Run:
     _check_exploration(path / "exploration.csv", tables["exploration"])
     samples_path = path / "samples.npy"
     samples = _read_samples(samples_path) if samples_path.exists() else None
-    return Run(path=path, config=config, provenance=provenance, samples=samples, **tables)
+    competence_path = path / "competence.csv"
+    competence = (_read_competence(competence_path) if competence_path.exists() else
+                  _empty_competence())
+    competence_config_path = path / "competence.json"
+    competence_config = (_read_json(competence_config_path) if competence_config_path.exists()
+                         else None)
+    return Run(path=path, config=config, provenance=provenance, samples=samples,
+               competence=competence, competence_config=competence_config, **tables)
 
 
 def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLike, *,
@@ -277,6 +299,39 @@ def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
                                not np.isfinite(column.to_numpy(float)).all()):
             raise _tooluse.InputError(f"'{path}': column '{name}' holds a value that is not a "
                                       f"finite number ({_odd_value(column)!r})")
+
+
+def _empty_competence() -> pd.DataFrame:
+    return pd.DataFrame({name: pd.Series(dtype=_DTYPES[kind])
+                         for name, kind in _COMPETENCE_COLUMNS.items()})
+
+
+def _read_competence(path: Path) -> pd.DataFrame:
+    """competence.csv, checked as the other tables (its header, integers and
+    finite numbers where there are numbers) and its errors >= 0 (distances),
+    in Run.competence's dtypes. Text is read as text: a set or a module
+    named like a number or 'NA' stays a name, an empty tool ``""``."""
+    text = [name for name, kind in _COMPETENCE_COLUMNS.items() if kind == "text"]
+    try:
+        df = pd.read_csv(path, dtype={name: str for name in text}, keep_default_na=False)
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError,
+            pd.errors.EmptyDataError) as e:
+        raise _tooluse.InputError(f"'{path}': cannot read the table: {e}") from None
+    if len(df) and not isinstance(df.index, pd.RangeIndex):
+        # pandas takes a first line with one field more than the header for
+        # an index column, and would shift every value by one column.
+        raise _tooluse.InputError(f"'{path}': line 2: more fields than the header's "
+                                  f"{len(df.columns)}")
+    _check_table(path, df, _COMPETENCE_COLUMNS)
+    if df.empty:
+        return _empty_competence()
+    error = df["error"].to_numpy(float)
+    if (error < 0).any():
+        line = int(np.flatnonzero(error < 0)[0]) + 2  # the header is line 1
+        raise _tooluse.InputError(f"'{path}': line {line}: column 'error' holds a negative "
+                                  f"value ({df['error'].iloc[line - 2]!r}): an error is a "
+                                  "distance, >= 0")
+    return df.astype({name: _DTYPES[kind] for name, kind in _COMPETENCE_COLUMNS.items()})
 
 
 def _odd_value(column: pd.Series, integer: bool = False) -> Any:
