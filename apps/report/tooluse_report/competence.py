@@ -124,6 +124,10 @@ def read_table(path: Path, sets: dict[str, dict], evaluate_at: list[int],
             pd.errors.EmptyDataError) as e:
         # One line: pandas ends some of its messages with a line break.
         raise ReportError(f"{path}: cannot read the table: {' '.join(str(e).split())}")
+    if len(df) and not isinstance(df.index, pd.RangeIndex):
+        # pandas takes a first line with one field more than the header for
+        # an index column, and would shift every value by one column.
+        raise ReportError(f"{path}:2: more fields than the header's {len(df.columns)}")
     if list(df.columns) != COLUMNS:
         raise ReportError(f"{path}: unexpected header {list(df.columns)} (expected {COLUMNS})")
 
@@ -276,7 +280,7 @@ def _apart(goal_sets: dict[tuple, GoalSet], conds: list[str],
             continue
         for c in conds:
             for e in evaluations[c]:
-                if g.name in e.sets and goal_sets[_key(e, g.name)] is g:
+                if g.name in e.sets and goal_sets.get(_key(e, g.name)) is g:
                     lines.append(f"{_trial(e, c)}: its goal set '{g.name}' ({g.fingerprint}, "
                                  f"answer {g.answer}) is not that of the other "
                                  f"{trials.get(main.label, 0)} trial(s) ({main.fingerprint}, "
@@ -305,12 +309,14 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
           "trials evaluated at it on the same set (the same goals, answered the same way).", "",
           "Trials with competence data: " + ", ".join(
               f"{c} {len(evaluations[c])} of {len(by_condition[c])}" for c in conds) + ".", ""]
+    per_trial = _per_trial(label, conds, evaluations, goal_sets)
+    # A set no trial was evaluated on (at no checkpoint up to its iterations) has nothing to show.
+    goal_sets = {k: g for k, g in goal_sets.items() if (per_trial["set"] == g.label).any()}
     if not goal_sets:
-        return md + [f"No goal sets: their {EVALUATION} lists none.", ""], {}, []
+        return md + ["No goal set was evaluated at any checkpoint.", ""], {}, []
     md += ["Goal sets: " + "; ".join(
         f"`{g.label}` ({g.count} goals in `{g.space}`, `{g.fingerprint}`, answer "
         f"`{g.answer}`)" for g in goal_sets.values()) + ".", ""]
-    per_trial = _per_trial(label, conds, evaluations, goal_sets)
     curves = _curves(label, per_trial, conds, goal_sets)
     fig = fig_dir / f"competence-{slug}.png"
     figure(curves, [(g.label, g.space) for g in goal_sets.values()], fig,

@@ -295,6 +295,8 @@ TABLE_DAMAGES = [
     (lambda t: t + "1000,object,object,2,0.1,mod3,stick1,extra\n",
      r"competence.csv: cannot read the table: Error tokenizing data"),
     (lambda t: "", r"competence.csv: cannot read the table: No columns to parse from file"),
+    (lambda t: t.replace("0,object,object,0,0.9,none,\n", "0,object,object,0,0.9,none,,\n"),
+     r"competence.csv:2: more fields than the header's 7"),
 ]
 
 
@@ -302,7 +304,8 @@ TABLE_DAMAGES = [
                          ids=["header", "error-text", "error-nan", "error-empty", "error-negative",
                               "goal-real", "iteration-text", "unknown-set", "other-space",
                               "unlisted-iteration", "goal-beyond-count", "goal-twice",
-                              "last-line-cut", "blank-line", "extra-field", "empty-file"])
+                              "last-line-cut", "blank-line", "extra-field", "empty-file",
+                              "extra-field-first"])
 def test_a_damaged_competence_table_is_refused_by_name(tmp_path, no_pngs, capsys, damage, match):
     root = tmp_path / "s"
     three_conditions(root, {"H1": [0.1, 0.2], "H1-CL": [0.3, 0.4]})
@@ -359,3 +362,17 @@ def test_one_competence_file_without_the_other_is_refused_by_name(tmp_path, no_p
     (trial / "competence.csv").write_text("iteration,set,space,goal,error,module,tool\n")
     refused(root, re.escape(str(trial / "competence.json")) + r": cannot read the competence "
                   r"evaluation: expected a JSON object, found list", capsys)
+
+
+def test_an_evaluation_without_checkpoints_is_said_not_drawn(tmp_path):
+    root = tmp_path / "s"
+    three_conditions(root, {"H1": [0.1, 0.2]})
+    for trial in ("trial-00", "trial-01"):
+        folder = root / "H1" / trial
+        write_competence(folder, {"object": {0: [1.0]}}, evaluate_at=[])
+        (folder / "competence.csv").write_text("iteration,set,space,goal,error,module,tool\n")
+    text = report.write_report(root, tmp_path / "r", tooluse=None).read_text()
+    assert "Trials with competence data: H1 2 of 2.\n\nNo goal set was evaluated at any " \
+           "checkpoint." in text
+    assert not list((tmp_path / "r").glob("competence_*.csv"))
+    assert not list((tmp_path / "r" / "figures").glob("competence-*"))
