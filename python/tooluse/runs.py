@@ -116,8 +116,9 @@ def load_run(dir: PathLike) -> Run:
     resume it), ``config.json`` lacks its condition (text) or seed (an
     integer), a table is missing or unreadable or does not hold the columns of
     :class:`Run` (their names; integers or finite numbers; each measured
-    iteration of ``exploration`` with the five spaces once each), or
-    ``samples.npy`` is not a whole 2-D float64 array.
+    iteration of ``exploration`` with the five spaces once each),
+    ``samples.npy`` is not a whole 2-D float64 array, or ``competence.csv``
+    (read when there is one, like ``competence.json``) holds a negative error.
     """
     path = Path(dir)
     if not path.is_dir():
