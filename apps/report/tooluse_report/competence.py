@@ -32,6 +32,7 @@ from .runs import ReportError, Run, read_json
 TABLE = "competence.csv"
 EVALUATION = "competence.json"
 COLUMNS = ["iteration", "set", "space", "goal", "error", "module", "tool"]
+TEXT = ["set", "space", "module", "tool"]
 # Goals and iterations are small non-negative integers: 18 digits always fit
 # in an int64, so a longer one is refused rather than overflowing.
 NON_NEGATIVE_INTEGER = r"[0-9]{1,18}"
@@ -109,17 +110,10 @@ def _check_evaluation(path: Path, config: dict) -> dict[str, dict]:
     return sets
 
 
-def read_table(path: Path, sets: dict[str, dict], evaluate_at: list[int],
-               iterations: int) -> pd.DataFrame:
-    """competence.csv with its columns converted (iteration and goal int64,
-    error float64, the others text), checked line by line against the
-    format and against competence.json: each row's set one of its sets, in
-    its space, at one of its checkpoints; each (checkpoint, set) with the
-    set's goals 0..count-1 once each; every checkpoint up to the run's
-    iterations there. A damaged line is named with its value."""
+def _read(path: Path, dtype) -> pd.DataFrame:
+    """competence.csv as pandas reads it with `dtype`, its header checked."""
     try:
-        # As text first: a damaged value is then named as the file has it.
-        df = pd.read_csv(path, dtype=str, keep_default_na=False, skip_blank_lines=False)
+        df = pd.read_csv(path, dtype=dtype, keep_default_na=False, skip_blank_lines=False)
     except (OSError, UnicodeDecodeError, pd.errors.ParserError,
             pd.errors.EmptyDataError) as e:
         # One line: pandas ends some of its messages with a line break.
@@ -130,24 +124,52 @@ def read_table(path: Path, sets: dict[str, dict], evaluate_at: list[int],
         raise ReportError(f"{path}:2: more fields than the header's {len(df.columns)}")
     if list(df.columns) != COLUMNS:
         raise ReportError(f"{path}: unexpected header {list(df.columns)} (expected {COLUMNS})")
+    return df
 
-    def refuse_at(bad: pd.Series, what) -> None:
+
+def _numbers_hold(df: pd.DataFrame) -> bool:
+    """iteration and goal integers >= 0, error finite numbers >= 0 (as pandas
+    parsed them: every value of a column of integers makes it int64)."""
+    if len(df) == 0:
+        return True
+    ints = all(df[n].dtype == np.int64 and (df[n] >= 0).all() for n in ("iteration", "goal"))
+    error = df["error"]
+    return bool(ints and error.dtype.kind in "if" and np.isfinite(error).all()
+                and (error >= 0).all())
+
+
+def read_table(path: Path, sets: dict[str, dict], evaluate_at: list[int],
+               iterations: int) -> pd.DataFrame:
+    """competence.csv with its columns converted (iteration and goal int64,
+    error float64, the others text), checked line by line against the
+    format and against competence.json: each row's set one of its sets, in
+    its space, at one of its checkpoints; each (checkpoint, set) with the
+    set's goals 0..count-1 once each; every checkpoint up to the run's
+    iterations there. A damaged line is named with its value."""
+    df = _read(path, {name: str for name in TEXT})
+
+    def refuse_at(bad: pd.Series, what, rows: pd.DataFrame = df) -> None:
         """The first line where `bad` holds, said by what(row)."""
         if bad.any():
             i = int(np.flatnonzero(bad.to_numpy())[0])  # the header is line 1
-            raise ReportError(f"{path}:{i + 2}: {what(df.iloc[i])}")
+            raise ReportError(f"{path}:{i + 2}: {what(rows.iloc[i])}")
 
-    for name in ("iteration", "goal"):
-        refuse_at(~df[name].str.fullmatch(NON_NEGATIVE_INTEGER),
-                  lambda r: f"column '{name}' holds a value that is not an integer >= 0 "
-                            f"('{r[name]}')")
-        df[name] = df[name].astype(np.int64)
-    error = pd.to_numeric(df["error"], errors="coerce").astype(np.float64)
-    refuse_at(~np.isfinite(error), lambda r: "column 'error' holds a value that is not a finite "
-                                             f"number ('{r['error']}')")
-    refuse_at(error < 0, lambda r: f"column 'error' holds a negative value ('{r['error']}'): an "
-                                   "error is a distance, >= 0")
-    df["error"] = error
+    if not _numbers_hold(df):
+        # Read again as text, only when damaged: the value is then named as
+        # the file has it.
+        text = _read(path, str)
+        for name in ("iteration", "goal"):
+            refuse_at(~text[name].str.fullmatch(NON_NEGATIVE_INTEGER),
+                      lambda r: f"column '{name}' holds a value that is not an integer >= 0 "
+                                f"('{r[name]}')", text)
+        error = pd.to_numeric(text["error"], errors="coerce")
+        refuse_at(~np.isfinite(error), lambda r: "column 'error' holds a value that is not a "
+                                                 f"finite number ('{r['error']}')", text)
+        refuse_at(error < 0, lambda r: f"column 'error' holds a negative value ('{r['error']}'):"
+                                       " an error is a distance, >= 0", text)
+        raise ReportError(f"{path}: a number column holds a value out of the format "
+                          "(docs/run-outputs.md)")  # what the checks above did not name
+    df = df.astype({"iteration": np.int64, "goal": np.int64, "error": np.float64})
     refuse_at(~df["set"].isin(list(sets)),
               lambda r: f"set '{r['set']}' is not one of the sets of {EVALUATION} "
                         f"({', '.join(sets) or 'none'})")
