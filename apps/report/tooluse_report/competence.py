@@ -337,7 +337,7 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
     if not goal_sets:
         return md + ["No goal set was evaluated at any checkpoint.", ""], {}, []
     md += ["Goal sets: " + "; ".join(
-        f"`{g.label}` ({g.count} goals in `{g.space}`, `{g.fingerprint}`, answer "
+        f"`{g.label}` ({g.count} goal{'s' if g.count > 1 else ''} in `{g.space}`, `{g.fingerprint}`, answer "
         f"`{g.answer}`)" for g in goal_sets.values()) + ".", ""]
     curves = _curves(label, per_trial, conds, goal_sets)
     fig = fig_dir / f"competence-{slug}.png"
@@ -364,7 +364,7 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
         finals += [{"setting": label, "set": g.label, "space": g.space, "iteration": at,
                     "condition": c, "trials": len(v), **_spread(v)} for c, v in values.items()]
         pairs, how = _pairs(list(values), conds, choice or {})
-        if how not in hows:
+        if len(values) > 1 and how not in hows:  # a set of one condition has no pairs to say
             hows.append(how)
         t = tables.mann_whitney_table({g.label: values}, pairs, scale=1.0)
         if not t.empty:
@@ -394,7 +394,8 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
                "every one erred more.", "",
                tables.markdown(test_table.drop(columns=["setting"])), ""]
     elif sum(1 for c in conds if evaluations[c]) > 1:
-        md += [f"Mann-Whitney U tests: pairs {'; '.join(hows)}: none could be tested.", ""]
+        md += [f"Mann-Whitney U tests: pairs {'; '.join(hows)}: none could be tested." if hows
+               else "Mann-Whitney U tests: none, no set was evaluated in two conditions.", ""]
     not_pooled = _apart(goal_sets, conds, evaluations, per_trial) + left_out
     if not_pooled:
         md += ["Not pooled:", ""] + [f"- {line}" for line in not_pooled] + [""]
@@ -405,10 +406,14 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
 
 def _pairs(here: list[str], conds: list[str], choice: dict) -> tuple[list[tuple[str, str]], str]:
     """The exploration tests' pairs (tables.choose_pairs) among the conditions
-    with competence data at the checkpoint, said of them."""
-    reference = choice.get("reference")
-    pairs, how = tables.choose_pairs(here, reference, choice.get("pairs"))
-    if reference is not None and reference in conds and reference not in here:
+    with competence data at the checkpoint, and a sentence saying which."""
+    reference, given = choice.get("reference"), choice.get("pairs")
+    pairs, how = tables.choose_pairs(here, reference, given)
+    if given:
+        whole = len(pairs) == len({frozenset(p) for p in given})
+        how = "the pairs given (--pairs)" + ("" if whole else ", those whose two conditions "
+                                             "have competence data at the checkpoint")
+    elif reference is not None and reference in conds and reference not in here:
         how = (f"every condition against {reference} (--reference), whose trials have no "
                "competence data at the checkpoint")
     return pairs, how

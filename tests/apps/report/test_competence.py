@@ -376,3 +376,26 @@ def test_an_evaluation_without_checkpoints_is_said_not_drawn(tmp_path):
            "checkpoint." in text
     assert not list((tmp_path / "r").glob("competence_*.csv"))
     assert not list((tmp_path / "r" / "figures").glob("competence-*"))
+
+
+def test_no_pairs_to_test_is_said(tmp_path):
+    root = tmp_path / "s"
+    three_conditions(root, {"H1": [0.1, 0.2], "H1-CL": [0.3, 0.4]})
+    for k, v in enumerate([0.3, 0.4]):  # H1-CL on another set: no set of two conditions
+        write_competence(root / "H1-CL" / f"trial-0{k}", {"object": {0: [1.0], 1000: [v]}},
+                         fingerprints={"object": "fnv1a64:feedfacecafebeef"})
+    for pairs in (None, [("H1", "H1-CL")]):
+        text = report.write_report(root, tmp_path / "r", tooluse=None, pairs=pairs).read_text()
+        assert "Mann-Whitney U tests: none, no set was evaluated in two conditions." in text
+        assert not (tmp_path / "r" / "competence_tests.csv").exists()
+    # A pair given whose condition ran without competence files.
+    three_conditions(tmp_path / "t", {"H1": [0.1, 0.2], "H1-CL": [0.3, 0.4]})
+    write_run(tmp_path / "t" / "H0-MB" / "trial-00", "H0-MB", 0, FINAL)
+    text = report.write_report(tmp_path / "t", tmp_path / "r", tooluse=None,
+                               pairs=[("H1", "H0-MB")]).read_text()
+    assert ("Mann-Whitney U tests: pairs the pairs given (--pairs), those whose two conditions "
+            "have competence data at the checkpoint: none could be tested.") in text
+    text = report.write_report(tmp_path / "t", tmp_path / "r", tooluse=None,
+                               reference_condition="H0-MB").read_text()
+    assert ("Mann-Whitney U tests: pairs every condition against H0-MB (--reference), whose "
+            "trials have no competence data at the checkpoint: none could be tested.") in text
