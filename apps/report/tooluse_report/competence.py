@@ -337,8 +337,8 @@ def section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path
     if not goal_sets:
         return md + ["No goal set was evaluated at any checkpoint.", ""], {}, []
     md += ["Goal sets: " + "; ".join(
-        f"`{g.label}` ({g.count} goal{'s' if g.count > 1 else ''} in `{g.space}`, `{g.fingerprint}`, answer "
-        f"`{g.answer}`)" for g in goal_sets.values()) + ".", ""]
+        f"`{g.label}` ({g.count} goal{'s' if g.count > 1 else ''} in `{g.space}`, "
+        f"`{g.fingerprint}`, answer `{g.answer}`)" for g in goal_sets.values()) + ".", ""]
     curves = _curves(label, per_trial, conds, goal_sets)
     fig = fig_dir / f"competence-{slug}.png"
     figure(curves, [(g.label, g.space) for g in goal_sets.values()], fig,
