@@ -228,6 +228,12 @@ def _goal_sets(evaluations: list[Evaluation]) -> dict[tuple, GoalSet]:
         if len({json.dumps(o.answer) for o in others}) > 1:
             tags.append(f"answer {g.answer}")
         g.label = g.name + (f" [{', '.join(tags)}]" if tags else "")
+    # The tables key on the label: two sets must never share one (fingerprints
+    # alike in their first digits, answers alike as text, a name like a tag).
+    labels = Counter(g.label for g in found.values())
+    for k, g in enumerate(found.values()):
+        if labels[g.label] > 1:
+            g.label = f"{g.name} [{g.fingerprint}, answer {json.dumps(g.answer)}, #{k + 1}]"
     return found
 
 

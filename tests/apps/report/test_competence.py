@@ -196,6 +196,18 @@ def test_sets_of_one_name_that_differ_are_reported_apart_never_pooled(tmp_path, 
     assert "reported apart, as `object [answer dataset]`" in capsys.readouterr().err
 
 
+def test_fingerprints_alike_in_their_first_digits_are_still_told_apart(tmp_path):
+    root = tmp_path / "s"
+    three_conditions(root, {"H1": [0.1, 0.2, 0.3]})
+    write_competence(root / "H1" / "trial-02", {"object": {0: [1.0], 1000: [0.9]}},
+                     fingerprints={"object": fingerprint_of("object")[:-1] + "f"})
+    report.write_report(root, tmp_path / "r", tooluse=None)
+    curves = pd.read_csv(tmp_path / "r" / "competence_curves.csv")
+    last = curves[curves["iteration"] == 1000]
+    assert sorted(last["trials"]) == [1, 2] and len(set(last["set"])) == 2
+    assert last["median"].max() == pytest.approx(0.9)
+
+
 def test_a_trial_evaluated_at_other_checkpoints_is_left_out_of_the_comparison(tmp_path,
                                                                              capsys):
     root = tmp_path / "s"
