@@ -61,27 +61,42 @@ def fingerprint_of(name: str) -> str:
 
 
 def write_competence(folder: Path, errors: dict, evaluate_at=None, fingerprints=None,
-                     spaces=None, answer="exploit"):
+                     spaces=None, answers=None, not_evaluated=()):
     """competence.csv and competence.json as a run writes them (docs/run-outputs.md):
-    errors = {set name: {iteration: [the error of goal 0, goal 1, ...]}}, the
-    sets in that order; evaluate_at (default: the iterations given),
-    fingerprints and spaces by set name (default: one per name, the name)."""
+    errors = {set name: {rule: {iteration: [the error of goal 0, goal 1, ...]}}},
+    the sets in that order, each answered by the rules given it; a set's
+    {iteration: [...]} alone is answered by exploit. answers: the rules asked
+    for (the rows' order; default: those the sets have); evaluate_at (default:
+    the iterations given), fingerprints and spaces by set name (default: one
+    per name, the name)."""
     fingerprints = fingerprints or {}
     spaces = spaces or {}
-    iterations = sorted({it for by_it in errors.values() for it in by_it})
+    errors = {name: by if all(isinstance(k, str) for k in by) else {"exploit": by}
+              for name, by in errors.items()}
+    if answers is None:
+        answers = [r for r in ("exploit", "dataset") if any(r in by for by in errors.values())]
+        answers += sorted({r for by in errors.values() for r in by} - set(answers))
+    iterations = sorted({it for by_rule in errors.values() for by_it in by_rule.values()
+                         for it in by_it})
     sets = [{"name": name, "space": spaces.get(name, name), "columns": ["x", "y"],
-             "count": len(next(iter(by_it.values()))),
-             "fingerprint": fingerprints.get(name, fingerprint_of(name))}
-            for name, by_it in errors.items()]
+             "count": len(next(iter(next(iter(by_rule.values())).values()))),
+             "fingerprint": fingerprints.get(name, fingerprint_of(name)),
+             "answers": [r for r in answers if r in by_rule],
+             "description": f"the goals of {name}", "drawn": "uniform"}
+            for name, by_rule in errors.items()]
     (folder / "competence.json").write_text(json.dumps(
         {"evaluate_at": iterations if evaluate_at is None else evaluate_at, "sets": sets,
-         "answer": answer}))
-    lines = ["iteration,set,space,goal,error,module,tool"]
+         "answers": list(answers), "not_evaluated": list(not_evaluated)},
+        indent=2, sort_keys=True))
+    lines = ["iteration,set,space,goal,answer,error,module,tool"]
     for it in iterations:
         for s in sets:
-            for goal, error in enumerate(errors[s["name"]].get(it, [])):
-                module, tool = ("none", "") if it == 0 else ("mod3", "stick1")
-                lines.append(f"{it},{s['name']},{s['space']},{goal},{error!r},{module},{tool}")
+            for rule in s["answers"]:
+                for goal, error in enumerate(errors[s["name"]][rule].get(it, [])):
+                    module, tool = (("none", "") if it == 0 else ("mod3", "stick1")
+                                    if rule == "exploit" else ("dataset", ""))
+                    lines.append(f"{it},{s['name']},{s['space']},{goal},{rule},{error!r},"
+                                 f"{module},{tool}")
     (folder / "competence.csv").write_text("\n".join(lines) + "\n")
 
 
