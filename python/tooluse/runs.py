@@ -42,7 +42,7 @@ _SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
 # competence.csv (docs/run-outputs.md): written by runs that evaluated test
 # goals, absent from the others; its columns and their dtypes in Run.competence.
 _COMPETENCE_COLUMNS = {"iteration": "int", "set": "text", "space": "text", "goal": "int",
-                       "error": "real", "module": "text", "tool": "text"}
+                       "answer": "text", "error": "real", "module": "text", "tool": "text"}
 _DTYPES = {"int": np.int64, "real": np.float64, "text": object}
 
 
@@ -67,11 +67,12 @@ class Run:
 
     ``competence``: ``competence.csv``, the errors on test goals at each
     checkpoint of a run that evaluated them: iteration (int64), set, space
-    (str), goal (int64), error (float64, >= 0), module, tool (str; tool is
-    ``""`` where the hierarchy chose no producer); empty, with these
+    (str), goal (int64), answer (str: ``exploit`` or ``dataset``, the rule
+    that answered the goal), error (float64, >= 0), module, tool (str; tool
+    is ``""`` where the hierarchy chose no producer); empty, with these
     columns, when the run has no competence.csv. ``competence_config``:
-    ``competence.json`` (what was evaluated: evaluate_at, sets, answer), or
-    ``None``.
+    ``competence.json`` (what was evaluated: answers, evaluate_at, sets with
+    the rules each was answered by, not_evaluated), or ``None``.
     """
 
     path: Path

@@ -304,15 +304,20 @@ def test_compare_gives_the_report_s_tests(tmp_path):
         tooluse.compare(tmp_path / "s", reference="H1", pairs=[("H1", "H0-GB")])
 
 
-COMPETENCE_COLUMNS = ["iteration", "set", "space", "goal", "error", "module", "tool"]
+COMPETENCE_COLUMNS = ["iteration", "set", "space", "goal", "answer", "error", "module", "tool"]
+COMPETENCE_DTYPES = {"iteration": "int64", "set": "object", "space": "object", "goal": "int64",
+                     "answer": "object", "error": "float64", "module": "object",
+                     "tool": "object"}
 
 
 def with_competence(folder, rows: str, evaluation: dict | None = None):
     """competence.csv (its header, then `rows`) and competence.json into a run folder."""
     (folder / "competence.csv").write_text(",".join(COMPETENCE_COLUMNS) + "\n" + rows)
-    evaluation = evaluation or {"evaluate_at": [0, 50], "answer": "exploit", "sets": [
-        {"name": "object", "space": "object", "columns": ["sphere_x", "sphere_y"], "count": 2,
-         "fingerprint": "fnv1a64:25eb47add9dd50dc"}]}
+    evaluation = evaluation or {"answers": ["exploit", "dataset"], "evaluate_at": [0, 50],
+                                "not_evaluated": [], "sets": [
+        {"answers": ["exploit", "dataset"], "name": "object", "space": "object",
+         "columns": ["sphere_x", "sphere_y"], "count": 2, "description": "two goals",
+         "drawn": "uniform", "fingerprint": "fnv1a64:25eb47add9dd50dc"}]}
     (folder / "competence.json").write_text(json.dumps(evaluation))
     return evaluation
 
@@ -321,27 +326,26 @@ def test_competence_is_read_with_its_dtypes(tmp_path):
     run = tooluse.run("H0-MB", 50, 1, tmp_path / "r")
     # Errors written as integers are still float64; an empty tool is "", and a
     # set or module whose name pandas would take for a number or NA stays text.
-    evaluation = with_competence(run.path, "0,object,object,0,1,none,\n"
-                                           "0,object,object,1,0.25,none,\n"
-                                           "50,NA,object,0,0.5,mod3,stick1\n"
-                                           "50,1,object,1,0,flat,\n")
+    evaluation = with_competence(run.path, "0,object,object,0,exploit,1,none,\n"
+                                           "0,object,object,1,dataset,0.25,none,\n"
+                                           "50,NA,object,0,exploit,0.5,mod3,stick1\n"
+                                           "50,1,object,1,dataset,0,dataset,\n")
     run = tooluse.load_run(run.path)
     c = run.competence
     assert list(c.columns) == COMPETENCE_COLUMNS
-    assert dict(c.dtypes.astype(str)) == {"iteration": "int64", "set": "object",
-                                          "space": "object", "goal": "int64",
-                                          "error": "float64", "module": "object",
-                                          "tool": "object"}
+    assert dict(c.dtypes.astype(str)) == COMPETENCE_DTYPES
     assert c["iteration"].tolist() == [0, 0, 50, 50] and c["goal"].tolist() == [0, 1, 0, 1]
     assert c["error"].tolist() == [1.0, 0.25, 0.5, 0.0]
     assert c["set"].tolist() == ["object", "object", "NA", "1"]
-    assert c["module"].tolist() == ["none", "none", "mod3", "flat"]
+    assert c["answer"].tolist() == ["exploit", "dataset", "exploit", "dataset"]
+    assert c["module"].tolist() == ["none", "none", "mod3", "dataset"]
     assert c["tool"].tolist() == ["", "", "stick1", ""]
-    assert all(isinstance(v, str) for column in ("set", "space", "module", "tool")
+    assert all(isinstance(v, str) for column in ("set", "space", "answer", "module", "tool")
                for v in c[column])
     assert run.competence_config == evaluation
     # Every error a whole number (an exact hit): float64 all the same.
-    with_competence(run.path, "0,object,object,0,0,none,\n0,object,object,1,2,none,\n")
+    with_competence(run.path, "0,object,object,0,exploit,0,none,\n"
+                              "0,object,object,1,exploit,2,none,\n")
     assert tooluse.load_run(run.path).competence["error"].dtype == np.float64
 
 
@@ -350,10 +354,7 @@ def test_a_run_without_competence_has_an_empty_table_and_no_evaluation(tmp_path)
     assert run.competence_config is None
     c = run.competence
     assert c.empty and list(c.columns) == COMPETENCE_COLUMNS
-    assert dict(c.dtypes.astype(str)) == {"iteration": "int64", "set": "object",
-                                          "space": "object", "goal": "int64",
-                                          "error": "float64", "module": "object",
-                                          "tool": "object"}
+    assert dict(c.dtypes.astype(str)) == COMPETENCE_DTYPES
     # A header alone (a run evaluated at no checkpoint) reads the same.
     with_competence(run.path, "")
     c = tooluse.load_run(run.path).competence
@@ -362,27 +363,32 @@ def test_a_run_without_competence_has_an_empty_table_and_no_evaluation(tmp_path)
 
 
 @pytest.mark.parametrize("rows,match", [
-    ("0,object,object,0,0.5,none,,\n", r"competence.csv': line 2: more fields than the "
-                                        r"header's 7"),
-    ("0,object,object,0,0.5,none,\n0,object,object,1,0.5,none,,\n",
-     r"competence.csv': cannot read the table: Error tokenizing data. C error: Expected 7 "
-     r"fields in line 3, saw 8"),
-    ("0,object,object,0,abc,none,\n", r"competence.csv': column 'error' holds a value that is "
-                                      r"not a finite number \('abc'\)"),
-    ("0,object,object,0,inf,none,\n", r"competence.csv': column 'error' holds a value that is "
-                                      r"not a finite number \(inf\)"),
-    ("0,object,object,0.5,0.5,none,\n", r"competence.csv': column 'goal' holds a value that is "
-                                        r"not an integer \(0.5\)"),
-    ("0,object,object,0,0.5,none,\n0,object,object,1,-0.25,none,\n",
+    ("0,object,object,0,exploit,0.5,none,,\n", r"competence.csv': line 2: more fields than "
+                                                r"the header's 8"),
+    ("0,object,object,0,exploit,0.5,none,\n0,object,object,1,exploit,0.5,none,,\n",
+     r"competence.csv': cannot read the table: Error tokenizing data. C error: Expected 8 "
+     r"fields in line 3, saw 9"),
+    ("0,object,object,0,exploit,abc,none,\n", r"competence.csv': column 'error' holds a value "
+                                              r"that is not a finite number \('abc'\)"),
+    ("0,object,object,0,exploit,inf,none,\n", r"competence.csv': column 'error' holds a value "
+                                              r"that is not a finite number \(inf\)"),
+    ("0,object,object,0.5,exploit,0.5,none,\n", r"competence.csv': column 'goal' holds a value "
+                                                r"that is not an integer \(0.5\)"),
+    ("0,object,object,0,exploit,0.5,none,\n0,object,object,1,exploit,-0.25,none,\n",
      r"competence.csv': line 3: column 'error' holds a negative value \(-0.25\): an error is "
      r"a distance, >= 0"),
-], ids=["extra-field-first", "extra-field", "error-text", "error-inf", "goal-real", "error-negative"])
+], ids=["extra-field-first", "extra-field", "error-text", "error-inf", "goal-real",
+        "error-negative"])
 def test_a_damaged_competence_table_is_refused_by_name(tmp_path, rows, match):
     run = tooluse.run("H0-MB", 50, 1, tmp_path / "r")
     with_competence(run.path, rows)
     with pytest.raises(tooluse.InputError, match=match):
         tooluse.load_run(run.path)
-    (run.path / "competence.csv").write_text("iteration,set,space,goal,err,module,tool\n")
+    (run.path / "competence.csv").write_text("iteration,set,space,goal,answer,err,module,tool\n")
+    with pytest.raises(tooluse.InputError, match=r"competence.csv': unexpected header \["):
+        tooluse.load_run(run.path)
+    # The provisional format, without the answer column.
+    (run.path / "competence.csv").write_text("iteration,set,space,goal,error,module,tool\n")
     with pytest.raises(tooluse.InputError, match=r"competence.csv': unexpected header \["):
         tooluse.load_run(run.path)
     (run.path / "competence.csv").write_text(",".join(COMPETENCE_COLUMNS) + "\n")
