@@ -31,7 +31,9 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
              std::optional<std::string> neighbour_ties, std::optional<std::string> choice_ties,
              std::optional<std::string> motor_clip, std::optional<double> competence_floor,
              std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
-             bool log_samples, py::object progress) {
+             bool log_samples, std::optional<std::string> evaluate_at,
+             std::optional<std::string> goals, std::optional<std::string> answer,
+             py::object progress) {
   learning::RunOptions o;
   learning::TrialConfig& t = o.trial;
   t.condition = std::move(condition);
@@ -51,6 +53,22 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
   o.checkpoint_every = checkpoint_every;
   o.resume = resume;
   o.log_samples = log_samples;
+  // The words of the evaluation's messages, in its parameters' names.
+  const std::vector<PythonName> evaluation_names = {
+      {"--evaluate-at", "evaluate_at"}, {"--goals", "goals"}, {"--answer", "answer"}};
+  try {
+    if (evaluate_at) {
+      learning::EvaluationPlan plan;
+      plan.at = learning::parse_checkpoints(*evaluate_at, "--evaluate-at");
+      if (goals) plan.sets = learning::load_goal_sets(*goals);
+      if (answer) plan.rules = learning::parse_answer_rules(*answer);
+      o.evaluation = plan;
+    } else if (goals || answer) {
+      throw core::InputError(std::string(goals ? "--goals" : "--answer") + " needs --evaluate-at");
+    }
+  } catch (const core::InputError& e) {
+    throw core::InputError(in_python_terms(e.what(), evaluation_names));
+  }
   // Called about every 0.2 s from the runner's thread, without the GIL.
   o.progress = [&progress](std::int64_t done, std::int64_t total, double seconds) {
     py::gil_scoped_acquire gil;
@@ -70,6 +88,7 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
                                   : "competence_floor"},
                 {"--out", "out=" + py::repr(py::str(out)).cast<std::string>()},
                 {"--resume", "resume=True"}});
+  names.insert(names.end(), evaluation_names.begin(), evaluation_names.end());
   learning::RunResult r;
   try {
     py::gil_scoped_release release;
@@ -92,7 +111,8 @@ void bind_run(py::module_& m) {
         py::arg("profile"), py::arg("engine"), py::arg("contact"), py::arg("interest"),
         py::arg("learning_rule"), py::arg("neighbour_ties"), py::arg("choice_ties"),
         py::arg("motor_clip"), py::arg("competence_floor"), py::arg("measure_every"),
-        py::arg("checkpoint_every"), py::arg("resume"), py::arg("log_samples"), py::arg("progress"),
+        py::arg("checkpoint_every"), py::arg("resume"), py::arg("log_samples"), py::arg("evaluate_at"),
+        py::arg("goals"), py::arg("answer"), py::arg("progress"),
         "One trial into a run folder (see tooluse.run).");
 }
 

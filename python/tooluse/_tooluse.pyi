@@ -51,4 +51,5 @@ def run(condition: str, iterations: int, seed: int, out: str, profile: str, engi
         contact: Optional[str], interest: Optional[str], learning_rule: Optional[str],
         neighbour_ties: Optional[str], choice_ties: Optional[str], motor_clip: Optional[str],
         competence_floor: Optional[float], measure_every: int, checkpoint_every: int, resume: bool, log_samples: bool,
+        evaluate_at: Optional[str], goals: Optional[str], answer: Optional[str],
         progress: Optional[Callable[[int, int, float], None]]) -> dict[str, Any]: ...

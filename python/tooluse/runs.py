@@ -11,7 +11,7 @@ import os
 import tokenize
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Optional, Union
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 import pandas as pd
@@ -170,6 +170,9 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
         motor_clip: Optional[str] = None,
         competence_floor: Optional[float] = None, measure_every: int = 5000, checkpoint_every: int = 10000, resume: bool = False,
         log_samples: bool = False,
+        evaluate_at: Optional[Sequence[int]] = None,
+        goals: Optional[Sequence[Union[str, PathLike]]] = None,
+        answer: Optional[Sequence[str]] = None,
         progress: Optional[Callable[[int, int, float], None]] = None) -> Run:
     """One trial of ``condition`` into the folder ``out``, as ``tooluse run``, then
     :func:`load_run` of it.
@@ -187,6 +190,12 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
     exploration rows), ``checkpoint_every`` (iterations between resume
     snapshots; 0: none) and ``log_samples`` (also write samples.npy). The
     same arguments give the same files as the CLI, byte for byte.
+
+    ``evaluate_at`` (main iterations, ascending), ``goals`` (shipped goal
+    set names or files; default the shipped ones) and ``answer``
+    (``"exploit"``, ``"dataset"``) are ``--evaluate-at``, ``--goals`` and
+    ``--answer``: competence on test goals, in the returned run's
+    ``competence`` (docs/competence.md).
 
     ``progress(done, total, seconds)``, if given, is called about every
     0.2 s. The run releases the GIL; Ctrl-C stops it as a kill would (the
@@ -212,8 +221,31 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
                  _checks.optional_real("competence_floor", competence_floor),
                  _checks.integer("measure_every", measure_every, *wide),
                  _checks.integer("checkpoint_every", checkpoint_every, *wide),
-                 bool(resume), bool(log_samples), progress)
+                 bool(resume), bool(log_samples),
+                 _list_text("evaluate_at", evaluate_at, int), _list_text("goals", goals, None),
+                 _list_text("answer", answer, str), progress)
     return load_run(out)
+
+
+def _list_text(name: str, values: Optional[Sequence[Any]], kind: Any) -> Optional[str]:
+    """A list parameter as the CLI's comma-separated text (None: unset)."""
+    if values is None:
+        return None
+    if isinstance(values, (str, bytes, os.PathLike)) or not hasattr(values, "__iter__"):
+        values = [values]
+    texts = []
+    for v in values:
+        if kind is int and (isinstance(v, bool) or not isinstance(v, (int, np.integer))):
+            raise _tooluse.InputError(f"{name}: {v!r} is not a number of iterations")
+        if kind is str and not isinstance(v, str):
+            raise _tooluse.InputError(f"{name}: {v!r} is not a rule's name")
+        text = str(int(v)) if kind is int else os.fspath(v) if kind is None else v
+        if "," in text:
+            raise _tooluse.InputError(f"{name}: {text!r} holds a comma; give one name a value")
+        texts.append(text)
+    if not texts:
+        raise _tooluse.InputError(f"{name}: an empty list (None: no evaluation)")
+    return ",".join(texts)
 
 
 #: samples.npy's column names, one a line, beside it (docs/run-outputs.md).

@@ -395,3 +395,25 @@ def test_a_damaged_competence_table_is_refused_by_name(tmp_path, rows, match):
     (run.path / "competence.json").write_text("[1]")
     with pytest.raises(tooluse.InputError, match=r"competence.json': expected a JSON object"):
         tooluse.load_run(run.path)
+
+
+def test_run_evaluates_competence_as_the_cli(cli, tmp_path):
+    run = tooluse.run("H1", 1500, 4, tmp_path / "py", evaluate_at=[0, 700, 1500],
+                      goals=["object"], answer=["exploit", "dataset"])
+    cli_run(cli, tmp_path / "cli", "--condition", "H1", "--iterations", "1500", "--seed", "4",
+            "--evaluate-at", "0,700,1500", "--goals", "object", "--answer", "exploit,dataset")
+    for name in ("competence.csv", "competence.json", "exploration.csv"):
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    assert len(run.competence) == 3 * 2 * 1000
+    assert list(run.competence.answer.unique()) == ["exploit", "dataset"]
+    assert run.competence_config["evaluate_at"] == [0, 700, 1500]
+
+
+def test_run_refuses_a_bad_evaluation(tmp_path):
+    with pytest.raises(tooluse.InputError, match=r"evaluate_at: 5000 is beyond the run's 1000"):
+        tooluse.run("H1", 1000, 1, tmp_path / "a", evaluate_at=[0, 5000])
+    with pytest.raises(tooluse.InputError, match="goals: needs evaluate_at"):
+        tooluse.run("H1", 1000, 1, tmp_path / "b", goals=["object"])
+    with pytest.raises(tooluse.InputError, match="not a number of iterations"):
+        tooluse.run("H1", 1000, 1, tmp_path / "c", evaluate_at=[0.5])
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
