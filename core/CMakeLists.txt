@@ -2,12 +2,14 @@
 # output, the validating TOML reader.
 add_library(core STATIC
   atomic_file.cc
+  fingerprint.cc
   folder_lock.cc
   output_file.cc
   output_folder.cc
   huge_block.cc
   host.cc
   nearest_name.cc
+  number_text.cc
   subprocess.cc
   toml_canonical.cc
   toml_reader.cc

@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "core/error.h"
-#include "learning/experiment/run_writer.h"
+#include "core/number_text.h"
 
 namespace tooluse::learning {
 
@@ -193,7 +193,7 @@ void CompetenceEvaluation::write_csv(std::ostream& out) const {
     const std::string module =
         r.module < 0 ? "none" : exploit ? module_names_.at(r.module) : "dataset";
     out << r.iteration << ',' << s.goals->name << ',' << s.space.name << ',' << r.goal << ','
-        << to_string(r.rule) << ',' << format_number(r.error) << ',' << module << ','
+        << to_string(r.rule) << ',' << core::format_number(r.error) << ',' << module << ','
         << (r.tool >= 0 ? tool_names_.at(r.tool) : std::string()) << '\n';
   }
 }

@@ -6,10 +6,10 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/fingerprint.h"
 #include "core/nearest_name.h"
+#include "core/number_text.h"
 #include "core/toml_reader.h"
-#include "learning/experiment/checkpoint.h"
-#include "learning/experiment/run_writer.h"
 #include "learning/models/random.h"
 #include "sim/profile.h"
 
@@ -114,10 +114,10 @@ std::string fingerprint_of(const TestGoalSet& s) {
   for (const std::string& c : s.columns) text += c + ",";
   text += "\n";
   for (const auto& p : s.points) {
-    for (double v : p) text += format_number(v) + ",";
+    for (double v : p) text += core::format_number(v) + ",";
     text += "\n";
   }
-  return fingerprint(text);
+  return core::fingerprint(text);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/fingerprint.h"
 #include "learning/experiment/trial.h"
 
 namespace tooluse::learning {
@@ -65,11 +66,10 @@ class Checkpoint {
 // what it held. The snapshot records it; a finished run, its fnv1a.
 std::string profile_values(const Trial& trial);
 
-// FNV-1a, 64 bits, continued from `h`.
-std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull);
-// "fnv1a64:<16 hex digits>" of a text: the fingerprints a run records (of
-// its profile's values, of its condition).
-std::string fingerprint(std::string_view text);
+// FNV-1a and the fingerprints a run records (of its profile's values, of
+// its condition): core/fingerprint.h.
+using core::fingerprint;
+using core::fnv1a;
 
 // The dataset log's hash (checkpoint format 3), continued from `h`: FNV-1a's
 // step on 8-byte words, each followed by a shift that carries its high bits

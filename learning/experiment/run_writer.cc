@@ -1,17 +1,11 @@
 #include "learning/experiment/run_writer.h"
 
-#include <charconv>
 #include <ostream>
 
 #include "core/atomic_file.h"
 
 namespace tooluse::learning {
 
-std::string format_number(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 namespace {
 

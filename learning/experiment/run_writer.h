@@ -7,12 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/number_text.h"
+
 #include "learning/experiment/trial.h"
 
 namespace tooluse::learning {
 
-// Shortest text that reads back to the same double ("0.1", "1e-05", "3").
-std::string format_number(double v);
+// Shortest text that reads back to the same double: core/number_text.h.
+using core::format_number;
 
 // exploration.csv, behaviours.csv, interests.csv, babbling.csv,
 // tool_choices.csv, sphere_positions.csv.
