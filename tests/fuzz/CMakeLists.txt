@@ -2,7 +2,7 @@
 # Built only with -DTOOLUSE_FUZZ=ON by clang, the whole tree then compiled
 # with -fsanitize=fuzzer-no-link,address,undefined (scripts/fuzz does it).
 set(TOOLUSE_FUZZ_TARGETS
-  profile_toml style_toml architecture condition motor_csv render_values checkpoint sweep_json
+  profile_toml style_toml architecture condition motor_csv render_values checkpoint sweep_json goal_set
   CACHE INTERNAL "the fuzz targets")
 foreach(target ${TOOLUSE_FUZZ_TARGETS})
   add_executable(${target}_fuzz ${target}_fuzz.cc)
