@@ -21,6 +21,7 @@ evaluated at checkpoints without the comparison's is left out of it, named."""
 from __future__ import annotations
 
 import json
+import textwrap
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -543,7 +544,9 @@ def figure(curves: pd.DataFrame, units: list[Unit], path: Path, title: str) -> N
                 ax.set_ylabel("median error (lower is better)")
                 ax.tick_params(labelleft=True)
     max(fig.axes, key=lambda ax: len(ax.get_lines())).legend(loc="best", fontsize=8)
-    fig.suptitle(title, fontsize=10)
+    # Wrapped to the figure's width: a single column (one rule) is narrower
+    # than a setting's label.
+    fig.suptitle(textwrap.fill(title, width=int(13 * 4.4 * len(rules))), fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
