@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <system_error>
 
 #include "core/error.h"
 #include "core/toml_reader.h"
@@ -134,9 +135,13 @@ Style load_style(const std::string& path) {
       view.fail("antialias", "expected a width in pixels in 0..4");
     }
     style.font = view.string("font");
-    if (!std::filesystem::is_regular_file(style.font)) {
-      view.fail("font", "no such font file '" + style.font +
-                            "' (Debian: apt-get install fonts-dejavu-core)");
+    // The non-throwing form: a name the system cannot even look up (too
+    // long, a component too long) is a bad value, not an internal error.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(style.font, ec)) {
+      view.fail("font", "no such font file '" + style.font + "'" +
+                            (ec ? " (" + ec.message() + ")" : "") +
+                            " (Debian: apt-get install fonts-dejavu-core)");
     }
     view.finish();
   }

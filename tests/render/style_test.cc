@@ -88,6 +88,11 @@ TEST(Style, BadValuesAreErrors) {
       std::string::npos);
   EXPECT_NE(error_of(variant("DejaVuSans.ttf", "NoSuchFont.ttf")).find("no such font"),
             std::string::npos);
+  // A name too long to look up (found by the style_toml fuzz target): the
+  // same error, not an exception of the file system library.
+  EXPECT_NE(error_of(variant("DejaVuSans.ttf", std::string(5000, 'O') + ".ttf"))
+                .find("no such font file"),
+            std::string::npos);
 }
 
 TEST(Style, MissingFileIsAnError) {
