@@ -122,15 +122,6 @@ bool finished_by_an_earlier_tooluse(const nlohmann::json& old, const nlohmann::j
   return true;
 }
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw core::InputError("cannot read '" + p.string() + "'");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError("'" + p.string() + "' is not valid JSON: " + e.what());
-  }
-}
 
 // Empty but for the lock file a killed run leaves behind.
 bool empty_folder(const fs::path& p) { return core::FolderLock::holds_only_a_lock_file(p); }

@@ -32,15 +32,6 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-nlohmann::json read_config(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw core::InputError("cannot read '" + p.string() + "'");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError("'" + p.string() + "' is not valid JSON: " + e.what());
-  }
-}
 
 // A file tooluse wrote as competence output (so that it may be replaced).
 bool ours_csv(const fs::path& p) {
@@ -51,7 +42,7 @@ bool ours_csv(const fs::path& p) {
 }
 bool ours_json(const fs::path& p) {
   try {
-    const nlohmann::json j = read_config(p);
+    const nlohmann::json j = read_json(p);
     return j.is_object() && j.contains("evaluate_at") && j.contains("sets");
   } catch (const core::InputError&) {
     return false;
@@ -108,7 +99,7 @@ bool competence_written(const CompetenceEvaluation& evaluation, const fs::path& 
   const fs::path json = competence_json_path(csv);
   if (!fs::is_regular_file(csv) || !fs::is_regular_file(json) || !ours_csv(csv)) return false;
   try {
-    return read_config(json) == evaluation.describe();
+    return read_json(json) == evaluation.describe();
   } catch (const core::InputError&) {
     return false;
   }
@@ -172,7 +163,7 @@ RunEvaluationResult evaluate_run(const RunEvaluationOptions& options) {
                            "' is unfinished (no provenance.json, or its .checkpoint is still "
                            "there): finish it with tooluse run --resume, then evaluate it");
   }
-  const nlohmann::json config = read_config(config_path);
+  const nlohmann::json config = read_json(config_path);
   const TrialConfig trial_config =
       trial_config_of(config, config_path, options.profile, options.condition);
   // A user's profile is recorded by name, a condition file by the path it

@@ -1,8 +1,10 @@
 #include "learning/experiment/run_writer.h"
 
+#include <fstream>
 #include <ostream>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace tooluse::learning {
 
@@ -96,6 +98,16 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
         << format_number(row.y) << ',' << row.box << '\n';
     }
     file.commit();
+  }
+}
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) throw core::InputError("cannot read '" + p.string() + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError("'" + p.string() + "' is not valid JSON: " + e.what());
   }
 }
 

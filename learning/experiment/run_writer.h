@@ -21,5 +21,8 @@ using core::format_number;
 void write_tables(const Trial& trial, const std::filesystem::path& dir);
 // Pretty JSON with a final newline (deterministic: keys sorted).
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+// A JSON file of a run folder; InputError naming it when it cannot be read
+// or is not JSON.
+nlohmann::json read_json(const std::filesystem::path& path);
 
 }  // namespace tooluse::learning
