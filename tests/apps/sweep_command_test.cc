@@ -234,8 +234,9 @@ TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(result_files(out), result_files(reference));
     // Its progress counted this process's iterations only: no time left of
-    // 0 before the end (what a rate of nothing gave), no rate above the
-    // trials' own.
+    // 0 while iterations remain (what a rate of nothing gave), no rate above
+    // the trials' own. (When the second trial has made all its iterations as
+    // the first ends, 0 left is the truth.)
     double fastest = 0;
     for (const char* t : {"H1/trial-00", "H1/trial-01"}) {
       const auto p = nlohmann::json::parse(slurp((out / t / "provenance.json").string()));
@@ -243,17 +244,17 @@ TEST(SweepCommand, InterruptedOrTerminatedThenResumedGivesTheSameFiles) {
     }
     std::istringstream lines(r.err);
     const std::regex progress(
-        R"(sweep: (\d)/2 trials ended .* iterations, (- it/s|(\d+) it/s), (.*) left)");
+        R"(sweep: (\d)/2 trials ended .* (\d+)/(\d+) iterations, (- it/s|(\d+) it/s), (.*) left)");
     int seen = 0;
     for (std::string line; std::getline(lines, line);) {
       std::smatch m;
       if (!std::regex_search(line, m, progress)) continue;
       ++seen;
-      if (m[1] != "2") {
-        EXPECT_NE(m[4], "0.0s") << r.err;
+      if (m[1] != "2" && m[2] != m[3]) {
+        EXPECT_NE(m[6], "0.0s") << r.err;
       }
-      if (m[3].matched) {
-        EXPECT_LT(std::stod(m[3]), 2.5 * fastest) << line << "\n" << r.err;
+      if (m[5].matched) {
+        EXPECT_LT(std::stod(m[5]), 2.5 * fastest) << line << "\n" << r.err;
       }
     }
     EXPECT_GT(seen, 0) << r.err;
