@@ -1,6 +1,7 @@
 // `tooluse execute`: motor vectors in (CSV), sensory vectors out (CSV).
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -27,6 +28,7 @@ struct ExecuteOptions {
   std::string output;  // empty: stdout
   bool final_state = false;
   bool header = false;
+  std::uint64_t seed = 0;
 };
 
 void write_header(std::ostream& out, const sim::Environment& env, bool final_state) {
@@ -36,7 +38,7 @@ void write_header(std::ostream& out, const sim::Environment& env, bool final_sta
     first = false;
   }
   if (final_state) {
-    for (std::string_view name : sim::final_state_column_names()) out << "," << name;
+    for (const std::string& name : env.final_column_names()) out << "," << name;
   }
   out << "\n";
 }
@@ -68,7 +70,7 @@ bool written_by_execute(const std::filesystem::path& path, const sim::Environmen
     start = comma + 1;
   }
   const std::size_t dims = static_cast<std::size_t>(env.layout().dims());
-  return fields == dims || fields == dims + sim::final_state_column_names().size();
+  return fields == dims || fields == dims + env.final_column_names().size();
 }
 
 // Executes every row and writes its outcome line to `out`, a chunk of about
@@ -90,7 +92,7 @@ void write_outcomes(std::ostream& out, sim::Environment& env, const std::vector<
       first = false;
     }
     if (final_state) {
-      for (double v : sim::final_state_columns(outcome.final)) {
+      for (double v : env.final_columns(outcome)) {
         text += ',';
         append_number(text, v);
       }
@@ -110,6 +112,7 @@ void write_outcomes(std::ostream& out, sim::Environment& env, const std::vector<
 
 void run_execute(const ExecuteOptions& o) {
   sim::Environment env = o.environment.make();
+  env.seed(o.seed);
   std::vector<MotorRow> rows;
   if (o.input.empty()) {
     rows = read_motor_rows(std::cin, "<stdin>", env.motor_dims());
@@ -151,12 +154,14 @@ void add_execute_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("execute", "Execute motor vectors, print their sensory vectors (CSV)");
   cmd->footer(
-      "Input: CSV, one motor vector (12 numbers in [-1,1]) a line; '#' comments and blank\n"
-      "lines allowed, and as the first line the motor header m0,m1,...,m11 (the motor\n"
-      "columns' names in samples.columns.txt). Output: one CSV line of 25 numbers (17\n"
-      "significant digits) per movement, in the order of the README (hand x, y, gripper at the\n"
-      "3 sample steps, stick 1 and 2 far ends, sphere x, y, box id, distance to the nearest\n"
-      "box; --header names them). A malformed line stops the command with its line number;\n"
+      "Input: CSV, one motor vector (12 numbers in [-1,1] in the built-in profiles) a line;\n"
+      "'#' comments and blank lines allowed, and as the first line the motor header\n"
+      "m0,m1,...,m11 (the motor columns' names in samples.columns.txt). Output: one CSV line\n"
+      "of the sensory vector (17 significant digits) per movement: under paper and\n"
+      "cogsci2016 25 numbers (hand x, y, gripper at the 3 sample steps, stick 1 and 2 far\n"
+      "ends, sphere x, y, box id, distance to the nearest box), under another scene its\n"
+      "elements' (docs/scenes.md); --header names them. A malformed line stops the command\n"
+      "with its line number;\n"
       "--output is then not created. --output replaces only a file execute wrote (it\n"
       "writes into a device or FIFO).\n"
       "Example: tooluse execute --profile cogsci2016 --final-state < moves.csv");
@@ -164,8 +169,12 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--input", options->input, "motor vectors CSV file (default: stdin)");
   cmd->add_option("--output", options->output, "output CSV file (default: stdout)");
   cmd->add_flag("--final-state", options->final_state,
-                "append the 10 final-state columns: hand x,y, stick 1 far end x,y, stick 2 far "
-                "end x,y, sphere x,y, held (0 none, 1, 2, 3 both), box id");
+                "append the final-state columns: hand x,y, each stick's far end x,y, each "
+                "object's x,y, held (bit i: stick i+1; 0 none, 1, 2, 3 both), box id (if boxes)");
+  cmd->add_option("--seed", options->seed,
+                  "seed of the scene's random draws (distractors' walks, noise options); the "
+                  "movements of one command go on along one stream. No effect in a scene that "
+                  "draws nothing (paper, cogsci2016)");
   cmd->add_flag("--header", options->header, "write a header line with the column names");
   cmd->callback([options] { run_execute(*options); });
 }

@@ -32,6 +32,8 @@
 #include "render/png_reader.h"
 #include "render/png_writer.h"
 #include "render/scene_builder.h"
+#include "render/scene_drawing.h"
+#include "sim/scene_engine.h"
 #include "render/style.h"
 #include "render/view.h"
 
@@ -254,13 +256,39 @@ void run_render(const RenderOptions& o) {
                                                 "a PNG written by tooluse render");
   }
 
+  const std::string head = render::caption_head(env.profile().name, env.engine(), env.contact());
+  if (!env.profile().scene.classic) {
+    // Any other scene: its frames, drawn by SceneDrawing.
+    const sim::SceneDef& scene = env.profile().scene;
+    const std::vector<sim::SceneFrame> frames =
+        motor ? env.execute(*motor, /*record_states=*/true).frames
+              : std::vector<sim::SceneFrame>{sim::scene_rest_frame(scene)};
+    render::PictureSpec spec;
+    spec.caption = !o.no_caption;
+    const render::SceneDrawing drawing(scene, style);
+    render::Painter painter(render::process_context(), style);
+    if (!o.frames.empty()) {
+      for (int t = 0; t < steps; ++t) {
+        spec.state = t + 1;
+        const render::DrawList list = render::scene_picture(drawing, frames, spec, view.box(), head);
+        render::save_png(painter.paint(list, view), staging->stage(frame_name(t)), png_options());
+      }
+      staging->commit();
+      return;
+    }
+    if (snapshot) spec.snapshots = o.snapshots;
+    spec.state = shown;
+    const render::DrawList list = render::scene_picture(drawing, frames, spec, view.box(), head);
+    render::write_png(painter.paint(list, view), output->stream(), o.output, png_options());
+    output->commit();
+    return;
+  }
   std::vector<sim::SceneState> states;
   if (motor) {
     states = env.execute(*motor, /*record_states=*/true).states;
   } else {
     states = {sim::rest_state(def)};
   }
-  const std::string head = render::caption_head(env.profile().name, env.engine(), env.contact());
   render::PictureSpec spec;
   spec.caption = !o.no_caption;
   const render::SceneBuilder builder(def, style);

@@ -155,6 +155,23 @@ std::vector<double> TableReader::numbers(std::string_view key, std::size_t count
   return out;
 }
 
+std::vector<std::string> TableReader::strings(std::string_view key, bool allow_empty) {
+  const toml::node& n = require(key);
+  if (n.is_string()) return {n.value<std::string>().value()};
+  const toml::array* a = n.as_array();
+  if (!a) fail(key, "expected a string or an array of strings, found " + type_name(n));
+  if (a->empty() && !allow_empty) fail(key, "expected a non-empty array");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_string()) {
+      fail(key, "element " + std::to_string(i) + " is " + type_name(e) + ", expected a string");
+    }
+    out.push_back(e.value<std::string>().value());
+  }
+  return out;
+}
+
 std::vector<std::int64_t> TableReader::integers(std::string_view key, std::size_t count) {
   const toml::node& n = require(key);
   const toml::array* a = n.as_array();

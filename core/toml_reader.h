@@ -37,6 +37,8 @@ class TableReader {
   // An array of numbers; `count` = 0 accepts any non-empty length.
   std::vector<double> numbers(std::string_view key, std::size_t count = 0);
   std::vector<std::int64_t> integers(std::string_view key, std::size_t count = 0);
+  // A string, or an array of strings (`allow_empty`: [] too).
+  std::vector<std::string> strings(std::string_view key, bool allow_empty = false);
   // An array of arrays of `width` numbers each ([[x, y], ...]).
   std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t width);
   TableReader table(std::string_view key);

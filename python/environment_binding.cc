@@ -109,7 +109,7 @@ class PyEnvironment {
     const std::span<const double> motor(m.data(), static_cast<std::size_t>(m.size()));
     apps::check_motor_values(motor, "m", dims);
     py::array_t<double> sensory(env_.layout().dims());
-    py::array_t<double> final(sim::kFinalStateColumns);
+    py::array_t<double> final(final_dims());
     double* sp = sensory.mutable_data();
     double* fp = final.mutable_data();
     {
@@ -143,7 +143,8 @@ class PyEnvironment {
     }
     const py::ssize_t s = env_.layout().dims();
     py::array_t<double> sensory({n, s});
-    py::array_t<double> final({n, static_cast<py::ssize_t>(sim::kFinalStateColumns)});
+    const py::ssize_t f = final_dims();
+    py::array_t<double> final({n, f});
     double* sp = sensory.mutable_data();
     double* fp = final.mutable_data();
     {
@@ -152,7 +153,7 @@ class PyEnvironment {
       for (py::ssize_t i = 0; i < n; ++i) {
         env_.execute(std::span<const double>(in + i * dims, static_cast<std::size_t>(dims)), false,
                      outcome_);
-        copy_outcome(outcome_, sp + i * s, fp + i * sim::kFinalStateColumns);
+        copy_outcome(outcome_, sp + i * s, fp + i * f);
       }
     }
     return py::make_tuple(std::move(sensory), std::move(final));
@@ -221,7 +222,7 @@ class PyEnvironment {
   }
   py::list final_names() const {
     py::list names;
-    for (std::string_view n : sim::final_state_column_names()) names.append(std::string(n));
+    for (const std::string& n : env_.final_column_names()) names.append(n);
     return names;
   }
   py::dict spaces() const {
@@ -243,8 +244,15 @@ class PyEnvironment {
   const sim::Environment& environment() const { return env_; }
 
  private:
-  static void copy_outcome(const sim::Outcome& o, double* sensory, double* final) {
+  py::ssize_t final_dims() const {
+    return static_cast<py::ssize_t>(env_.final_column_names().size());
+  }
+  void copy_outcome(const sim::Outcome& o, double* sensory, double* final) const {
     std::memcpy(sensory, o.sensory.data(), o.sensory.size() * sizeof(double));
+    if (!env_.profile().scene.classic) {
+      std::memcpy(final, o.final_columns.data(), o.final_columns.size() * sizeof(double));
+      return;
+    }
     const auto columns = sim::final_state_columns(o.final);
     std::memcpy(final, columns.data(), columns.size() * sizeof(double));
   }

@@ -24,6 +24,7 @@ add_library(render STATIC
   view.cc
   style.cc
   scene_builder.cc
+  scene_drawing.cc
   caption.cc
   picture.cc
   osmesa_context.cc

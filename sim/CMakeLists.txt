@@ -5,6 +5,8 @@ add_library(sim STATIC
   box2d_settings.cc
   dmp.cc
   kinematics.cc
+  scene.cc
+  scene_engine.cc
   sensory.cc
   outcome.cc
   motor_columns.cc

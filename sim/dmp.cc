@@ -53,6 +53,35 @@ CommandTrajectory Dmp::rollout(std::span<const double> motor) const {
   return out;
 }
 
+void Dmp::rollout_flat(std::span<const double> motor, std::vector<double>& out) const {
+  const int n = def_.basis_per_dof;
+  const int dofs = def_.dofs;
+  out.resize(static_cast<std::size_t>(def_.steps) * dofs);
+  std::vector<double> goal(dofs, 0.0), w(static_cast<std::size_t>(dofs) * n), y(dofs, 0.0),
+      v(dofs, 0.0);
+  for (int d = 0; d < dofs; ++d) {
+    for (int b = 0; b < n; ++b) {
+      w[d * n + b] = std::clamp(motor[d * n + b], -1.0, 1.0) * def_.weight_scale;
+    }
+    if (def_.goal_in_motor) goal[d] = std::clamp(motor[n * dofs + d], -1.0, 1.0);
+  }
+  const double y0 = 0.0;
+  for (int k = 0; k < def_.steps; ++k) {
+    const double x = phases_[k];
+    const double* psi = &psi_[static_cast<std::size_t>(k) * n];
+    for (int d = 0; d < dofs; ++d) {
+      double weighted = 0;
+      for (int b = 0; b < n; ++b) weighted += psi[b] * w[d * n + b];
+      double front = goal[d] == y0 ? x : x * (goal[d] - y0);
+      double f = front * weighted / psi_sum_[k];
+      double a = def_.alpha_y * (def_.beta_y * (goal[d] - y[d]) - v[d]) + f;
+      v[d] = v[d] + a / def_.tau * def_.dt;
+      y[d] = y[d] + v[d] / def_.tau * def_.dt;
+      out[static_cast<std::size_t>(k) * dofs + d] = y[d];
+    }
+  }
+}
+
 void Dmp::rollout(std::span<const double> motor, CommandTrajectory& out) const {
   const int n = def_.basis_per_dof;
   out.resize(def_.steps);

@@ -20,8 +20,12 @@ class Dmp {
 
   // Motor vector (motor_dims values, clipped to [-1,1] here) -> `steps` rows,
   // not clipped (the arm clips). The caller has checked length and finiteness.
+  // The classic arm's four DOFs (def().dofs == kDofs).
   CommandTrajectory rollout(std::span<const double> motor) const;
   void rollout(std::span<const double> motor, CommandTrajectory& out) const;
+  // Any number of DOFs: out[k * dofs + d] is DOF d at step k. The same
+  // arithmetic as rollout(), in the same order, so the two agree bit for bit.
+  void rollout_flat(std::span<const double> motor, std::vector<double>& out) const;
 
   const DmpDef& def() const { return def_; }
   const std::vector<double>& centres() const { return centres_; }

@@ -7,6 +7,7 @@
 #include "core/toml_reader.h"
 #include "sim/analytic_engine.h"
 #include "sim/box2d_engine.h"
+#include "sim/scene_engine.h"
 
 namespace tooluse::sim {
 
@@ -32,8 +33,17 @@ Environment::Environment(std::shared_ptr<const Profile> profile, EngineKind engi
     : profile_(std::move(profile)),
       kind_(engine),
       contact_(contact),
-      layout_(profile_->environment),
+      layout_(profile_->scene),
       dmp_(profile_->environment.dmp) {
+  if (!profile_->scene.classic) {
+    if (kind_ != EngineKind::analytic || contact_) {
+      throw InputError("profile '" + profile_->name +
+                       "': the box2d engine runs the classic scene only ([environment.sphere], "
+                       "two sticks); this scene runs on --engine analytic");
+    }
+    scene_engine_ = std::make_unique<SceneEngine>(profile_->scene, profile_->environment.dmp.steps);
+    return;
+  }
   if (kind_ == EngineKind::analytic) {
     if (contact_) {
       throw InputError("the analytic engine has no contact mode (got '" +
@@ -62,6 +72,10 @@ Environment& Environment::operator=(Environment&&) noexcept = default;
 
 CommandTrajectory Environment::commands(std::span<const double> motor) const {
   validate_motor(motor, motor_dims());
+  if (profile_->environment.dmp.dofs != kDofs) {
+    throw InputError("the command trajectory of a 4-DOF arm was asked; this arm has " +
+                     std::to_string(profile_->environment.dmp.dofs) + " DOFs");
+  }
   return dmp_.rollout(motor);
 }
 
@@ -73,6 +87,11 @@ Outcome Environment::execute(std::span<const double> motor, bool record_states) 
 
 void Environment::execute(std::span<const double> motor, bool record_states, Outcome& out) {
   validate_motor(motor, motor_dims());
+  if (scene_engine_) {
+    dmp_.rollout_flat(motor, flat_);
+    scene_engine_->run(flat_, record_states, out);
+    return;
+  }
   dmp_.rollout(motor, scratch_);
   engine_->run(scratch_, record_states, out);
 }
@@ -92,8 +111,42 @@ Outcome Environment::execute_commands(const CommandTrajectory& commands, bool re
     }
   }
   Outcome out;
+  if (scene_engine_) {
+    if (profile_->environment.dmp.dofs != kDofs) {
+      throw InputError("a command trajectory has 4 columns; this arm has " +
+                       std::to_string(profile_->environment.dmp.dofs) + " DOFs");
+    }
+    std::vector<double> flat;
+    for (const CommandRow& row : commands) flat.insert(flat.end(), row.begin(), row.end());
+    scene_engine_->run(flat, record_states, out);
+    return out;
+  }
   engine_->run(commands, record_states, out);
   return out;
+}
+
+std::vector<std::string> Environment::final_column_names() const {
+  if (scene_engine_) return scene_final_column_names(profile_->scene);
+  const auto& names = final_state_column_names();
+  return {names.begin(), names.end()};
+}
+
+std::vector<double> Environment::final_columns(const Outcome& out) const {
+  if (scene_engine_) return out.final_columns;
+  const auto c = final_state_columns(out.final);
+  return {c.begin(), c.end()};
+}
+
+void Environment::seed(std::uint64_t seed) {
+  if (scene_engine_) scene_engine_->seed(seed);
+}
+
+std::string Environment::random_state() const {
+  return scene_engine_ ? scene_engine_->random_state() : std::string();
+}
+
+void Environment::set_random_state(const std::string& state) {
+  if (scene_engine_) scene_engine_->set_random_state(state);
 }
 
 }  // namespace tooluse::sim

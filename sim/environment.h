@@ -1,11 +1,13 @@
 #pragma once
 // The Box2D-free face of the simulator: motor vector in, outcome out.
 // One Environment per thread (an engine keeps scratch state and a world).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/dmp.h"
 #include "sim/engine_kind.h"
@@ -20,6 +22,7 @@ namespace tooluse::sim {
 void validate_motor(std::span<const double> motor, int dims);
 
 class Engine;
+class SceneEngine;
 
 class Environment {
  public:
@@ -39,7 +42,20 @@ class Environment {
   // It must have exactly `steps` rows of finite values.
   Outcome execute_commands(const CommandTrajectory& commands, bool record_states = false);
 
-  CommandTrajectory commands(std::span<const double> motor) const;  // the DMP rollout
+  CommandTrajectory commands(std::span<const double> motor) const;  // the DMP rollout (4 DOFs)
+
+  // The names of the final-state columns and their values in `out`: the
+  // classic scene's ten, or another scene's (scene_final_column_names).
+  std::vector<std::string> final_column_names() const;
+  std::vector<double> final_columns(const Outcome& out) const;
+
+  // A scene that draws (a random walk, a noisy stick, sensory noise) draws
+  // from this stream: the same seed gives the same outcomes. Executions go on
+  // along it; its state saves to text and back. No-ops in a scene without
+  // draws.
+  void seed(std::uint64_t seed);
+  std::string random_state() const;
+  void set_random_state(const std::string& state);
   const Profile& profile() const { return *profile_; }
   std::shared_ptr<const Profile> shared_profile() const { return profile_; }
   const SensoryLayout& layout() const { return layout_; }
@@ -53,8 +69,10 @@ class Environment {
   std::optional<ContactMode> contact_;
   SensoryLayout layout_;
   Dmp dmp_;
-  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<Engine> engine_;             // the classic scene
+  std::unique_ptr<SceneEngine> scene_engine_;  // any other
   CommandTrajectory scratch_;
+  std::vector<double> flat_;
 };
 
 }  // namespace tooluse::sim

@@ -35,10 +35,32 @@ struct FinalState {
 };
 inline constexpr int kFinalStateColumns = 10;
 
+// A stick at one instant, in any scene.
+struct StickFrame {
+  Vec2 handle;
+  double angle = 0;  // units of pi
+  Vec2 end;          // its far end
+  Vec2 bend;         // where it is bent (its far end if straight)
+  bool held = false;
+};
+
+// Any scene at one instant (the scene engine's; the classic engines fill
+// SceneState).
+struct SceneFrame {
+  std::vector<Vec2> arm;  // base, each joint, the hand
+  double gripper = 0;     // +1 open, -1 closed, 0 before step 0
+  std::vector<StickFrame> sticks;
+  std::vector<Vec2> objects;
+};
+
 struct Outcome {
-  std::vector<double> sensory;  // the clipped sensory vector (25 values)
-  FinalState final;
-  std::vector<SceneState> states;  // empty, or the rest state then one per step
+  std::vector<double> sensory;  // the clipped sensory vector (25 values in the classic scene)
+  FinalState final;             // the classic scene's
+  std::vector<SceneState> states;  // empty, or the rest state then one per step (classic)
+  // Any other scene's: its final-state columns (scene_final_column_names)
+  // and, on request, its frames (the rest, then one per step).
+  std::vector<double> final_columns;
+  std::vector<SceneFrame> frames;
 };
 
 // The scene before step 0, as the profile describes it.

@@ -182,6 +182,15 @@ std::shared_ptr<const Profile> parse_profile(std::shared_ptr<const toml::table> 
 
   EnvironmentDef& e = p->environment;
   e.dmp = read_dmp(env.table("dmp"));
+  if (!env.has("sphere")) {
+    // A scene of its own (docs/scenes.md): run by the scene engine. The
+    // classic shorthand below ([environment.sphere], exactly two sticks and
+    // a 3-link arm) is the 2016 study's scene, run by the classic engines.
+    p->scene = read_scene(env, e.dmp);
+    if (env.has("box2d")) e.box2d = read_box2d_settings(env.table("box2d"));
+    env.finish();
+    return p;
+  }
   {
     TableReader arm = env.table("arm");
     e.arm = read_arm(arm, e.grasp_tolerance);
@@ -204,6 +213,7 @@ std::shared_ptr<const Profile> parse_profile(std::shared_ptr<const toml::table> 
   }
   e.sensory = read_sensory(env.table("sensory"), e.dmp.steps);
   e.box2d = read_box2d_settings(env.table("box2d"));
+  p->scene = scene_of_classic(e);
   env.finish();
   return p;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/box2d_settings.h"
+#include "sim/scene.h"
 #include "sim/vec2.h"
 
 namespace tooluse::sim {
@@ -22,14 +23,17 @@ inline constexpr int kSticks = 2;
 struct DmpDef {
   int basis_per_dof = 3;       // n Gaussian basis functions per DOF
   double weight_scale = 200;   // motor value in [-1,1] -> basis weight
-  bool goal_in_motor = false;  // true: m[n*kDofs + d] is the (unscaled) goal of DOF d
+  bool goal_in_motor = false;  // true: m[n*dofs + d] is the (unscaled) goal of DOF d
   double alpha_y = 25;
   double beta_y = 6.25;
   double alpha_x = 1;
   double tau = 1;
   double dt = 0.04;
   int steps = 50;  // output rows
-  int motor_dims() const { return basis_per_dof * kDofs + (goal_in_motor ? kDofs : 0); }
+  // Degrees of freedom: the arm's joints, then its gripper if it has one.
+  // Four in the classic scene; a scene file's arm sets it.
+  int dofs = kDofs;
+  int motor_dims() const { return basis_per_dof * dofs + (goal_in_motor ? dofs : 0); }
 };
 
 struct ArmDef {
@@ -82,7 +86,11 @@ struct EnvironmentDef {
 struct Profile {
   std::string name;    // file stem: "paper", "cogsci2016", ...
   std::string source;  // the file it was read from
+  // The classic scene's numbers (only the DMP's in another scene, which
+  // the classic engines do not run).
   EnvironmentDef environment;
+  // The scene as data: every profile's (the classic one's from scene_of_classic).
+  SceneDef scene;
   std::shared_ptr<const toml::table> document;  // the whole file, for [learning]
   const toml::table& learning() const;          // the [learning] table
 };

@@ -4,42 +4,68 @@
 #include <iterator>
 
 #include "core/error.h"
+#include "sim/scene.h"
 
 namespace tooluse::sim {
 
-SensoryLayout::SensoryLayout(const EnvironmentDef& env) {
-  const SensoryDef& s = env.sensory;
+SensoryLayout::SensoryLayout(const EnvironmentDef& env) : SensoryLayout(scene_of_classic(env)) {}
+
+SensoryLayout::SensoryLayout(const SceneDef& scene) {
+  const SceneSensory& s = scene.sensory;
   const int k = static_cast<int>(s.sample_steps.size());
   samples_ = k;
-  // In the order of the Channel enumeration, which column() relies on.
-  struct ChannelDef {
-    const char* name;
-    Interval bounds;
-  };
-  const ChannelDef channels[] = {{"hand_x", s.hand},      {"hand_y", s.hand},
-                                 {"gripper", s.gripper},  {"stick1_x", s.stick_x},
-                                 {"stick1_y", s.stick_y}, {"stick2_x", s.stick_x},
-                                 {"stick2_y", s.stick_y}};
-  static_assert(std::size(channels) == static_cast<std::size_t>(Channel::stick2_y) + 1);
-  for (const ChannelDef& c : channels) {
+  auto sampled = [&](const std::string& name, Interval bounds) {
     for (int step : s.sample_steps) {
-      bounds_.push_back(c.bounds);
-      names_.push_back(std::string(c.name) + "_" + std::to_string(step));
+      bounds_.push_back(bounds);
+      names_.push_back(name + "_" + std::to_string(step));
+    }
+  };
+  auto space = [&](const std::string& name, int from) {
+    spaces_.push_back({name, from, dims() - from});
+  };
+  if (s.sample_hand || s.sample_gripper) {
+    const int from = dims();
+    if (s.sample_hand) {
+      sampled("hand_x", s.hand);
+      sampled("hand_y", s.hand);
+    }
+    if (s.sample_gripper) sampled("gripper", s.gripper);
+    space("hand", from);
+  }
+  if (s.sample_sticks) {
+    for (const SceneStick& st : scene.sticks) {
+      const int from = dims();
+      sampled(st.name + "_x", s.stick_x);
+      sampled(st.name + "_y", s.stick_y);
+      space(st.name, from);
     }
   }
-  bounds_.push_back(s.sphere);
-  names_.push_back("sphere_x");
-  bounds_.push_back(s.sphere);
-  names_.push_back("sphere_y");
-  bounds_.push_back(s.box_id);
-  names_.push_back("box_id");
-  bounds_.push_back(s.box_distance);
-  names_.push_back("box_distance");
-  spaces_ = {{"hand", 0, 3 * k},
-             {"stick1", 3 * k, 2 * k},
-             {"stick2", 5 * k, 2 * k},
-             {"object", 7 * k, 2},
-             {"boxes", 7 * k + 2, 2}};
+  if (s.sample_objects) {
+    for (const SceneObject& o : scene.objects) {
+      const int from = dims();
+      sampled(o.name + "_x", s.object);
+      sampled(o.name + "_y", s.object);
+      space(o.space, from);
+    }
+  }
+  if (s.end_objects) {
+    for (const SceneObject& o : scene.objects) {
+      const int from = dims();
+      for (const char* axis : {"_x", "_y"}) {
+        bounds_.push_back(s.object);
+        names_.push_back(o.name + axis);
+      }
+      space(o.space, from);
+    }
+  }
+  if (s.end_boxes) {
+    const int from = dims();
+    bounds_.push_back(s.box_id);
+    names_.push_back("box_id");
+    bounds_.push_back(s.box_distance);
+    names_.push_back("box_distance");
+    space("boxes", from);
+  }
 }
 
 const Space& SensoryLayout::space(std::string_view name) const {

@@ -20,10 +20,18 @@ struct Space {
 // The channels sampled at each sample step, in the order of the vector.
 enum class Channel { hand_x, hand_y, gripper, stick1_x, stick1_y, stick2_x, stick2_y };
 
+struct SceneDef;
+
 class SensoryLayout {
  public:
+  // The classic scene's (the layout of scene_of_classic(env)).
   explicit SensoryLayout(const EnvironmentDef& env);
-  // The column of `channel` at the `sample`-th sample step (0-based).
+  // Any scene's: the sampled channels (the hand's x and y, the gripper, each
+  // stick's far end, each object), each at every sample step, then the
+  // values at the end (objects, box id and distance). A space per element.
+  explicit SensoryLayout(const SceneDef& scene);
+  // The column of `channel` at the `sample`-th sample step (0-based); the
+  // classic scene's channels only.
   int column(Channel channel, int sample) const {
     return static_cast<int>(channel) * samples_ + sample;
   }

@@ -27,6 +27,8 @@ tooluse_test(sim_tests
   sim/dmp_test.cc
   sim/kinematics_test.cc
   sim/sensory_test.cc
+  sim/scene_engine_test.cc
+  sim/scene_test.cc
   sim/catch_bound_test.cc
   sim/analytic_engine_test.cc
   sim/environment_test.cc

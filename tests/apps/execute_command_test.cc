@@ -218,7 +218,7 @@ TEST(ExecuteCommand, BadInputGivesAMessageAndExitCodeOne) {
       {"execute --engine ode", zero12,
        "tooluse: error: unknown engine 'ode' (known: analytic, box2d)\n"},
       {"execute --profile nope", zero12,
-       "tooluse: error: unknown profile 'nope' (known: cogsci2016, paper; or give a path to a "
+       "tooluse: error: unknown profile 'nope' (known: cogsci2016, iros2016, paper; or give a path to a "
        ".toml file)\n"},
       {"execute --input /no/such.csv", "", "tooluse: error: cannot read '/no/such.csv'\n"},
   };

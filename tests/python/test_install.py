@@ -59,7 +59,7 @@ def test_installed_package_imports_and_finds_its_assets(tmp_path):
     where, assets, profiles = r.stdout.splitlines()
     assert Path(where).resolve().is_relative_to(site.resolve())
     assert Path(assets).resolve() == (prefix / "share" / "tooluse" / "assets").resolve()
-    assert profiles == "['cogsci2016', 'paper']"
+    assert profiles == "['cogsci2016', 'iros2016', 'paper']"
     # tooluse.compare finds the installed report's code, not the source tree's.
     runs = tmp_path / "runs"
     compare = ("import tooluse, tooluse.compare as c\n"

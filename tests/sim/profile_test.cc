@@ -83,13 +83,13 @@ TEST(Profile, Cogsci2016HoldsTheNumbersOfTheAuthorsCode) {
 TEST(Profile, NameOrPath) {
   auto by_path = load_profile(assets_dir() + "/profiles/cogsci2016.toml");
   EXPECT_EQ(by_path->name, "cogsci2016");
-  EXPECT_EQ(known_profiles(), (std::vector<std::string>{"cogsci2016", "paper"}));
+  EXPECT_EQ(known_profiles(), (std::vector<std::string>{"cogsci2016", "iros2016", "paper"}));
   try {
     load_profile("papr");
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "unknown profile 'papr' (known: cogsci2016, paper; or give a path to a .toml "
+                 "unknown profile 'papr' (known: cogsci2016, iros2016, paper; or give a path to a .toml "
                  "file)");
   }
   EXPECT_NE(load_error("/no/such/profile.toml").find("does not exist"), std::string::npos);
@@ -175,7 +175,7 @@ TEST(Profile, TheDefaultAssetsFolderCanBeMovedButTheVariableWins) {
   EXPECT_EQ(assets_dir(), original);
   unsetenv("TOOLUSE_ASSETS");
   set_default_assets_dir(original);
-  EXPECT_EQ(known_profiles(), (std::vector<std::string>{"cogsci2016", "paper"}));
+  EXPECT_EQ(known_profiles(), (std::vector<std::string>{"cogsci2016", "iros2016", "paper"}));
 }
 
 }  // namespace
