@@ -27,7 +27,7 @@ void list_builtins() {
   for (const auto& c : learning::conditions()) width = std::max(width, c.name.size());
   for (const auto& c : learning::conditions()) {
     std::string sets;
-    for (const char* set : {"all", "paper", "authors"}) {
+    for (const char* set : learning::kConditionSets) {
       for (const std::string& n : learning::condition_names(set)) {
         if (n == c.name) sets += std::string(sets.empty() ? "" : ", ") + set;
       }

@@ -47,7 +47,7 @@ double epsilon_at(core::TableReader& t, std::string_view key) {
 
 struct Builtins {
   std::vector<Condition> all;
-  std::map<std::string, std::vector<std::string>> sets;  // all, paper, authors
+  std::map<std::string, std::vector<std::string>> sets;  // kConditionSets
 };
 
 Builtins read_builtins(const std::string& dir) {
@@ -56,7 +56,7 @@ Builtins read_builtins(const std::string& dir) {
   auto doc = core::TableReader::parse_file(sets_file);
   core::TableReader sets(*doc, sets_file, "");
   std::vector<std::string> order;
-  for (const char* set : {"all", "paper", "authors"}) {
+  for (const char* set : kConditionSets) {
     std::vector<std::string>& names = b.sets[set];
     const toml::array* a = sets.raw().get_as<toml::array>(set);
     if (!a) sets.fail(set, "expected an array of condition names");
@@ -71,8 +71,9 @@ Builtins read_builtins(const std::string& dir) {
   }
   for (auto&& [key, node] : sets.raw()) {
     const std::string k(key.str());
-    if (k != "all" && k != "paper" && k != "authors") {
-      sets.fail(k, "unknown set (known: all, paper, authors)");
+    if (std::find(std::begin(kConditionSets), std::end(kConditionSets), k) ==
+        std::end(kConditionSets)) {
+      sets.fail(k, "unknown set (known: all, paper, authors, iros2016)");
     }
   }
   // Files not in any set follow, by name.

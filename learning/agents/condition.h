@@ -55,8 +55,11 @@ struct Condition {
   std::string equals;    // a built-in with the same semantics (identical CSV files), or ""
 };
 
-// All built-ins: the set `all`, then `authors`, then any other files of
-// assets/conditions by name. Read once per assets folder.
+// The named sets of built-ins (assets/conditions/sets.toml), in order.
+inline constexpr const char* kConditionSets[] = {"all", "paper", "authors", "iros2016"};
+
+// All built-ins: the set `all`, then `authors`, then `iros2016`, then any
+// other files of assets/conditions by name. Read once per assets folder.
 const std::vector<Condition>& conditions();
 // A built-in by name, or a condition file by path (anything with a '/' or
 // ending in .toml; a path to a built-in's file is that built-in). An
@@ -64,7 +67,8 @@ const std::vector<Condition>& conditions();
 // throws "file:line: key: message".
 Condition condition(std::string_view name_or_path);
 // "all" (the seven of docs/model.md §5), "paper" (the draft's six), "authors" (the
-// authors' eight), else one name or path (returned as given).
+// authors' eight), "iros2016" (the authors' next study's, on the iros2016
+// profile), else one name or path (returned as given).
 std::vector<std::string> condition_names(std::string_view selector);
 // Reads one condition file.
 Condition load_condition(const std::string& path);

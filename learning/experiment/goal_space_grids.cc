@@ -20,6 +20,15 @@ bool study_space(const std::string& name) {
   return std::find(five.begin(), five.end(), name) != five.end();
 }
 
+bool too_big_by_default(int dims) {
+  std::uint64_t total = 1;
+  for (int c : SpaceGrid::default_cells(dims)) {
+    if (total > SpaceGrid::kMaxCells / static_cast<std::uint64_t>(c)) return true;
+    total *= static_cast<std::uint64_t>(c);
+  }
+  return false;
+}
+
 GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const DeclaredGrid* d,
                         int line) {
   const int dims = space.size;
@@ -63,10 +72,12 @@ GoalSpaceGrid make_grid(const ModuleGraph& g, const SpaceDef& space, const Decla
 }  // namespace
 
 std::vector<GoalSpaceGrid> goal_space_grids(const Condition& condition,
-                                            const sim::SensoryLayout& layout, int motor_dims) {
+                                            const sim::SensoryLayout& layout, int motor_dims,
+                                            bool study_spaces) {
   const ModuleGraph& g = *condition.graph;
+  const auto fixed = [&](const std::string& name) { return study_spaces && study_space(name); };
   for (const DeclaredGrid& d : g.grids) {
-    if (study_space(d.space)) {
+    if (fixed(d.space)) {
       fail_at(g, d.line, "grids." + d.space,
               "the study's grids of hand, stick1, stick2, object and boxes are fixed; declare "
               "the same columns under another name in [spaces] for a grid of your own");
@@ -80,6 +91,9 @@ std::vector<GoalSpaceGrid> goal_space_grids(const Condition& condition,
     }
     names.emplace_back(name, line);
   };
+  if (!study_spaces) {
+    for (const sim::Space& s : layout.spaces()) add(s.name, 0);
+  }
   if (condition.kind == AgentKind::hierarchical) {
     for (const ModuleSpec& m : g.modules) add(m.output, m.line);
   } else if (condition.flat_goals != FlatGoals::none) {
@@ -88,13 +102,19 @@ std::vector<GoalSpaceGrid> goal_space_grids(const Condition& condition,
   for (const DeclaredGrid& d : g.grids) add(d.space, d.line);
   std::vector<GoalSpaceGrid> out;
   for (const auto& [name, line] : names) {
-    if (study_space(name)) continue;
+    if (fixed(name)) continue;
     const DeclaredGrid* declared = nullptr;
     for (const DeclaredGrid& d : g.grids) {
       if (d.space == name) declared = &d;
     }
-    out.push_back(
-        make_grid(g, resolve_space(g, layout, motor_dims, name, line), declared, line));
+    SpaceDef space = resolve_space(g, layout, motor_dims, name, line);
+    if (!study_spaces && !declared && too_big_by_default(space.size)) {
+      // In a scene of its own every element's space is measured already; a
+      // space made of them all (a flat condition's 93 columns) has no
+      // default grid and is measured by its elements'.
+      continue;
+    }
+    out.push_back(make_grid(g, space, declared, line));
   }
   return out;
 }

@@ -26,8 +26,12 @@ struct GoalSpaceGrid {
 // file can name, a cell count for one or every dimension, [min, max] bounds
 // for every dimension, at most SpaceGrid::kMaxCells cells, and none of the
 // study's five (their grids are fixed).
+// `study_spaces`: the classic scene, whose five have grids of their own;
+// in any other scene every element's space (the layout's spaces, in order)
+// comes first, by the default rule, then the condition's.
 std::vector<GoalSpaceGrid> goal_space_grids(const Condition& condition,
-                                            const sim::SensoryLayout& layout, int motor_dims);
+                                            const sim::SensoryLayout& layout, int motor_dims,
+                                            bool study_spaces = true);
 
 // config.json's "exploration_grids": per grid its space, cells per
 // dimension and bounds.

@@ -27,7 +27,7 @@ void write_tables(const Trial& trial, const std::filesystem::path& dir) {
     std::ostream& s = file.stream();
     s << "iteration,space,cells,total,fraction\n";
     for (const ExplorationRow& row : t.exploration) {
-      for (int k = 0; k < ExplorationMeasure::kSpaces; ++k) {
+      for (int k = 0; t.study_spaces && k < ExplorationMeasure::kSpaces; ++k) {
         s << row.iteration << ',' << ExplorationMeasure::names()[k] << ',' << row.cells[k] << ','
           << t.totals[k] << ',' << format_number(double(row.cells[k]) / double(t.totals[k]))
           << '\n';

@@ -66,6 +66,11 @@ void validate(const TrialConfig& c) {
   validate(c.rules);
 }
 
+namespace {
+// The stream of the scene's own draws (mix_seed's streams 0.. are the modules').
+constexpr std::uint64_t kSceneStream = 0x5343454e45;  // "SCENE"
+}  // namespace
+
 Trial::Trial(const TrialConfig& config)
     : config_(config),
       given_rules_(config.rules),
@@ -73,9 +78,16 @@ Trial::Trial(const TrialConfig& config)
       env_(sim::load_profile(config.profile), sim::parse_engine_kind(config.engine),
            contact_of(config)),
       params_(resolve_params(env_.profile(), condition_, config_.rules)),
-      random_(config.seed),
-      exploration_(env_.profile().environment, env_.layout(), params_.exploration_steps) {
+      random_(config.seed) {
   if (env_.contact()) config_.contact = std::string(sim::to_string(*env_.contact()));
+  const bool classic = env_.profile().scene.classic;
+  if (classic) {
+    exploration_.emplace(env_.profile().environment, env_.layout(), params_.exploration_steps);
+  }
+  tables_.study_spaces = classic;
+  // A scene that draws (distractors' walks, noise) has a stream of its own,
+  // derived from the trial's seed: the learners' draws stay what they are.
+  env_.seed(mix_seed(config_.seed, kSceneStream));
   // The rest values of docs/model.md §4.6: what the zero motor command yields.
   std::vector<double> zero(env_.motor_dims(), 0.0);
   rest_sensory_ = env_.execute(zero).sensory;
@@ -100,8 +112,10 @@ Trial::Trial(const TrialConfig& config)
       break;
     }
   }
-  for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) tables_.totals[s] = exploration_.total(s);
-  goal_grids_ = goal_space_grids(condition_, env_.layout(), env_.motor_dims());
+  if (exploration_) {
+    for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) tables_.totals[s] = exploration_->total(s);
+  }
+  goal_grids_ = goal_space_grids(condition_, env_.layout(), env_.motor_dims(), classic);
   for (const GoalSpaceGrid& g : goal_grids_) {
     tables_.goal_spaces.push_back(g.space.name);
     tables_.goal_totals.push_back(g.grid.total());
@@ -229,21 +243,24 @@ void Trial::measure(const IterationRecord& r, bool replaying) {
   }
   ++completed_;
   if (evaluation_) evaluation_->observe(r.production.motor, r.sensory);
-  exploration_.observe(r.final, r.sensory);
+  if (exploration_) exploration_->observe(r.final, r.sensory);
   for (GoalSpaceGrid& g : goal_grids_) {
     g.grid.observe(g.space.values(r.production.motor, r.sensory, scratch_));
   }
-  behaviour_.observe(r.final);
   const std::int64_t main_iteration = r.bootstrap ? 0 : r.iteration;
+  // The behaviours and the sphere's moves are the classic scene's measures.
+  const bool classic = exploration_.has_value();
+  if (classic) behaviour_.observe(r.final);
   const bool window_end = r.bootstrap ? r.iteration == bootstrap()
                                       : (r.iteration % BehaviourMeasure::kWindow == 0 ||
                                          r.iteration == config_.iterations);
-  if (window_end) {
+  if (classic && window_end) {
     tables_.behaviours.push_back({r.bootstrap, r.iteration, behaviour_.counts()});
     behaviour_.reset();
   }
   const sim::Vec2 rest = env_.profile().environment.sphere.rest;
-  if (std::abs(r.final.sphere.x - rest.x) > 1e-9 || std::abs(r.final.sphere.y - rest.y) > 1e-9) {
+  if (classic &&
+      (std::abs(r.final.sphere.x - rest.x) > 1e-9 || std::abs(r.final.sphere.y - rest.y) > 1e-9)) {
     tables_.sphere_positions.push_back(
         {r.bootstrap, r.iteration, r.final.sphere.x, r.final.sphere.y, r.final.box});
   }
@@ -276,7 +293,9 @@ void Trial::measure_rows(std::int64_t main_iteration, bool replaying) {
 
 void Trial::push_exploration_row(std::int64_t main_iteration) {
   ExplorationRow row{main_iteration, {}, {}};
-  for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) row.cells[s] = exploration_.cells(s);
+  if (exploration_) {
+    for (int s = 0; s < ExplorationMeasure::kSpaces; ++s) row.cells[s] = exploration_->cells(s);
+  }
   for (const GoalSpaceGrid& g : goal_grids_) row.goal_cells.push_back(g.grid.cells());
   tables_.exploration.push_back(std::move(row));
 }
@@ -303,6 +322,14 @@ void Trial::save_state(std::ostream& out) const {
     write_pod(out, row.interests.data(), row.interests.size() * sizeof(double));
   }
   agent_->save(out);
+  if (env_.profile().scene.random()) {
+    // The scene's stream, where the next movement draws from (after the
+    // agent's state, so the classic scene's snapshots are as they were).
+    const std::string es = env_.random_state();
+    const std::uint64_t en = es.size();
+    write_pod(out, &en, sizeof en);
+    out.write(es.data(), static_cast<std::streamsize>(en));
+  }
 }
 
 void Trial::load_state(std::istream& in) {
@@ -331,6 +358,14 @@ void Trial::load_state(std::istream& in) {
     tables_.interests.push_back(std::move(row));
   }
   agent_->load(in);
+  if (env_.profile().scene.random()) {
+    std::uint64_t en = 0;
+    read_pod(in, &en, sizeof en);
+    if (en > (1u << 20)) throw core::InputError("checkpoint: bad scene random state");
+    std::string es(en, '\0');
+    read_pod(in, es.data(), en);
+    env_.set_random_state(es);
+  }
 }
 
 }  // namespace tooluse::learning

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -77,6 +78,10 @@ struct SpherePositionRow {
 
 // Everything a run reports (docs/run-outputs.md).
 struct TrialTables {
+  // Whether the study's five grids (hand, stick1, stick2, object, boxes) are
+  // measured: in the classic scene. Another scene's element spaces are
+  // goal_spaces, measured by the default grid rule.
+  bool study_spaces = true;
   std::vector<ExplorationRow> exploration;
   std::array<int, ExplorationMeasure::kSpaces> totals{};
   // The goal spaces measured beyond the five, and their grids' cells.
@@ -165,7 +170,7 @@ class Trial {
   std::vector<double> rest_sensory_;
   std::unique_ptr<Agent> agent_;
   Random random_;
-  ExplorationMeasure exploration_;
+  std::optional<ExplorationMeasure> exploration_;  // the classic scene's five grids
   std::vector<GoalSpaceGrid> goal_grids_;
   BehaviourMeasure behaviour_;
   TrialTables tables_;

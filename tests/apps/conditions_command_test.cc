@@ -32,7 +32,11 @@ TEST(ConditionsCommand, ListsTheBuiltInsWithTheirSets) {
                        "tool by local competence (= H1-CL) [authors]\n"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 15);
+  EXPECT_NE(r.out.find("M-NN-LP-AMB        IROS 2016: 15 modules, module by learning progress "
+                       "(active model babbling) [iros2016]\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 19);
 }
 
 TEST(ConditionsCommand, ChecksAFileAndShowsItsModulesAndColumns) {

@@ -26,12 +26,27 @@ TEST(Condition, TheSevenOfTheSpec) {
   for (const std::string& name : condition_names("all")) EXPECT_FALSE(condition(name).authors);
 }
 
+// The authors' IROS 2016 study's conditions, on its scene's elements.
+TEST(Condition, TheIros2016Set) {
+  EXPECT_EQ(condition_names("iros2016"),
+            (std::vector<std::string>{"RmB", "F-NN", "M-NN-RMB", "M-NN-LP-AMB"}));
+  EXPECT_EQ(condition("RmB").flat_goals, FlatGoals::none);
+  EXPECT_EQ(condition("F-NN").flat_goals, FlatGoals::random);
+  EXPECT_EQ(condition("M-NN-RMB").module_choice, ModuleChoice::random);
+  EXPECT_EQ(condition("M-NN-LP-AMB").module_choice, ModuleChoice::epsilon_prop);
+  EXPECT_EQ(condition("M-NN-LP-AMB").graph->modules.size(), 15u);
+  EXPECT_EQ(condition("M-NN-LP-AMB").graph->modules[3].output, "magnetic1");
+  EXPECT_EQ(condition("M-NN-LP-AMB").learning.rule, "all");
+  EXPECT_EQ(condition("M-NN-LP-AMB").learning.interest, "progress");
+  EXPECT_FALSE(condition("M-NN-RMB").authors);
+}
+
 // Their configs/*.json, as the reference README reads them.
 TEST(Condition, TheAuthorsEight) {
   EXPECT_EQ(condition_names("authors"),
             (std::vector<std::string>{"F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB",
                                       "H-RGB-RMB", "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"}));
-  EXPECT_EQ(conditions().size(), 15u);
+  EXPECT_EQ(conditions().size(), 19u);
   EXPECT_EQ(condition("F-RmB").flat_goals, FlatGoals::none);
   EXPECT_EQ(condition("F-RGB").flat_goals, FlatGoals::random);
   EXPECT_EQ(condition("F-RGB").flat_space, "hand+stick1");  // columns 1-15

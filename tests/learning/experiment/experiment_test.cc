@@ -145,6 +145,37 @@ TEST(Experiment, StoppedAtRandomIterationsAndResumedGivesTheSameFiles) {
   }
 }
 
+// A scene that draws (iros2016: the distractors' walks) saves its stream in
+// the snapshot: a run stopped anywhere resumes to the same files, the
+// distractors' cells included; another seed walks them elsewhere.
+TEST(Experiment, ASceneThatDrawsStopsAndResumesToTheSameFiles) {
+  std::mt19937 rng(11);
+  auto iros = [](RunOptions o) {
+    o.trial.profile = "iros2016";
+    o.trial.condition = "M-NN-LP-AMB";
+    return o;
+  };
+  const fs::path ref = fresh("iros_ref");
+  run_experiment(iros(options(ref)));
+  const auto expected = contents(ref);
+  EXPECT_NE(expected.at("exploration.csv").find(",cat,"), std::string::npos);
+  for (int k = 0; k < 3; ++k) {
+    const fs::path dir = fresh("iros_stop" + std::to_string(k));
+    RunOptions o = iros(options(dir));
+    o.stop_after = std::uniform_int_distribution<int>(1, 2999)(rng);
+    run_experiment(o);
+    o.stop_after = 0;
+    o.resume = true;
+    run_experiment(o);
+    EXPECT_EQ(contents(dir), expected) << "stopped at " << o.stop_after;
+  }
+  const fs::path other = fresh("iros_other_seed");
+  RunOptions o = iros(options(other));
+  o.trial.seed = 43;
+  run_experiment(o);
+  EXPECT_NE(contents(other).at("exploration.csv"), expected.at("exploration.csv"));
+}
+
 // A user's condition file (a non-contiguous declared space, a module graph
 // of its own) resumes to the same files too.
 TEST(Experiment, AConditionFromAFileStopsAndResumesToTheSameFiles) {

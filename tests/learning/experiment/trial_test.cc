@@ -26,10 +26,35 @@ void run(Trial& t) {
   while (!t.finished()) t.step();
 }
 
+// The iros2016 set's conditions are the iros2016 scene's (their modules
+// name its elements); the others, the study's.
+bool iros(const Condition& c) {
+  const auto names = condition_names("iros2016");
+  return std::find(names.begin(), names.end(), c.name) != names.end();
+}
+
 TEST(Trial, EveryConditionRuns2000AnalyticIterations) {
   for (const Condition& cond : conditions()) {
     SCOPED_TRACE(cond.name);
-    Trial t(config(cond.name, 2000));
+    TrialConfig c = config(cond.name, 2000);
+    if (iros(cond)) {
+      // Another scene: its elements' grids, no behaviours (a classic measure).
+      c.profile = "iros2016";
+      Trial t(c);
+      run(t);
+      const TrialTables& tab = t.tables();
+      EXPECT_FALSE(tab.study_spaces);
+      ASSERT_EQ(tab.exploration.size(), 2u);
+      ASSERT_GE(tab.goal_spaces.size(), 15u);
+      EXPECT_EQ(tab.goal_spaces[0], "hand");
+      EXPECT_EQ(tab.goal_spaces[14], "static4");
+      EXPECT_GT(tab.exploration[1].goal_cells[0], tab.exploration[0].goal_cells[0]);
+      EXPECT_TRUE(tab.behaviours.empty());
+      EXPECT_TRUE(tab.sphere_positions.empty());
+      if (cond.kind == AgentKind::hierarchical) EXPECT_EQ(tab.babbling.size(), 2000u);
+      continue;
+    }
+    Trial t(c);
     run(t);
     const TrialTables& tab = t.tables();
     ASSERT_EQ(tab.exploration.size(), 2u);  // iteration 0 and the end
@@ -195,6 +220,7 @@ TEST(Trial, Box2dRunsEveryConditionOnceItIsBuilt) {
   }
   for (const Condition& cond : conditions()) {
     SCOPED_TRACE(cond.name);
+    if (iros(cond)) continue;  // the Box2D engine runs the classic scene only
     TrialConfig c = config(cond.name, 300);
     c.engine = "box2d";
     Trial t(c);
