@@ -33,6 +33,8 @@
 #include "render/picture.h"
 #include "render/rgb_array.h"
 #include "render/scene_builder.h"
+#include "render/scene_drawing.h"
+#include "sim/scene_engine.h"
 #include "render/style.h"
 #include "render/view.h"
 #include "sim/environment.h"
@@ -215,6 +217,11 @@ class PyEnvironment {
     return pixels;
   }
 
+  void seed(std::uint64_t seed) {
+    auto lock = lock_environment();
+    env_.seed(seed);
+  }
+
   py::list sensory_names() const {
     py::list names;
     for (const auto& n : env_.layout().column_names()) names.append(n);
@@ -341,17 +348,33 @@ class PyEnvironment {
     auto lock = lock_environment();
     py::gil_scoped_release release;
     const sim::EnvironmentDef& def = env_.profile().environment;
-    const std::vector<sim::SceneState> states =
-        motor ? env_.execute(*motor, /*record_states=*/true).states
-              : std::vector<sim::SceneState>{sim::rest_state(def)};
+    const sim::SceneDef& scene = env_.profile().scene;
+    std::vector<sim::SceneState> states;
+    std::vector<sim::SceneFrame> frames;  // a scene other than the classic one
+    if (motor) {
+      sim::Outcome o = env_.execute(*motor, /*record_states=*/true);
+      states = std::move(o.states);
+      frames = std::move(o.frames);
+    } else if (scene.classic) {
+      states = {sim::rest_state(def)};
+    } else {
+      frames = {sim::scene_rest_frame(scene)};
+    }
     Renderer& renderer = Renderer::get();
     std::lock_guard<std::mutex> drawing(renderer.mutex);
     const render::Style& style = renderer.style(style_path);
     const render::View v(box.value_or(style.default_view), width, height);
-    const render::SceneBuilder builder(def, style);
     const std::string head =
         render::caption_head(env_.profile().name, env_.engine(), env_.contact());
     render::Painter& painter = renderer.painter();
+    if (!scene.classic) {
+      const render::SceneDrawing drawing(scene, style);
+      for (std::size_t k = 0; k < specs.size(); ++k) {
+        take(painter.paint(render::scene_picture(drawing, frames, specs[k], v.box(), head), v), k);
+      }
+      return;
+    }
+    const render::SceneBuilder builder(def, style);
     for (std::size_t k = 0; k < specs.size(); ++k) {
       take(painter.paint(render::picture(builder, def, states, specs[k], v.box(), head), v), k);
     }
@@ -370,6 +393,7 @@ void bind_environment(py::module_& m) {
       .def(py::init<std::string, std::string, std::optional<std::string>>(), py::arg("profile"),
            py::arg("engine"), py::arg("contact"))
       .def("execute", &PyEnvironment::execute, py::arg("m"))
+      .def("seed", &PyEnvironment::seed, py::arg("seed"))
       .def("execute_batch", &PyEnvironment::execute_batch, py::arg("M"))
       .def("render", &PyEnvironment::render, py::arg("m"), py::arg("step"), py::arg("snapshots"),
            py::arg("width"), py::arg("height"), py::arg("view"), py::arg("caption"),

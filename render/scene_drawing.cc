@@ -215,7 +215,9 @@ DrawList SceneDrawing::snapshot(const std::vector<sim::SceneFrame>& frames, int 
     add_arm(d, tag + ".arm", f, a, false);
   }
   const Sizes& z = style_.sizes;
+  std::vector<std::pair<std::string, Rgba>> legend;  // words, colour
   auto add_path = [&](const std::string& tag, const Rgba& colour, auto point_of) {
+    legend.emplace_back(tag == "path.hand" ? "path of the hand" : "path of " + tag.substr(5), colour);
     Polyline line{{}, z.path_width, colour, false, true};
     for (const sim::SceneFrame& f : frames) line.points.push_back(point_of(f));
     d.add(tag + ".start", Circle{line.points.front(), z.path_marker, colour});
@@ -227,7 +229,7 @@ DrawList SceneDrawing::snapshot(const std::vector<sim::SceneFrame>& frames, int 
       return !same_place(f.sticks[i], first.sticks[i]);
     });
     if (moved) {
-      add_path("path.stick." + std::to_string(i + 1), kind_colour(scene_.sticks[i].end),
+      add_path("path." + scene_.sticks[i].name + "'s end", kind_colour(scene_.sticks[i].end),
                [&](const sim::SceneFrame& f) { return f.sticks[i].end; });
     }
   }
@@ -242,6 +244,17 @@ DrawList SceneDrawing::snapshot(const std::vector<sim::SceneFrame>& frames, int 
   }
   add_state(d, last);
   add_caption(d, view, caption);
+  // The legend, bottom-left, one line per path, the first at the top.
+  const double size = 0.85 * z.caption;
+  const double sample = 2.2 * size;
+  sim::Vec2 at{view.xmin + 0.6 * z.caption, view.ymin + 0.6 * z.caption + 0.5 * size};
+  for (auto it = legend.rbegin(); it != legend.rend(); ++it) {
+    const std::string tag = "legend." + std::to_string(legend.rend() - it - 1);
+    d.add(tag, Polyline{{at, {at.x + sample, at.y}}, 2 * z.path_width, it->second, false, true});
+    d.add(tag + ".text", Text{{at.x + sample + 0.5 * size, at.y}, it->first, size,
+                              style_.colours.caption, HAlign::left, VAlign::middle});
+    at.y += 1.35 * size;
+  }
   return d;
 }
 

@@ -127,13 +127,26 @@ class Environment:
 
     # -- execution ----------------------------------------------------------
 
+    def seed(self, seed: int) -> None:
+        """Restart the scene's random stream from ``seed``.
+
+        A scene that draws (iros2016's distractors, a noisy stick, sensory
+        noise: docs/scenes.md) draws from this stream, and executions go on
+        along it: the same seed gives the same outcomes, as ``tooluse execute
+        --seed``. The classic scenes draw nothing: a no-op there.
+        """
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            raise _tooluse.InputError(f"seed: expected a non-negative integer, got {seed!r}")
+        self._env.seed(seed)
+
     def execute(self, m: ArrayLike) -> Execution:
         """Execute one motor vector.
 
         ``m``: ``motor_dims`` finite numbers (a list, tuple or array); values
         outside [-1, 1] are clipped (that is the model). Returns
         ``Execution(sensory, final)``: float64 arrays of shapes ``(S,)`` and
-        ``(10,)``, equal to ``tooluse execute --final-state`` for the same vector.
+        ``(F,)`` (``F = len(final_names)``: 10 in the classic scene), equal to
+        ``tooluse execute --final-state`` for the same vector.
 
         Raises :class:`tooluse.InputError` on a wrong length or a NaN or
         infinite value (``"m: value 3 'nan' is not finite (NaN and infinity

@@ -5,6 +5,7 @@ tooluse_test(render_tests
   view_test.cc
   style_test.cc
   scene_builder_test.cc
+  scene_drawing_test.cc
   caption_test.cc
   picture_test.cc
   rgb_array_test.cc
