@@ -197,6 +197,20 @@ SceneObject read_object(TableReader t, const std::vector<SceneStick>& sticks,
       t.fail("walk_sigma", "an object that walks is moved by no stick (drop moved_by)");
     }
   }
+  if (t.has("walk_box")) {
+    if (!o.walks()) t.fail("walk_box", "only an object with walk_sigma > 0 walks");
+    const auto rows = t.number_rows("walk_box", 2);
+    if (rows.size() != 2 || !(rows[0][0] < rows[0][1]) || !(rows[1][0] < rows[1][1])) {
+      t.fail("walk_box", "give [[xmin, xmax], [ymin, ymax]] with min < max");
+    }
+    if (o.rest.x < rows[0][0] || o.rest.x > rows[0][1] || o.rest.y < rows[1][0] ||
+        o.rest.y > rows[1][1]) {
+      t.fail("walk_box", "the rest must lie inside it");
+    }
+    o.walk_bounded = true;
+    o.walk_x = {rows[0][0], rows[0][1]};
+    o.walk_y = {rows[1][0], rows[1][1]};
+  }
   if (t.has("shape")) {
     o.shape = t.string("shape");
     if (o.shape != "square" && o.shape != "disc") {

@@ -54,6 +54,8 @@ struct SceneObject {
   std::vector<std::string> moved_by;  // stick end kinds ("any": every stick); empty: never
   double catch_radius = 0;            // caught when |end - object| < this; 0: never
   double walk_sigma = 0;              // > 0: a Gaussian random walk, sigma per step
+  bool walk_bounded = false;          // the walk is kept in walk_box (clamped)
+  Interval walk_x, walk_y;
   std::string shape = "square";       // drawn as: square | disc
   bool movable() const { return !moved_by.empty() && catch_radius > 0; }
   bool walks() const { return walk_sigma > 0; }

@@ -164,6 +164,7 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
         const double dx = normal_(random_);
         const double dy = normal_(random_);
         objects_[i] = {objects_[i].x + def.walk_sigma * dx, objects_[i].y + def.walk_sigma * dy};
+        if (def.walk_bounded) objects_[i] = {def.walk_x.clip(objects_[i].x), def.walk_y.clip(objects_[i].y)};
         continue;
       }
       if (!def.movable()) continue;

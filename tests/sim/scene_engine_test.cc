@@ -154,6 +154,26 @@ TEST_F(Iros, TheWalkIsSeededResumableAndOfItsDistribution) {
   EXPECT_NEAR(sd, expected, 0.03 * expected);
 }
 
+std::shared_ptr<const Profile> scene_from(const std::string& text);
+
+// A walk with a box stays in it; the same walk without is wider.
+TEST(SceneEngine, AWalkInABoxStaysInIt) {
+  const auto p = load_profile(assets_dir() + "/examples/scenes/seven-links.toml");
+  Environment env(p, EngineKind::analytic);
+  const auto& names = env.final_column_names();
+  const auto x = std::find(names.begin(), names.end(), "final_fly_x") - names.begin();
+  double lo = 1e9, hi = -1e9;
+  for (int n = 0; n < 3000; ++n) {
+    const Outcome o = env.execute(std::vector<double>(24, 0.0));
+    lo = std::min(lo, o.final_columns[x]);
+    hi = std::max(hi, o.final_columns[x]);
+  }
+  EXPECT_GE(lo, -0.5);
+  EXPECT_LE(hi, 0.5);
+  EXPECT_LT(lo, -0.3);  // 50 steps of 0.02: a spread of 0.14, so some reach the walls
+  EXPECT_DOUBLE_EQ(lo, -0.5);
+}
+
 std::shared_ptr<const Profile> scene_from(const std::string& text) {
   return parse_profile(core::TableReader::parse_text(text, "scene.toml"), "scene.toml", "scene");
 }

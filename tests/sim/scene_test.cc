@@ -89,6 +89,12 @@ TEST(Scene, BadElementsAreFileLineKeyErrors) {
   EXPECT_NE(error_of(iros_with("# fixed_joints = [3]", "fixed_joints = [4]"))
                 .find("environment.arm.fixed_joints: joint 4 is not one of 1..3"),
             std::string::npos);
+  EXPECT_NE(error_of(iros_with("walk_sigma = 0.01", "walk_sigma = 0.01\nwalk_box = [[0.0, 1.0], [1.0, 2.0]]"))
+                .find("walk_box: the rest must lie inside it"),
+            std::string::npos);
+  EXPECT_NE(error_of(iros_with("catch_radius = 0.03", "catch_radius = 0.03\nwalk_box = [[0.0, 1.0], [1.0, 2.0]]"))
+                .find("only an object with walk_sigma > 0 walks"),
+            std::string::npos);
   EXPECT_NE(error_of(iros_with("shape = \"disc\"", "shape = \"star\"")).find("'star' is not a shape"),
             std::string::npos);
   EXPECT_NE(error_of(iros_with("catch_radius = 0.03", "catch_radius = -1")).find("catch_radius"),
