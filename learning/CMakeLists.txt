@@ -6,6 +6,10 @@
 # experiment/ (measures, the trial, its run folder and resume).
 find_package(cereal REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# L-BFGS-B 3.0, the Fortran library Debian's scipy links (liblbfgsb-dev ships
+# neither a CMake package nor a .pc file): the LWLR model's inverse
+# (learning/models/lbfgsb_minimizer.h).
+find_library(LBFGSB_LIBRARY lbfgsb REQUIRED)
 
 add_library(learning STATIC
   models/random.cc
@@ -17,6 +21,9 @@ add_library(learning STATIC
   models/neighbour_ties.cc
   models/input_rows.cc
   models/nearest_neighbour_model.cc
+  models/truncated_least_squares.cc
+  models/lbfgsb_minimizer.cc
+  models/lwlr_model.cc
   interest/competence.cc
   interest/random_interest.cc
   interest/progress_interest.cc
@@ -47,5 +54,5 @@ add_library(learning STATIC
 )
 target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(learning PUBLIC sim core nlohmann_json::nlohmann_json
-                               PRIVATE cereal::cereal)
+                               PRIVATE cereal::cereal ${LBFGSB_LIBRARY})
 target_compile_definitions(learning PRIVATE TOOLUSE_VERSION="${PROJECT_VERSION}")

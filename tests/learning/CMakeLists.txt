@@ -5,6 +5,9 @@ tooluse_test(learning_tests
   models/row_distances_test.cc
   models/bucketed_search_test.cc
   models/nearest_neighbour_model_test.cc
+  models/truncated_least_squares_test.cc
+  models/lbfgsb_minimizer_test.cc
+  models/lwlr_model_test.cc
   models/input_rows_test.cc
   interest/competence_test.cc
   interest/progress_interest_test.cc

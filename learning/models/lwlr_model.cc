@@ -1,0 +1,139 @@
+#include "learning/models/lwlr_model.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace tooluse::learning {
+
+LwlrModel::LwlrModel(SpaceDef input, SpaceDef output, bool explore, int k, double sigma,
+                     bool clip_noise, LbfgsbOptions optimiser)
+    : input_(std::move(input)),
+      output_(std::move(output)),
+      explore_(explore),
+      k_(k),
+      sigma_(sigma),
+      clip_noise_(clip_noise),
+      xs_index_(input_.size, /*deduplicate=*/false),
+      ys_index_(output_.size, /*deduplicate=*/true),
+      minimizer_(optimiser) {
+  assert(k_ >= 1 && sigma_ > 0);
+}
+
+std::uint32_t LwlrModel::update(std::span<const double> x, std::span<const double> y) {
+  assert(static_cast<int>(x.size()) == input_.size && static_cast<int>(y.size()) == output_.size);
+  if (size() > 0 && !outcome_changed_) {
+    // explauto compares the new outcome with the one stored just before it
+    // (NonParametric.update); values compare as numbers (0.0 == -0.0).
+    const std::uint32_t last = static_cast<std::uint32_t>(size() - 1);
+    row_.resize(static_cast<std::size_t>(output_.size));
+    ys_index_.distinct_point(ys_index_.distinct_of(last), row_.data());
+    for (int j = 0; j < output_.size; ++j) outcome_changed_ |= !(row_[j] == y[j]);
+  }
+  ys_index_.add(y);
+  return xs_index_.add(x);
+}
+
+std::vector<double> LwlrModel::x(std::size_t i) const {
+  std::vector<double> out(static_cast<std::size_t>(input_.size));
+  xs_index_.distinct_point(static_cast<std::uint32_t>(i), out.data());
+  return out;
+}
+
+std::vector<double> LwlrModel::y(std::size_t i) const {
+  return ys_index_.point(static_cast<std::uint32_t>(i));
+}
+
+void LwlrModel::forward(std::span<const double> xq, std::vector<double>& y) const {
+  assert(size() > 0 && static_cast<int>(xq.size()) == input_.size);
+  const int dx = input_.size, dy = output_.size, cols = dx + 1;
+  xs_index_.knn(xq, k_, neighbours_);
+  const int rows = static_cast<int>(neighbours_.size());
+  // The weights as explauto's LWLRForwardModel._weights computes them, from
+  // the distance (its k-d tree returns distances, which it squares again).
+  const double sigma_sq = sigma_ * sigma_;
+  std::vector<double>& w = weights_;
+  w.resize(static_cast<std::size_t>(rows));
+  double wsum = 0;
+  for (int i = 0; i < rows; ++i) {
+    const double d = std::sqrt(neighbours_[i].squared_distance);
+    w[i] = std::exp(-(d * d) / (2 * sigma_sq));
+    wsum += w[i];
+  }
+  if (wsum == 0) {
+    for (int i = 0; i < rows; ++i) w[i] = 1.0 / rows;
+  } else {
+    const double eps = wsum * 1e-10 / dx;
+    for (int i = 0; i < rows; ++i) w[i] = w[i] > eps ? w[i] / wsum : 0.0;
+  }
+  // WX (rows (w_i, w_i x_i)) and WY.
+  design_.resize(static_cast<std::size_t>(rows) * cols);
+  targets_.resize(static_cast<std::size_t>(rows) * dy);
+  for (int i = 0; i < rows; ++i) {
+    double* r = design_.data() + static_cast<std::size_t>(i) * cols;
+    const std::uint32_t id = neighbours_[i].id;
+    xs_index_.distinct_point(id, r + 1);
+    r[0] = w[i];
+    for (int j = 1; j < cols; ++j) r[j] *= w[i];
+    double* t = targets_.data() + static_cast<std::size_t>(i) * dy;
+    ys_index_.distinct_point(ys_index_.distinct_of(id), t);
+    for (int j = 0; j < dy; ++j) t[j] *= w[i];
+  }
+  // pinv((WX)^T WX) (WX)^T (WY) = pinv(WX) (WY), with numpy's cutoff.
+  solver_.solve(rows, cols, design_.data(), dy, targets_.data(), beta_);
+  y.assign(static_cast<std::size_t>(dy), 0.0);
+  for (int j = 0; j < dy; ++j) {
+    double sum = beta_[static_cast<std::size_t>(j)];
+    for (int c = 1; c < cols; ++c) sum += xq[c - 1] * beta_[static_cast<std::size_t>(c) * dy + j];
+    y[j] = sum;
+  }
+}
+
+double LwlrModel::error(std::span<const double> x, std::span<const double> goal) const {
+  forward(x, predicted_);
+  double sum = 0;
+  for (int j = 0; j < output_.size; ++j) {
+    const double e = predicted_[j] - goal[j];
+    sum += e * e;
+  }
+  return sum;
+}
+
+LbfgsbResult LwlrModel::optimise(std::span<const double> goal, std::vector<double>& x) const {
+  assert(size() > 0 && static_cast<int>(goal.size()) == output_.size);
+  x.resize(static_cast<std::size_t>(input_.size));
+  xs_index_.distinct_point(nearest_output_pair(goal), x.data());
+  const LbfgsbResult result = minimizer_.minimize(
+      [&](std::span<const double> m) { return error(m, goal); }, input_.bounds, x);
+  // explauto's _enforce_bounds: a violation within a 1e-10 of the range is
+  // rounding, put back on the bound; a larger one is left as it is.
+  for (int j = 0; j < input_.size; ++j) {
+    const sim::Interval& b = input_.bounds[j];
+    const double slack = (b.max - b.min) / 1e10;
+    if (x[j] < b.min && x[j] > b.min - slack) x[j] = b.min;
+    if (x[j] > b.max && x[j] < b.max + slack) x[j] = b.max;
+  }
+  return result;
+}
+
+void LwlrModel::inverse(std::span<const double> goal, Random& random,
+                        std::vector<double>& x) const {
+  if (!answers()) {
+    random.uniform_in(input_.bounds, x);
+    return;
+  }
+  optimise(goal, x);
+  if (!explore_) return;
+  for (int j = 0; j < input_.size; ++j) {
+    const sim::Interval& b = input_.bounds[j];
+    if (!(b.width() > 0)) continue;  // explauto draws only where sigma_expl > 0
+    x[j] += noise_fraction_ * b.width() * random.normal();
+    if (clip_noise_) x[j] = b.clip(x[j]);
+  }
+}
+
+std::optional<double> LwlrModel::nearest_output_distance(std::span<const double> point) const {
+  if (size() == 0) return std::nullopt;
+  return std::sqrt(ys_index_.nearest(point).squared_distance);
+}
+
+}  // namespace tooluse::learning
