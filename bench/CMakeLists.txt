@@ -6,6 +6,7 @@ add_executable(tooluse_bench
   learning_bench.cc
   evaluation_bench.cc
   memory_bench.cc
+  lwlr_bench.cc
 )
 target_link_libraries(tooluse_bench PRIVATE sim render learning benchmark::benchmark_main)
 
