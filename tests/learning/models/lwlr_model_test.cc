@@ -237,8 +237,12 @@ TEST(LwlrModel, InverseMatchesExplautoOnTheFixture) {
       const double theirs = std::stod(rows[q].at("error_0151"));
       double dm = 0;
       for (int j = 0; j < kMotor; ++j) {
-        dm =
-            std::max(dm, std::abs(m[j] - std::stod(rows[q].at("m" + std::to_string(j) + "_0151"))));
+        // Appended piece by piece: `"m" + std::to_string(j) + ...` makes GCC 12
+        // warn (-Wrestrict, a false positive in its inlined string copy).
+        std::string key = "m";
+        key += std::to_string(j);
+        key += "_0151";
+        dm = std::max(dm, std::abs(m[j] - std::stod(rows[q].at(key))));
       }
       ++goals;
       if (ours <= 1e-12 && theirs <= 1e-12) {
