@@ -8,6 +8,7 @@
 #include "apps/commands.h"
 #include "apps/environment_options.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/toml_reader.h"
 #include "learning/agents/condition.h"
 #include "learning/experiment/trial.h"
@@ -45,7 +46,12 @@ void show_modules(const learning::ModuleGraph& g, const sim::Environment& env) {
     std::cout << "    " << m["name"].get<std::string>() << ": " << m["input"].get<std::string>()
               << " (" << m["input_columns"].get<std::string>() << ") -> "
               << m["output"].get<std::string>() << " (" << m["output_columns"].get<std::string>()
-              << ")" << (m["noise"].get<bool>() ? ", exploration noise" : "") << "\n";
+              << ")" << (m["noise"].get<bool>() ? ", exploration noise" : "");
+    if (m.contains("model")) {
+      std::cout << ", model " << m["model"].get<std::string>() << " (k " << m["k"].get<int>()
+                << ", sigma " << core::format_number(m["sigma"].get<double>()) << ")";
+    }
+    std::cout << "\n";
   }
 }
 

@@ -30,6 +30,7 @@ add_library(learning STATIC
   interest/sagg_riac.cc
   agents/choice_ties.cc
   agents/learning_params.cc
+  agents/module_model.cc
   agents/module.cc
   agents/module_choice.cc
   agents/producer_choice.cc

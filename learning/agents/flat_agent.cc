@@ -18,13 +18,13 @@ std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s,
 }  // namespace
 
 FlatAgent::FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties,
-                     bool clip_noise, bool noise, double noise_fraction,
-                     SaggRiacParams sagg_riac)
+                     bool clip_noise, bool noise, double noise_fraction, SaggRiacParams sagg_riac,
+                     ModuleModel model)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
       module_("flat", motor_, space, flat_interest(goals, space, sagg_riac), ties, clip_noise,
-              noise) {
-  module_.model.set_noise_fraction(noise_fraction);
+              noise, nullptr, model) {
+  module_.set_noise_fraction(noise_fraction);
 }
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
@@ -38,7 +38,7 @@ void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
   }
   out.babbling = 0;
   module_.interest->sample_goal(random, out.goal);
-  module_.model.inverse(out.goal, random, out.motor, /*drawn=*/true);
+  module_.inverse(out.goal, random, out.motor, /*drawn=*/true);
 }
 
 void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
@@ -46,7 +46,12 @@ void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
   // the index upkeep of 300 000 points.
   learners_ = 0;
   if (goals_ == FlatGoals::none) return;
-  module_.model.update(p.motor, module_.output().values(p.motor, sensory, scratch_));
+  const std::span<const double> y = module_.output().values(p.motor, sensory, scratch_);
+  if (module_.lwlr) {
+    module_.lwlr->update(p.motor, y);
+  } else {
+    module_.model.update(p.motor, y);
+  }
   learners_ = 1;
 }
 

@@ -17,10 +17,11 @@ class FlatAgent final : public Agent {
   // `space`: the module's output space (Condition::flat_space, resolved);
   // `ties`, `clip_noise`, `noise`, `noise_fraction`: its model's rules
   // (NearestNeighbourModel); `sagg_riac`: the tree's parameters for
-  // FlatGoals::sagg_riac.
+  // FlatGoals::sagg_riac; `model`: the sensorimotor model (the module's
+  // `model` key).
   FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties, bool clip_noise,
             bool noise = true, double noise_fraction = NearestNeighbourModel::kNoiseFraction,
-            SaggRiacParams sagg_riac = {});
+            SaggRiacParams sagg_riac = {}, ModuleModel model = {});
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

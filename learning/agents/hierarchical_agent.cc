@@ -26,15 +26,16 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
   modules_.reserve(g.modules.size());
   // One store of input values per space that several modules read (H1's
   // hand: mod2 and mod5), learning/models/input_rows.h.
+  // Nearest-neighbour models only: an LWLR model keeps its own inputs.
   std::map<std::string, int> readers;
-  for (const ModuleSpec& d : g.modules) ++readers[d.input];
+  for (const ModuleSpec& d : g.modules) readers[d.input] += d.model.kind == ModelKind::nn;
   std::map<std::string, std::shared_ptr<InputRows>> shared;
   for (std::size_t k = 0; k < g.modules.size(); ++k) {
     const ModuleSpec& d = g.modules[k];
     SpaceDef in = resolve_space(g, layout, motor_dims, d.input, d.line);
     SpaceDef out = resolve_space(g, layout, motor_dims, d.output, d.line);
     std::shared_ptr<InputRows> inputs;
-    if (readers[d.input] > 1) {
+    if (readers[d.input] > 1 && d.model.kind == ModelKind::nn) {
       auto& store = shared[d.input];
       if (!store) store = std::make_shared<InputRows>(in.size, /*shared=*/true);
       inputs = store;
@@ -44,16 +45,19 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
         params_.deviation_neighbours, params_.local_interest_neighbours);
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
-                          params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs));
-    modules_.back().model.set_noise_fraction(params_.exploration_noise);
+                          params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs),
+                          d.model);
+    modules_.back().set_noise_fraction(params_.exploration_noise);
   }
   // The modules a choice picks among, per module whose input several produce
   // (modules_ is complete: the pointers stay valid). A module whose input
-  // one module produces reads its inputs from that one's outputs.
+  // one module produces reads its inputs from that one's outputs, when
+  // both are nearest-neighbour models.
   candidates_.resize(modules_.size());
   for (std::size_t k = 0; k < modules_.size(); ++k) {
     for (int j : g.producers[k]) candidates_[k].push_back(&modules_[j]);
-    if (g.producers[k].size() == 1) {
+    if (g.producers[k].size() == 1 && modules_[k].nearest_neighbour() &&
+        modules_[g.producers[k][0]].nearest_neighbour()) {
       modules_[k].model.read_inputs_from(modules_[g.producers[k][0]].model);
     }
   }
@@ -113,26 +117,32 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   // cache misses in the producer's index): it is the value the link names,
   // bit for bit (NearestNeighbourModel::update()), and only where the link
   // does not serve is it read (no draw is skipped: a module without noise
-  // draws nothing for its input).
+  // draws nothing for its input). An LWLR module has no links (it reads no
+  // producer's values: the constructor), so point_ holds what it is asked.
   std::uint32_t link = NearestNeighbourModel::kNoLink;
   bool asked = true;  // point_ holds the value asked for (else only `link` names it)
   while (true) {
-    const NearestNeighbourModel& model = modules_[m].model;
-    std::uint32_t pair = NearestNeighbourModel::kNoPair;
-    if (link == NearestNeighbourModel::kNoLink || !model.inverse_pair_of_value(link, pair)) {
-      if (!asked) model.output_of_value(link, point_);
-      pair = model.inverse_pair(point_, /*drawn=*/m == k);  // k's goal is drawn
-    }
     const std::vector<int>& from = producers(m);
-    link = from.size() == 1 && pair != NearestNeighbourModel::kNoPair && !model.explores()
-               ? model.input_link(pair)
-               : NearestNeighbourModel::kNoLink;
-    if (link != NearestNeighbourModel::kNoLink) {
-      asked = false;
-      m = from[0];
-      continue;
+    if (const LwlrModel* lwlr = modules_[m].lwlr.get()) {
+      assert(asked);
+      lwlr->inverse(point_, random, next_);
+    } else {
+      const NearestNeighbourModel& model = modules_[m].model;
+      std::uint32_t pair = NearestNeighbourModel::kNoPair;
+      if (link == NearestNeighbourModel::kNoLink || !model.inverse_pair_of_value(link, pair)) {
+        if (!asked) model.output_of_value(link, point_);
+        pair = model.inverse_pair(point_, /*drawn=*/m == k);  // k's goal is drawn
+      }
+      link = from.size() == 1 && pair != NearestNeighbourModel::kNoPair && !model.explores()
+                 ? model.input_link(pair)
+                 : NearestNeighbourModel::kNoLink;
+      if (link != NearestNeighbourModel::kNoLink) {
+        asked = false;
+        m = from[0];
+        continue;
+      }
+      model.take_input(pair, random, next_);
     }
-    model.take_input(pair, random, next_);
     if (from.empty()) break;  // m's input is the motor space: next_ is the command
     if (from.size() > 1) {
       out.choice = choose_producer(condition_.choice, condition_.choice_epsilon,
@@ -187,18 +197,25 @@ std::uint32_t HierarchicalAgent::learner_mask(const Production& p,
 void HierarchicalAgent::learn(const Production& p, std::span<const double> sensory,
                               bool bootstrap) {
   learners_ = learner_mask(p, sensory, bootstrap);
-  // Nearest-neighbour models draw nothing, so the order of the updates does
-  // not matter to what they learn: producers first (learn_order_), so that
-  // a learner whose input one module produces, and which that module also
-  // learnt from this trial as its output, can name that module's pair. Its
-  // input is then read from there, and the link is produce()'s shortcut.
+  // The models draw nothing when they learn, so the order of the updates
+  // does not matter to what they learn: producers first (learn_order_), so
+  // that a learner whose input one module produces, and which that module
+  // also learnt from this trial as its output, can name that module's pair.
+  // Its input is then read from there, and the link is produce()'s
+  // shortcut (nearest-neighbour models both: the constructor).
   for (const int k : learn_order_) {
     if (!(learners_ & (1u << k))) continue;
     Module& mod = modules_[k];
+    if (mod.lwlr) {
+      pairs_[k] = mod.lwlr->update(mod.input().values(p.motor, sensory, scratch_a_),
+                                   mod.output().values(p.motor, sensory, scratch_b_));
+      continue;
+    }
     const std::vector<int>& from = producers(k);
-    const std::uint32_t producer_pair = from.size() == 1 && (learners_ & (1u << from[0]))
-                                            ? pairs_[from[0]]
-                                            : NearestNeighbourModel::kNoPair;
+    const std::uint32_t producer_pair =
+        from.size() == 1 && (learners_ & (1u << from[0])) && modules_[from[0]].nearest_neighbour()
+            ? pairs_[from[0]]
+            : NearestNeighbourModel::kNoPair;
     pairs_[k] = mod.model.update(mod.input().values(p.motor, sensory, scratch_a_),
                                  mod.output().values(p.motor, sensory, scratch_b_), producer_pair);
   }

@@ -6,7 +6,9 @@
 #include <span>
 #include <string>
 
+#include "learning/agents/module_model.h"
 #include "learning/interest/interest_model.h"
+#include "learning/models/lwlr_model.h"
 #include "learning/models/nearest_neighbour_model.h"
 
 namespace tooluse::learning {
@@ -16,17 +18,44 @@ struct Module {
   // `noise`: whether its inverses add exploration noise; unset: when the
   // input is the motor space (the study's rule: noise once, at the bottom).
   // `inputs`: the store of the input values it shares with the modules that
-  // read the same space (null: its own).
+  // read the same space (null: its own). `kind`: which model it learns with.
   Module(std::string name, SpaceDef input, SpaceDef output, std::unique_ptr<InterestModel> interest,
          TieBreaker ties, bool clip_noise = true, std::optional<bool> noise = std::nullopt,
-         std::shared_ptr<InputRows> inputs = nullptr);
+         std::shared_ptr<InputRows> inputs = nullptr, ModuleModel kind = {});
 
-  std::string name;  // "mod1".."mod6", or "flat"
+  std::string name;
+  // The nearest-neighbour model, which the agents read directly (its pairs,
+  // its links to the module below: HierarchicalAgent::produce()); a module
+  // with model = "lwlr" keeps it empty and learns with `lwlr` instead.
   NearestNeighbourModel model;
+  std::unique_ptr<LwlrModel> lwlr;
   std::unique_ptr<InterestModel> interest;
 
   const SpaceDef& input() const { return model.input(); }
   const SpaceDef& output() const { return model.output(); }
+  bool nearest_neighbour() const { return !lwlr; }
+
+  // What an agent asks of the module's model, whichever it is.
+  std::size_t size() const { return lwlr ? lwlr->size() : model.size(); }
+  bool explores() const { return model.explores(); }
+  void set_noise_fraction(double fraction) {
+    model.set_noise_fraction(fraction);
+    if (lwlr) lwlr->set_noise_fraction(fraction);
+  }
+  // Distance from `point` to the nearest stored output; nullopt when empty.
+  std::optional<double> nearest_output_distance(std::span<const double> point) const {
+    return lwlr ? lwlr->nearest_output_distance(point) : model.nearest_output_distance(point);
+  }
+  // An input for `goal`, with the module's noise (NearestNeighbourModel::inverse(),
+  // LwlrModel::inverse()); `drawn`: the goal was drawn at random.
+  void inverse(std::span<const double> goal, Random& random, std::vector<double>& x,
+               bool drawn) const {
+    if (lwlr) {
+      lwlr->inverse(goal, random, x);
+    } else {
+      model.inverse(goal, random, x, drawn);
+    }
+  }
 };
 
 // True when `values` differs from `rest` by more than 1e-9 in some dimension

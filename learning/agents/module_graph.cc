@@ -1,6 +1,7 @@
 #include "learning/agents/module_graph.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -177,6 +178,27 @@ std::shared_ptr<const ModuleGraph> load_module_graph(const std::string& path) {
     if (s.output == "motor") m.fail("output", "a module's output is a sensory space, not motor");
     if (s.output == s.input) m.fail("output", "the input and the output are one space");
     s.noise = m.has("noise") ? m.boolean("noise") : s.input == "motor";
+    if (m.has("model")) s.model.kind = m.named("model", parse_model_kind);
+    if (s.model.kind == ModelKind::lwlr) {
+      if (m.has("k")) {
+        const std::int64_t k = m.integer("k");
+        if (k < 1 || k > 1000000) m.fail("k", "must be in 1..1000000, got " + std::to_string(k));
+        s.model.k = static_cast<int>(k);
+      }
+      if (m.has("sigma")) {
+        s.model.sigma = m.number("sigma");
+        if (!(s.model.sigma > 0) || !std::isfinite(s.model.sigma)) {
+          m.fail("sigma", "must be a finite number > 0");
+        }
+      }
+    } else {
+      for (const char* key : {"k", "sigma"}) {
+        if (m.has(key)) {
+          m.fail(key, "applies to model = \"lwlr\" only; this module's model is \"" +
+                          std::string(to_string(s.model.kind)) + "\"");
+        }
+      }
+    }
     m.finish();
     g->modules.push_back(std::move(s));
   }
@@ -278,12 +300,21 @@ nlohmann::json to_json(const ModuleGraph& g, const sim::SensoryLayout& layout, i
     return text;
   };
   for (const ModuleSpec& m : g.modules) {
-    modules.push_back({{"name", m.name},
-                       {"input", m.input},
-                       {"input_columns", columns(m.input, m.line)},
-                       {"output", m.output},
-                       {"output_columns", columns(m.output, m.line)},
-                       {"noise", m.noise}});
+    nlohmann::json module = {{"name", m.name},
+                             {"input", m.input},
+                             {"input_columns", columns(m.input, m.line)},
+                             {"output", m.output},
+                             {"output_columns", columns(m.output, m.line)},
+                             {"noise", m.noise}};
+    // Only a module that says otherwise names its model: a nearest-neighbour
+    // module's record is what it was before models had a choice (the same
+    // config.json, the same fingerprints).
+    if (m.model.kind != ModelKind::nn) {
+      module["model"] = to_string(m.model.kind);
+      module["k"] = m.model.k;
+      module["sigma"] = m.model.sigma;
+    }
+    modules.push_back(std::move(module));
   }
   j["modules"] = modules;
   const std::string shared = g.choice_space();

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "learning/agents/module_model.h"
 #include "learning/agents/producer_choice.h"
 #include "learning/models/space.h"
 #include "sim/sensory.h"
@@ -48,6 +49,7 @@ struct ModuleSpec {
   std::string input;   // a space name
   std::string output;  // a space name (not motor)
   bool noise = false;  // adds exploration noise to its inverses (the motor module)
+  ModuleModel model;   // `model`, `k`, `sigma`: which sensorimotor model it learns with
   int line = 0;
 };
 

@@ -17,7 +17,7 @@ constexpr core::NamedValue<ProducerChoice> kNames[] = {
 };
 
 double competence_near(const Module& m, std::span<const double> point) {
-  auto d = m.model.nearest_output_distance(point);
+  auto d = m.nearest_output_distance(point);
   return d ? -*d : -std::numeric_limits<double>::infinity();
 }
 

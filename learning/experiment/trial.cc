@@ -88,7 +88,7 @@ Trial::Trial(const TrialConfig& config)
         resolve_space(g, env_.layout(), env_.motor_dims(), condition_.flat_space, m.line),
         env_.motor_dims(), TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
         params_.motor_clip == MotorClip::inverse, m.noise, params_.exploration_noise,
-        params_.sagg_riac);
+        params_.sagg_riac, m.model);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
                                                  env_.layout(), rest_sensory_, config_.seed);

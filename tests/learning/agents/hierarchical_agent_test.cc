@@ -214,5 +214,60 @@ TEST(HierarchicalAgent, InputsComeBackAsLearntWhateverTheFileOrder) {
   EXPECT_GT(linked, 1600) << "mod2 and mod5 read their 700 hand values from mod1";
 }
 
+// An architecture whose mod1 and mod2 learn with the LWLR model
+// (tests/data/conditions/lwlr): an LWLR module reading an LWLR module's
+// outputs, nearest-neighbour modules reading an LWLR module's. Each learns
+// the values it was given, bit for bit, and the same seed gives the same
+// commands: every draw comes from the trial's generator.
+TEST(HierarchicalAgent, LwlrModulesLearnAndInvertDeterministically) {
+  const Condition c =
+      condition(std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/lwlr/H-LWLR.toml");
+  sim::Environment env(sim::load_profile("paper"), sim::EngineKind::analytic);
+  LearningParams params;
+  params.rule = LearningRule::informative;
+  const std::vector<double> rest = env.execute(std::vector<double>(env.motor_dims(), 0.0)).sensory;
+  std::vector<std::vector<double>> motors[2];
+  for (int run = 0; run < 2; ++run) {
+    HierarchicalAgent agent(c, params, env.motor_dims(), env.layout(), rest, 1);
+    ASSERT_FALSE(agent.module(0).nearest_neighbour());
+    ASSERT_FALSE(agent.module(1).nearest_neighbour());
+    EXPECT_EQ(agent.module(1).lwlr->k(), 20);
+    EXPECT_EQ(agent.module(1).lwlr->sigma(), 0.2);
+    EXPECT_TRUE(agent.module(0).explores());
+    EXPECT_FALSE(agent.module(1).explores());
+    for (int k = 2; k < 6; ++k) EXPECT_TRUE(agent.module(k).nearest_neighbour());
+    Random r(9);
+    Production p;
+    sim::Outcome o;
+    std::vector<double> scratch;
+    std::vector<std::vector<std::vector<double>>> inputs(6);
+    int babbled_lwlr = 0;
+    for (int i = 0; i < 400; ++i) {
+      agent.produce(i < 100, r, p);
+      for (double m : p.motor) ASSERT_TRUE(m >= -1 && m <= 1) << "iteration " << i;
+      motors[run].push_back(p.motor);
+      babbled_lwlr += p.babbling == 0 || p.babbling == 1;
+      env.execute(p.motor, false, o);
+      agent.perceive(p, o.sensory, i < 100, r);
+      for (int k = 0; k < 6; ++k) {
+        if (!(agent.learners() & (1u << k))) continue;
+        const auto v = agent.module(k).input().values(p.motor, o.sensory, scratch);
+        inputs[k].emplace_back(v.begin(), v.end());
+      }
+    }
+    EXPECT_GT(babbled_lwlr, 50);
+    for (int k = 0; k < 6; ++k) {
+      const Module& m = agent.module(k);
+      ASSERT_EQ(m.size(), inputs[k].size()) << m.name;
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        const std::vector<double> x = m.lwlr ? m.lwlr->x(i) : m.model.x(i);
+        ASSERT_EQ(x, inputs[k][i]) << m.name << " pair " << i;
+      }
+    }
+    EXPECT_EQ(agent.module(0).model.size(), 0u);  // an LWLR module's nn model stays empty
+  }
+  EXPECT_EQ(motors[0], motors[1]);
+}
+
 }  // namespace
 }  // namespace tooluse::learning

@@ -204,5 +204,66 @@ output = "hand"
             "1: top level: missing key 'description'");
 }
 
+// A module's `model`: "nn" by default, or "lwlr" with its `k` and `sigma`
+// (docs/experiments.md); config.json names the model of an LWLR module
+// only, so a nearest-neighbour module's record is as it was.
+TEST(ModuleGraph, ModulesNameTheirSensorimotorModel) {
+  const std::string path = write("models", R"(description = "two"
+[[module]]
+name = "a"
+input = "motor"
+output = "hand"
+model = "lwlr"
+[[module]]
+name = "b"
+input = "hand"
+output = "stick1"
+model = "lwlr"
+k = 20
+sigma = 0.25
+[[module]]
+name = "c"
+input = "stick1"
+output = "object"
+model = "nn"
+)");
+  auto g = load_module_graph(path);
+  EXPECT_EQ(g->modules[0].model.kind, ModelKind::lwlr);
+  EXPECT_EQ(g->modules[0].model.k, 10);
+  EXPECT_EQ(g->modules[0].model.sigma, 0.1);
+  EXPECT_EQ(g->modules[1].model.k, 20);
+  EXPECT_EQ(g->modules[1].model.sigma, 0.25);
+  EXPECT_EQ(g->modules[2].model.kind, ModelKind::nn);
+  auto profile = sim::load_profile("paper");
+  const sim::SensoryLayout layout(profile->environment);
+  const nlohmann::json j = to_json(*g, layout, 12);
+  EXPECT_EQ(j["modules"][1]["model"], "lwlr");
+  EXPECT_EQ(j["modules"][1]["k"], 20);
+  EXPECT_EQ(j["modules"][1]["sigma"], 0.25);
+  EXPECT_FALSE(j["modules"][2].contains("model"));
+  EXPECT_FALSE(j["modules"][2].contains("k"));
+}
+
+TEST(ModuleGraph, ModelMistakesAreFileLineKeyMessages) {
+  const std::string head =
+      "description = \"x\"\n[[module]]\nname = \"a\"\ninput = \"motor\"\n"
+      "output = \"hand\"\n";
+  EXPECT_EQ(error_of(head + "model = \"gp\"\n"),
+            "6: module[0].model: unknown sensorimotor model 'gp' (known: nn, lwlr)");
+  EXPECT_EQ(error_of(head + "model = \"lwlr\"\nk = 0\n"),
+            "7: module[0].k: must be in 1..1000000, got 0");
+  EXPECT_EQ(error_of(head + "model = \"lwlr\"\nsigma = 0\n"),
+            "7: module[0].sigma: must be a finite number > 0");
+  EXPECT_EQ(error_of(head + "model = \"lwlr\"\nsigma = -0.1\n"),
+            "7: module[0].sigma: must be a finite number > 0");
+  EXPECT_EQ(error_of(head + "model = \"lwlr\"\nsigma = inf\n"),
+            "7: module[0].sigma: expected a finite number, got inf");  // the reader's own check
+  EXPECT_EQ(error_of(head + "k = 10\n"),
+            "6: module[0].k: applies to model = \"lwlr\" only; this module's model is \"nn\"");
+  EXPECT_EQ(error_of(head + "model = \"nn\"\nsigma = 0.1\n"),
+            "7: module[0].sigma: applies to model = \"lwlr\" only; this module's model is \"nn\"");
+  EXPECT_EQ(error_of(head + "model = \"lwlr\"\nk = 2.5\n").substr(0, 14), "7: module[0].k");
+}
+
 }  // namespace
 }  // namespace tooluse::learning

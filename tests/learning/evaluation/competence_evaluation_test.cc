@@ -139,5 +139,31 @@ TEST(CompetenceEvaluation, AShippedSetNoModuleHoldsIsLeftOutAndSaid) {
   EXPECT_EQ(data.evaluation()->rows().size(), 1000u);
 }
 
+// The exploit answer follows nearest-neighbour models' pairs: with an LWLR
+// module in the architecture a shipped set is left out of it and said (and
+// with nothing else to ask, the evaluation is refused), a set given is
+// refused, and the dataset answer still asks the trial's data.
+TEST(CompetenceEvaluation, AnArchitectureWithAnLwlrModuleIsAnsweredFromTheData) {
+  const std::string file =
+      std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/lwlr/F-LWLR.toml";
+  Trial alone(config(file, 300));
+  EXPECT_NE(error_of([&] { alone.evaluate(plan({300})); }).find("learns with model = \"lwlr\""),
+            std::string::npos);
+  Trial given(config(file, 300));
+  EXPECT_NE(error_of([&] { given.evaluate(plan({300}, "hand")); }).find("model = \"lwlr\""),
+            std::string::npos);
+  Trial t(config(file, 300));
+  t.evaluate(plan({300}, "", {AnswerRule::exploit, AnswerRule::dataset}));
+  int lwlr = 0;
+  for (const std::string& why : t.evaluation()->not_evaluated()) {
+    lwlr += why.find("the set 'hand'") != std::string::npos &&
+            why.find("learns with model = \"lwlr\"") != std::string::npos;
+  }
+  EXPECT_EQ(lwlr, 1);
+  while (!t.finished()) t.step();
+  EXPECT_EQ(t.evaluation()->rows().size(), 2000u);  // both shipped sets, by the dataset rule
+  for (const auto& row : t.evaluation()->rows()) EXPECT_EQ(row.rule, AnswerRule::dataset);
+}
+
 }  // namespace
 }  // namespace tooluse::learning

@@ -54,6 +54,26 @@ TEST(Trial, EveryConditionRuns2000AnalyticIterations) {
   }
 }
 
+// A flat condition whose one module learns with the LWLR model
+// (tests/data/conditions/lwlr): it runs, config.json names the model, and
+// the same seed gives the same tables.
+TEST(Trial, AnLwlrModuleRunsAndIsRecorded) {
+  const std::string file =
+      std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/lwlr/F-LWLR.toml";
+  std::vector<std::array<int, ExplorationMeasure::kSpaces>> cells;
+  for (int run = 0; run < 2; ++run) {
+    Trial t(config(file, 400, 5));
+    ::tooluse::learning::run(t);
+    const nlohmann::json m = t.resolved_json()["architecture"]["modules"][0];
+    EXPECT_EQ(m["model"], "lwlr");
+    EXPECT_EQ(m["k"], 10);
+    EXPECT_EQ(m["sigma"], 0.1);
+    cells.push_back(t.tables().exploration.back().cells);
+    EXPECT_GT(cells.back()[0], t.tables().exploration.front().cells[0]);
+  }
+  EXPECT_EQ(cells[0], cells[1]);
+}
+
 TEST(Trial, BothInterestMeasuresAndBothLearningRulesRun) {
   for (const char* interest : {"progress", "deviation"}) {
     for (const char* rule : {"informative", "chain"}) {
