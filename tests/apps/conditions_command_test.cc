@@ -36,7 +36,7 @@ TEST(ConditionsCommand, ListsTheBuiltInsWithTheirSets) {
                        "(active model babbling) [iros2016]\n"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 19);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 22);
 }
 
 TEST(ConditionsCommand, ChecksAFileAndShowsItsModulesAndColumns) {

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/toml_reader.h"
@@ -121,6 +124,58 @@ TEST_F(Iros, AMovementThatTouchesNothingLeavesEverythingButTheAnimalsAtRest) {
   EXPECT_DOUBLE_EQ(at("static4_x_32"), 0.7);
   EXPECT_NE(at("cat_x_49"), -0.1);  // it walked
   EXPECT_NEAR(at("cat_x_49"), -0.1, 0.2);
+}
+
+// The iros2016 scene gives the authors' environment's vectors (their code,
+// run on movements chosen to grasp each stick and move each object, with no
+// perturbation and each of their three): every column but the distractors'
+// to 1e-9 (docs/scenes.md §4 has the full check, 100 000 movements and more).
+TEST(Iros2016, GivesTheAuthorsVectorsWithAndWithoutTheirPerturbations) {
+  std::ifstream in(std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/iros2016/authors_movements.csv");
+  ASSERT_TRUE(in) << "fixture";
+  const std::string text = [] {
+    std::ifstream f(assets_dir() + "/profiles/iros2016.toml");
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }();
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return std::make_unique<Environment>(
+        parse_profile(core::TableReader::parse_text(t, "iros2016.toml"), "iros2016.toml", "v"),
+        EngineKind::analytic);
+  };
+  std::map<std::string, std::unique_ptr<Environment>> envs;
+  envs["none"] = std::make_unique<Environment>(load_profile("iros2016"), EngineKind::analytic);
+  envs["BrokenTool1"] = variant("# bend = [0.5, 0.5]", "bend = [0.5, 0.5]");
+  envs["BrokenMotor"] = variant("# fixed_joints = [3]", "fixed_joints = [3]");
+  envs["ShiftedMotor"] = variant("# joint_offsets = [-0.3, 0, 0]", "joint_offsets = [-0.3, 0, 0]");
+  const auto& names = envs["none"]->layout().column_names();
+  std::map<std::string, int> rows;
+  int moved = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("variant", 0) == 0) continue;
+    std::stringstream fields(line);
+    std::string v, x;
+    std::getline(fields, v, ',');
+    std::vector<double> values;
+    while (std::getline(fields, x, ',')) values.push_back(std::stod(x));
+    ASSERT_EQ(values.size(), 12u + 93u);
+    ASSERT_TRUE(envs.count(v)) << v;
+    const Outcome o = envs[v]->execute(std::span<const double>(values.data(), 12));
+    for (int j = 0; j < 93; ++j) {
+      if (names[j].rfind("cat_", 0) == 0 || names[j].rfind("dog_", 0) == 0) continue;
+      EXPECT_NEAR(o.sensory[j], values[12 + j], 1e-9) << v << " row " << rows[v] << " " << names[j];
+    }
+    moved += o.sensory[23] != -0.3 || o.sensory[41] != 0.3;  // magnetic1_x_49, scratch1_x_49
+    ++rows[v];
+  }
+  EXPECT_EQ(rows["none"], 40);
+  EXPECT_EQ(rows["BrokenTool1"], 8);
+  EXPECT_EQ(rows["BrokenMotor"], 8);
+  EXPECT_EQ(rows["ShiftedMotor"], 8);
+  EXPECT_GT(moved, 30);
 }
 
 // The distractors' walk: seeded (the same seed, the same walk), resumable

@@ -29,7 +29,8 @@ TEST(Condition, TheSevenOfTheSpec) {
 // The authors' IROS 2016 study's conditions, on its scene's elements.
 TEST(Condition, TheIros2016Set) {
   EXPECT_EQ(condition_names("iros2016"),
-            (std::vector<std::string>{"RmB", "F-NN", "M-NN-RMB", "M-NN-LP-AMB"}));
+            (std::vector<std::string>{"RmB", "F-NN", "M-NN-RMB", "M-NN-LP-AMB", "F-LWLR",
+                                      "M-LWLR-RMB", "M-LWLR-LP-AMB"}));
   EXPECT_EQ(condition("RmB").flat_goals, FlatGoals::none);
   EXPECT_EQ(condition("F-NN").flat_goals, FlatGoals::random);
   EXPECT_EQ(condition("M-NN-RMB").module_choice, ModuleChoice::random);
@@ -39,6 +40,11 @@ TEST(Condition, TheIros2016Set) {
   EXPECT_EQ(condition("M-NN-LP-AMB").learning.rule, "all");
   EXPECT_EQ(condition("M-NN-LP-AMB").learning.interest, "progress");
   EXPECT_FALSE(condition("M-NN-RMB").authors);
+  // The LWLR three: the same, every module with explauto's LWLR model.
+  for (const char* name : {"F-LWLR", "M-LWLR-RMB", "M-LWLR-LP-AMB"}) {
+    for (const ModuleSpec& m : condition(name).graph->modules) EXPECT_EQ(m.model.kind, ModelKind::lwlr) << name;
+  }
+  EXPECT_EQ(condition("M-LWLR-LP-AMB").module_choice, ModuleChoice::epsilon_prop);
 }
 
 // Their configs/*.json, as the reference README reads them.
@@ -46,7 +52,7 @@ TEST(Condition, TheAuthorsEight) {
   EXPECT_EQ(condition_names("authors"),
             (std::vector<std::string>{"F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB",
                                       "H-RGB-RMB", "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"}));
-  EXPECT_EQ(conditions().size(), 19u);
+  EXPECT_EQ(conditions().size(), 22u);
   EXPECT_EQ(condition("F-RmB").flat_goals, FlatGoals::none);
   EXPECT_EQ(condition("F-RGB").flat_goals, FlatGoals::random);
   EXPECT_EQ(condition("F-RGB").flat_space, "hand+stick1");  // columns 1-15

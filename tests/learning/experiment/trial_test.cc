@@ -39,6 +39,9 @@ TEST(Trial, EveryConditionRuns2000AnalyticIterations) {
     TrialConfig c = config(cond.name, 2000);
     if (iros(cond)) {
       // Another scene: its elements' grids, no behaviours (a classic measure).
+      // The LWLR conditions cost milliseconds an iteration: fewer of them.
+      const bool lwlr = cond.graph->modules.front().model.kind == ModelKind::lwlr;
+      c = config(cond.name, lwlr ? 200 : 2000);
       c.profile = "iros2016";
       Trial t(c);
       run(t);
@@ -51,7 +54,9 @@ TEST(Trial, EveryConditionRuns2000AnalyticIterations) {
       EXPECT_GT(tab.exploration[1].goal_cells[0], tab.exploration[0].goal_cells[0]);
       EXPECT_TRUE(tab.behaviours.empty());
       EXPECT_TRUE(tab.sphere_positions.empty());
-      if (cond.kind == AgentKind::hierarchical) EXPECT_EQ(tab.babbling.size(), 2000u);
+      if (cond.kind == AgentKind::hierarchical) {
+        EXPECT_EQ(tab.babbling.size(), static_cast<std::size_t>(c.iterations));
+      }
       continue;
     }
     Trial t(c);
