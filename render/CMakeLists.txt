@@ -23,6 +23,7 @@ add_library(render STATIC
   draw_list.cc
   view.cc
   style.cc
+  background.cc
   scene_builder.cc
   scene_drawing.cc
   caption.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/background.h"
 #include "sim/kinematics.h"
 #include "sim/sensory.h"
 
@@ -49,25 +50,7 @@ SceneBuilder::SceneBuilder(const sim::EnvironmentDef& env, const Style& style)
 void SceneBuilder::add_background(DrawList& d, const ViewBox& view, int target_box) const {
   const Palette& c = style_.colours;
   const Sizes& z = style_.sizes;
-  d.background = c.background;
-
-  // Grid lines at multiples of the spacing, across the whole view.
-  // A huge --view would ask for millions of lines: double the spacing
-  // until a few hundred remain.
-  double g = z.grid_spacing;
-  while (std::max(view.width(), view.height()) / g > 200) g *= 2;
-  int n = 0;
-  // Integer multiples, not accumulated sums, so the lines sit exactly on 0.5, 1, ...
-  for (long k = std::lround(std::ceil(view.xmin / g)); k * g <= view.xmax; ++k) {
-    const double x = k * g;
-    d.add("grid." + std::to_string(n++),
-          Polyline{{{x, view.ymin}, {x, view.ymax}}, z.grid_width, c.grid, false, false});
-  }
-  for (long k = std::lround(std::ceil(view.ymin / g)); k * g <= view.ymax; ++k) {
-    const double y = k * g;
-    d.add("grid." + std::to_string(n++),
-          Polyline{{{view.xmin, y}, {view.xmax, y}}, z.grid_width, c.grid, false, false});
-  }
+  add_grid(d, view, style_);
 
   const double h = env_.boxes.side / 2;
   for (std::size_t i = 0; i < env_.boxes.centres.size(); ++i) {
@@ -89,14 +72,7 @@ void SceneBuilder::add_background(DrawList& d, const ViewBox& view, int target_b
                                VAlign::top});
   }
 
-  // The base: a plate under joint 1, narrower at the top.
-  const sim::Vec2 b = env_.arm.base;
-  const double w = z.base_width / 2;
-  d.add("base", Polygon{{{b.x - w, b.y - z.base_height},
-                         {b.x + w, b.y - z.base_height},
-                         {b.x + 0.55 * w, b.y},
-                         {b.x - 0.55 * w, b.y}},
-                        c.base});
+  add_base(d, env_.arm.base, style_);
 }
 
 void SceneBuilder::add_stick(DrawList& d, const std::string& tag, int i, const sim::StickState& s,

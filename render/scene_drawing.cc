@@ -5,7 +5,9 @@
 
 #include "core/error.h"
 #include "render/caption.h"
+#include "render/background.h"
 #include "render/scene_builder.h"
+#include "sim/sensory.h"
 
 namespace tooluse::render {
 
@@ -40,27 +42,9 @@ Rgba SceneDrawing::kind_colour(const std::string& kind) const {
 void SceneDrawing::add_background(DrawList& d, const ViewBox& view, const sim::SceneFrame& f) const {
   const Palette& c = style_.colours;
   const Sizes& z = style_.sizes;
-  d.background = c.background;
-  double g = z.grid_spacing;
-  while (std::max(view.width(), view.height()) / g > 200) g *= 2;
-  int n = 0;
-  for (long k = std::lround(std::ceil(view.xmin / g)); k * g <= view.xmax; ++k) {
-    d.add("grid." + std::to_string(n++),
-          Polyline{{{k * g, view.ymin}, {k * g, view.ymax}}, z.grid_width, c.grid, false, false});
-  }
-  for (long k = std::lround(std::ceil(view.ymin / g)); k * g <= view.ymax; ++k) {
-    d.add("grid." + std::to_string(n++),
-          Polyline{{{view.xmin, k * g}, {view.xmax, k * g}}, z.grid_width, c.grid, false, false});
-  }
+  add_grid(d, view, style_);
   const sim::SceneBoxes& b = scene_.boxes;
-  int target = 0;
-  if (b.object >= 0) {
-    const sim::Vec2 p = f.objects[b.object];
-    for (std::size_t i = 0; i < b.centres.size() && target == 0; ++i) {
-      if (std::abs(p.x - b.centres[i].x) <= b.side / 2 && std::abs(p.y - b.centres[i].y) <= b.side / 2)
-        target = static_cast<int>(i) + 1;
-    }
-  }
+  const int target = b.object >= 0 ? sim::box_containing(b.side, b.centres, f.objects[b.object]) : 0;
   const double h = b.side / 2;
   for (std::size_t i = 0; b.object >= 0 && i < b.centres.size(); ++i) {
     const sim::Vec2 o = b.centres[i];
@@ -71,13 +55,7 @@ void SceneDrawing::add_background(DrawList& d, const ViewBox& view, const sim::S
     d.add(tag, Polygon{corners, id == target ? c.box_target : c.box_fill});
     d.add(tag + ".outline", Polyline{corners, z.box_outline, c.box_outline, true, false});
   }
-  const sim::Vec2 base = scene_.arm.base;
-  const double w = z.base_width / 2;
-  d.add("base", Polygon{{{base.x - w, base.y - z.base_height},
-                         {base.x + w, base.y - z.base_height},
-                         {base.x + 0.55 * w, base.y},
-                         {base.x - 0.55 * w, base.y}},
-                        c.base});
+  add_base(d, scene_.arm.base, style_);
 }
 
 void SceneDrawing::add_stick(DrawList& d, const std::string& tag, int i, const sim::StickFrame& s,

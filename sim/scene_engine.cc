@@ -34,21 +34,6 @@ bool moves(const SceneObject& o, const SceneStick& s) {
                      [&](const std::string& k) { return k == "any" || k == s.end; });
 }
 
-int box_of(const SceneBoxes& boxes, Vec2 p) {
-  const double half = boxes.side / 2;
-  for (std::size_t i = 0; i < boxes.centres.size(); ++i) {
-    const Vec2 c = boxes.centres[i];
-    if (std::abs(p.x - c.x) <= half && std::abs(p.y - c.y) <= half) return static_cast<int>(i) + 1;
-  }
-  return 0;
-}
-
-double box_distance_of(const SceneBoxes& boxes, Vec2 p) {
-  double best = boxes.distance_cap;
-  for (const Vec2 c : boxes.centres) best = std::min(best, distance(p, c));
-  return best;
-}
-
 }  // namespace
 
 SceneEngine::SceneEngine(const SceneDef& scene, int steps, std::uint64_t seed)
@@ -227,8 +212,8 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
   }
   if (sens.end_boxes) {
     const Vec2 p = objects_[scene_.boxes.object];
-    out.sensory[i++] = box_of(scene_.boxes, p);
-    out.sensory[i++] = box_distance_of(scene_.boxes, p);
+    out.sensory[i++] = box_containing(scene_.boxes.side, scene_.boxes.centres, p);
+    out.sensory[i++] = box_distance(scene_.boxes.distance_cap, scene_.boxes.centres, p);
   }
   const auto& bounds = layout_.bounds();
   for (std::size_t j = 0; j < out.sensory.size(); ++j) out.sensory[j] = bounds[j].clip(out.sensory[j]);
@@ -248,7 +233,7 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
     f.push_back(o.y);
   }
   f.push_back(held);
-  if (scene_.boxes.object >= 0) f.push_back(box_of(scene_.boxes, objects_[scene_.boxes.object]));
+  if (scene_.boxes.object >= 0) f.push_back(box_containing(scene_.boxes.side, scene_.boxes.centres, objects_[scene_.boxes.object]));
 }
 
 SceneFrame scene_rest_frame(const SceneDef& scene) {

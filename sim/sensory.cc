@@ -79,17 +79,25 @@ const Space& SensoryLayout::space(std::string_view name) const {
 }
 
 int box_containing(const BoxesDef& boxes, Vec2 p) {
-  const double half = boxes.side / 2;
-  for (std::size_t i = 0; i < boxes.centres.size(); ++i) {
-    const Vec2 c = boxes.centres[i];
+  return box_containing(boxes.side, boxes.centres, p);
+}
+
+int box_containing(double side, const std::vector<Vec2>& centres, Vec2 p) {
+  const double half = side / 2;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const Vec2 c = centres[i];
     if (std::abs(p.x - c.x) <= half && std::abs(p.y - c.y) <= half) return static_cast<int>(i) + 1;
   }
   return 0;
 }
 
 double box_distance(const BoxesDef& boxes, Vec2 p) {
-  double best = boxes.distance_cap;
-  for (const Vec2 c : boxes.centres) best = std::min(best, distance(p, c));
+  return box_distance(boxes.distance_cap, boxes.centres, p);
+}
+
+double box_distance(double cap, const std::vector<Vec2>& centres, Vec2 p) {
+  double best = cap;
+  for (const Vec2 c : centres) best = std::min(best, distance(p, c));
   return best;
 }
 

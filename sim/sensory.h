@@ -59,8 +59,10 @@ struct StepObservation {
 
 // id of the first box containing p (closed squares), 0 if none.
 int box_containing(const BoxesDef& boxes, Vec2 p);
+int box_containing(double side, const std::vector<Vec2>& centres, Vec2 p);
 // min(cap, distance from p to the nearest box centre).
 double box_distance(const BoxesDef& boxes, Vec2 p);
+double box_distance(double cap, const std::vector<Vec2>& centres, Vec2 p);
 
 // Samples the channels at the profile's steps, channel by channel, appends
 // the final sphere position, box id and distance, clips to the bounds.

@@ -211,22 +211,28 @@ TEST_F(Iros, TheWalkIsSeededResumableAndOfItsDistribution) {
 
 std::shared_ptr<const Profile> scene_from(const std::string& text);
 
-// A walk with a box stays in it; the same walk without is wider.
+// A walk with a box stays in it, and reaches its walls (a box a third of the
+// walk's spread wide, so that nearly every walk is stopped by it).
 TEST(SceneEngine, AWalkInABoxStaysInIt) {
-  const auto p = load_profile(assets_dir() + "/examples/scenes/seven-links.toml");
-  Environment env(p, EngineKind::analytic);
+  std::ifstream f(assets_dir() + "/examples/scenes/seven-links.toml");
+  std::stringstream text;
+  text << f.rdbuf();
+  std::string t = text.str();
+  const std::string from = "walk_box = [[-0.5, 0.5], [1.0, 1.5]]";
+  ASSERT_NE(t.find(from), std::string::npos);
+  t.replace(t.find(from), from.size(), "walk_box = [[-0.05, 0.05], [1.25, 1.35]]");
+  Environment env(parse_profile(core::TableReader::parse_text(t, "seven.toml"), "seven.toml", "s"),
+                  EngineKind::analytic);
   const auto& names = env.final_column_names();
   const auto x = std::find(names.begin(), names.end(), "final_fly_x") - names.begin();
   double lo = 1e9, hi = -1e9;
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < 300; ++n) {
     const Outcome o = env.execute(std::vector<double>(24, 0.0));
     lo = std::min(lo, o.final_columns[x]);
     hi = std::max(hi, o.final_columns[x]);
   }
-  EXPECT_GE(lo, -0.5);
-  EXPECT_LE(hi, 0.5);
-  EXPECT_LT(lo, -0.3);  // 50 steps of 0.02: a spread of 0.14, so some reach the walls
-  EXPECT_DOUBLE_EQ(lo, -0.5);
+  EXPECT_DOUBLE_EQ(lo, -0.05);
+  EXPECT_DOUBLE_EQ(hi, 0.05);
 }
 
 std::shared_ptr<const Profile> scene_from(const std::string& text) {
