@@ -54,8 +54,10 @@ class Run:
     ``provenance.json`` (version, host, timings); one DataFrame per table
     (columns as in the CSV header, docs/run-outputs.md):
 
-    - ``exploration``: iteration, space, cells, total, fraction
-    - ``behaviours``: phase, iteration, hand, stick, object
+    - ``exploration``: iteration, space, cells, total, fraction (in a scene
+      of its own, each element's space instead of the study's five)
+    - ``behaviours``: phase, iteration, hand, stick, object (no rows in a
+      scene of its own, as ``sphere_positions``: see :attr:`classic`)
     - ``interests``: iteration, module, interest (empty for flat conditions)
     - ``babbling``: iteration, module (empty for flat conditions)
     - ``tool_choices``: iteration, tool, goal_x, goal_y
@@ -96,11 +98,24 @@ class Run:
     def seed(self) -> int:
         return int(self.config["seed"])
 
+    @property
+    def classic(self) -> bool:
+        """Whether the run's scene is the 2016 study's (its profile has a
+        sphere): its exploration holds the study's five spaces, its
+        behaviours and sphere positions are measured. Another scene's run
+        measures each of its element's spaces instead, and those two tables
+        hold no rows (docs/run-outputs.md)."""
+        return _classic_scene(self.config)
+
     def exploration_curves(self) -> pd.DataFrame:
         """Fraction of cells reached against iterations: one row per measured
         iteration, one column per space (hand, stick1, stick2, object, boxes,
-        then the condition's other goal spaces, docs/run-outputs.md)."""
+        then the condition's other goal spaces; in another scene, its element
+        spaces in the order exploration.csv lists them, then the condition's
+        others; docs/run-outputs.md)."""
         curves = self.exploration.pivot(index="iteration", columns="space", values="fraction")
+        if not self.classic:
+            return curves[list(dict.fromkeys(self.exploration["space"]))]
         order = [s for s in ("hand", "stick1", "stick2", "object", "boxes") if s in curves]
         return curves[order + [s for s in curves.columns if s not in order]]
 
@@ -117,7 +132,9 @@ def load_run(dir: PathLike) -> Run:
     resume it), ``config.json`` lacks its condition (text) or seed (an
     integer), a table is missing or unreadable or does not hold the columns of
     :class:`Run` (their names; integers or finite numbers; each measured
-    iteration of ``exploration`` with the five spaces once each),
+    iteration of ``exploration`` with the same spaces once each: in the
+    classic scene the five first, in another scene those of its first
+    measured iteration; the message names the line),
     ``samples.npy`` is not a whole 2-D float64 array, or ``competence.csv``
     (read when there is one, like ``competence.json``) holds a negative error.
     """
@@ -150,7 +167,7 @@ def load_run(dir: PathLike) -> Run:
                 pd.errors.EmptyDataError) as e:
             raise _tooluse.InputError(f"'{table}': cannot read the table: {e}") from None
         _check_table(table, tables[name], _COLUMNS[name])
-    _check_exploration(path / "exploration.csv", tables["exploration"])
+    _check_exploration(path / "exploration.csv", tables["exploration"], _classic_scene(config))
     samples_path = path / "samples.npy"
     samples = _read_samples(samples_path) if samples_path.exists() else None
     competence_path = path / "competence.csv"
@@ -380,23 +397,50 @@ def _odd_value(column: pd.Series, integer: bool = False) -> Any:
     return column.iloc[0]
 
 
-def _check_exploration(path: Path, df: pd.DataFrame) -> None:
-    """At least one measurement (iteration 0), each with the five spaces once,
-    then the same other goal spaces of the condition once each."""
+def _classic_scene(config: dict[str, Any]) -> bool:
+    """Whether the run's scene is the 2016 study's (a sphere, ten boxes), whose
+    exploration.csv begins with its five grids: config.json's
+    profile_values.environment has a ``sphere`` table (docs/scenes.md §1).
+    Runs made before config.json recorded profile_values ran no other scene."""
+    values = config.get("profile_values")
+    environment = values.get("environment") if isinstance(values, dict) else None
+    return not isinstance(environment, dict) or "sphere" in environment
+
+
+def _check_exploration(path: Path, df: pd.DataFrame, classic: bool) -> None:
+    """At least one measurement (iteration 0), each with the same spaces once
+    each: in the classic scene the five, then the condition's other goal
+    spaces; in another scene those of the first measured iteration (its
+    element spaces, then the condition's others: the file is its own rule).
+    A disagreeing iteration is named with its first line that differs."""
     if df.empty:
         raise _tooluse.InputError(f"'{path}': no rows (a run measures at least iteration 0)")
+    expected = (f"expected {', '.join(_SPACES)} once each, then the condition's other goal "
+                "spaces once each" if classic else
+                "expected the spaces of the first measured iteration, once each")
+
+    def first_difference(spaces: list[str], other: list[str]) -> int:
+        return next((k for k, (a, b) in enumerate(zip(spaces, other)) if a != b),
+                    min(len(spaces), len(other)) - 1)
+
     first = None
-    for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
-        spaces = list(map(str, spaces))
-        if spaces[:len(_SPACES)] != _SPACES or len(set(spaces)) != len(spaces):
-            raise _tooluse.InputError(f"'{path}': iteration {iteration} has the spaces "
-                                      f"{spaces} (expected {', '.join(_SPACES)} once each, "
-                                      "then the condition's other goal spaces once each)")
+    for iteration, rows in df.groupby("iteration", sort=False)["space"]:
+        spaces = list(map(str, rows))
+        lines = [int(i) + 2 for i in rows.index]  # the header is line 1
+        bad = None
+        if classic and spaces[:len(_SPACES)] != _SPACES:
+            bad = first_difference(spaces, _SPACES)
+        else:
+            bad = next((k for k, s in enumerate(spaces) if s in spaces[:k]), None)
+        if bad is not None:
+            raise _tooluse.InputError(f"'{path}': line {lines[bad]}: iteration {iteration} has "
+                                      f"the spaces {spaces} ({expected})")
         if first is None:
             first = spaces
         elif spaces != first:
-            raise _tooluse.InputError(f"'{path}': iteration {iteration} has the spaces "
-                                      f"{spaces}, the first measured iteration {first}")
+            raise _tooluse.InputError(f"'{path}': line {lines[first_difference(spaces, first)]}: "
+                                      f"iteration {iteration} has the spaces {spaces}, the "
+                                      f"first measured iteration {first}")
 
 
 def _read_samples(path: Path) -> np.ndarray:

@@ -144,11 +144,11 @@ def test_a_repeated_or_missing_exploration_row_is_refused(copy):
     # (duplicate entries), or gave NaN for the missing space.
     e = copy / "exploration.csv"
     edit_lines(e, lambda lines: lines[:2] + lines[1:])
-    refused(copy, r"exploration.csv': iteration 0 has the spaces \['hand', 'hand', 'stick1', "
-                  r"'stick2', 'object', 'boxes'\] \(expected hand, stick1, stick2, object, "
+    refused(copy, r"exploration.csv': line 3: iteration 0 has the spaces \['hand', 'hand', "
+                  r"'stick1', 'stick2', 'object', 'boxes'\] \(expected hand, stick1, stick2, object, "
                   r"boxes once each, then the condition's other goal spaces once each\)")
     edit_lines(e, lambda lines: lines[:1] + lines[3:-1])
-    refused(copy, r"exploration.csv': iteration 0 has the spaces \['stick1', 'stick2', "
+    refused(copy, r"exploration.csv': line 2: iteration 0 has the spaces \['stick1', 'stick2', "
                   r"'object', 'boxes'\]")
     e.write_text("iteration,space,cells,total,fraction\n")
     refused(copy, r"exploration.csv': no rows")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import filecmp
 import io
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -417,3 +418,49 @@ def test_run_refuses_a_bad_evaluation(tmp_path):
     with pytest.raises(tooluse.InputError, match="not a number of iterations"):
         tooluse.run("H1", 1000, 1, tmp_path / "c", evaluate_at=[0.5])
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_load_run_reads_a_run_of_another_scene(cli, tmp_path):
+    # Was: refused, "expected hand, stick1, stick2, object, boxes once each".
+    run = tooluse.run("M-NN-LP-AMB", 1000, 2, tmp_path / "py", profile="iros2016",
+                      measure_every=250)
+    cli_run(cli, tmp_path / "cli", "--condition", "M-NN-LP-AMB", "--iterations", "1000",
+            "--seed", "2", "--profile", "iros2016", "--measure-every", "250")
+    for name in DETERMINED:
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    again = tooluse.load_run(tmp_path / "cli")
+    assert not run.classic and not again.classic
+    # Each element's space, in the scene's layout order: the module's spaces.
+    elements = list(tooluse.Environment("iros2016").spaces)
+    assert len(elements) == 15 and elements[3] == "magnetic1"
+    curves = again.exploration_curves()
+    assert list(curves.columns) == elements
+    assert list(curves.index) == [0, 250, 500, 750, 1000]
+    e = pd.read_csv(tmp_path / "cli" / "exploration.csv")
+    for space in ("hand", "cat", "static4"):
+        np.testing.assert_array_equal(curves[space], e[e["space"] == space]["fraction"])
+    # The classic scene's measures: their header only.
+    assert again.behaviours.empty and again.sphere_positions.empty
+    assert list(again.behaviours.columns) == ["phase", "iteration", "hand", "stick", "object"]
+    assert len(again.babbling) == 1000 and set(again.interests["module"]) == {
+        f"mod{k}" for k in range(1, 16)}
+    assert tooluse.load_run(tooluse.run("H0-MB", 50, 1, tmp_path / "paper").path).classic
+
+
+def test_a_run_of_another_scene_whose_rows_disagree_is_refused_by_line(tmp_path):
+    run = tooluse.run("RmB", 400, 1, tmp_path / "r", profile="iros2016", measure_every=200)
+    e = run.path / "exploration.csv"
+    lines = e.read_text().splitlines(keepends=True)
+    # Iteration 200's cat row (line 2 + 15 + 9) is gone: its dog row is where the cat was.
+    assert lines[1 + 15 + 9].startswith("200,cat,")
+    e.write_text("".join(lines[:1 + 15 + 9] + lines[1 + 15 + 10:]))
+    with pytest.raises(tooluse.InputError, match=re.escape(
+            f"'{e}': line 26: iteration 200 has the spaces ") + r"\[.*'scratch3', 'dog'.*\], "
+            r"the first measured iteration \[.*'scratch3', 'cat', 'dog'.*\]"):
+        tooluse.load_run(run.path)
+    # A space twice in one iteration, the first included.
+    e.write_text("".join(lines[:3] + lines[2:]))
+    with pytest.raises(tooluse.InputError, match=re.escape(
+            f"'{e}': line 4: iteration 0 has the spaces ['hand', 'stick1', 'stick1', ") +
+            r".*\(expected the spaces of the first measured iteration, once each\)"):
+        tooluse.load_run(run.path)

@@ -1,11 +1,13 @@
 """tooluse.Environment on a scene of its own (docs/scenes.md): the scene's
 random stream and pictures of any element kind."""
+import io
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import tooluse
+from conftest import motor_text
 
 ASSETS = Path(__file__).resolve().parents[2] / "assets"
 
@@ -45,3 +47,30 @@ def test_a_users_scene_file_runs_without_recompiling():
     assert env.motor_dims == 24
     assert env.sensory_names[0] == "hand_x_24"
     assert env.execute_batch(np.zeros((4, 24))).sensory.shape == (4, len(env.sensory_names))
+
+
+def test_another_scene_has_its_own_layout_and_executes_a_batch(cli):
+    # The iros2016 scene (docs/scenes.md §4): 31 values a step at 3 steps, a
+    # final state of the hand, 2 far ends, 12 objects and `held`.
+    env = tooluse.Environment(profile="iros2016")
+    assert env.motor_dims == 12 and env.sensory_dims == 93
+    assert len(env.sensory_names) == 93 and len(env.final_names) == 31
+    assert env.sensory_names[:3] == ["hand_x_15", "hand_x_32", "hand_x_49"]
+    assert env.final_names[-1] == "held" and "box" not in env.final_names
+    assert env.sensory_bounds.shape == (93, 2) and (env.sensory_bounds == [-1.5, 1.5]).all()
+    assert list(env.spaces)[:4] == ["hand", "stick1", "stick2", "magnetic1"]
+    assert sum(size for _, size in env.spaces.values()) == 93
+    M = np.random.default_rng(3).uniform(-1, 1, size=(40, env.motor_dims))
+    S, F = env.execute_batch(M)
+    assert S.shape == (40, 93) and F.shape == (40, 31)
+    # The CLI's numbers, the distractors' walks included (both streams start at seed 0).
+    args = ["execute", "--profile", "iros2016", "--final-state", "--header"]
+    r = cli(*args, input=motor_text(M))
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert lines[0].split(",") == env.sensory_names + env.final_names
+    table = np.loadtxt(io.StringIO("\n".join(lines[1:])), delimiter=",", ndmin=2)
+    np.testing.assert_array_equal(np.hstack([S, F]), table)
+    # The cat walks: its final position is not its rest in every movement.
+    cat = F[:, env.final_names.index("final_cat_x")]
+    assert len(set(cat)) > 1
