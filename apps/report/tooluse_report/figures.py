@@ -17,13 +17,17 @@ from .runs import SPACES, Run  # noqa: E402
 
 CONDITION_ORDER = ["H0-MB", "H0-GB", "H0-TR", "H1", "H1-GR", "H1-CL", "H1-RMB",
                    "F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-RMB",
-                   "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC"]
+                   "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC", "RmB", "F-NN", "M-NN-RMB",
+                   "M-NN-LP-AMB"]
 # The authors' conditions that equal ours share their colour.
 COLOURS = {"H0-MB": "#7f7f7f", "H0-GB": "#1f77b4", "H0-TR": "#17becf", "H1": "#d62728",
            "H1-GR": "#ff7f0e", "H1-CL": "#2ca02c", "H1-RMB": "#9467bd",
            "F-RmB": "#7f7f7f", "F-RGB": "#6baed6", "F-AGB": "#9edae5", "H-RGB-P-AMB": "#2ca02c",
            "H-RGB-GR-AMB": "#e6a000", "H-RGB-RMB": "#9467bd", "H-RGB-P-AMB-PGITC": "#e377c2",
-           "H-RGB-P-AMB-RTC": "#8c564b"}
+           "H-RGB-P-AMB-RTC": "#8c564b",
+           # The authors' IROS 2016 conditions (set iros2016): a hash of their
+           # names gave two of them one colour.
+           "RmB": "#7f7f7f", "F-NN": "#1f77b4", "M-NN-RMB": "#9467bd", "M-NN-LP-AMB": "#d62728"}
 # Other names (user conditions) get one of these, by a hash of the name: the
 # same colour in every report.
 PALETTE = ["#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#31a354",
@@ -168,16 +172,23 @@ def behaviour_waves(runs: dict[str, Run], path: Path, smooth: int = 10) -> None:
     plt.close(fig)
 
 
-def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> None:
-    """Final exploration per condition under each setting (labels -> condition -> runs)."""
+def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path,
+                        spaces: list[str] | None = None) -> None:
+    """Final exploration per condition under each setting (labels -> condition
+    -> runs), a panel per space: the study's five, or `spaces` (settings of
+    one other scene), five panels a row."""
+    spaces = spaces or SPACES
     labels = list(curves)
     conditions = ordered_conditions({c for by in curves.values() for c in by})
+    columns = min(5, len(spaces))
+    rows = -(-len(spaces) // columns)
     # Room below the panels for the legend, one line per setting (inches).
     legend_height = 0.25 + 0.17 * len(labels)
-    height = 3.4 + legend_height
-    fig, axes = plt.subplots(1, len(SPACES), figsize=(4.0 * len(SPACES), height))
+    height = 3.4 * rows + legend_height
+    fig, axes = plt.subplots(rows, columns, figsize=(4.0 * columns, height), squeeze=False)
+    axes = axes.ravel()
     width = 0.8 / max(1, len(labels))
-    for ax, space in zip(axes, SPACES):
+    for ax, space in zip(axes, spaces):
         for k, label in enumerate(labels):
             means, stds = [], []
             for cond in conditions:
@@ -188,9 +199,12 @@ def settings_comparison(curves: dict[str, dict[str, list[Run]]], path: Path) -> 
             ax.bar(x, means, width, yerr=stds, label=label, capsize=2)
         ax.set_xticks(np.arange(len(conditions)))
         ax.set_xticklabels(conditions, rotation=45, fontsize=8)
-        ax.set_title(SPACE_TITLES[space])
+        ax.set_title(SPACE_TITLES.get(space, space))
         ax.grid(alpha=0.3, axis="y")
-    axes[0].set_ylabel("final exploration (% of cells)")
+    for ax in axes[len(spaces):]:
+        fig.delaxes(ax)
+    for ax in axes[::columns]:
+        ax.set_ylabel("final exploration (% of cells)")
     # Below the panels: setting labels are long, and inside a panel the
     # legend hid its bars.
     handles, names = axes[0].get_legend_handles_labels()

@@ -6,18 +6,21 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
+import tempfile
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from . import authors, claims, competence, figures, tables
+from . import authors, claims, competence, figures, profile_toml, scene, tables
 from .output import ReportOutput
-from .runs import (SPACES, ReportError, Run, check_number, find_runs, group_by_setting,
-                   median_trial, read_json, seeds_text)
+from .runs import (SPACES, ReportError, Run, check_number, find_runs, fingerprint,
+                   group_by_setting, median_trial, read_json, scene_of, seeds_text)
 
 def _slug(label: str) -> str:
     return "".join(ch if ch.isalnum() else "-" for ch in label).strip("-").lower()
@@ -74,17 +77,7 @@ def _tests_and_claims(tests: pd.DataFrame, out_tables: dict[str, pd.DataFrame],
                       how: str) -> list[str]:
     """The U tests of the chosen pairs and the draft's claims (when any of
     its pairs is present)."""
-    md: list[str] = []
-    md += ["### Mann-Whitney U tests (final exploration)", "",
-           f"Pairs: {how}. "
-           "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
-           "column says which one scipy used (exact for small samples without ties, otherwise "
-           "the normal approximation with tie and continuity corrections). `p_holm`: "
-           "Holm-adjusted over the pairs of one space. `rank_biserial` = 2U/(n_a n_b) - 1 "
-           "(+1: every trial of a explored more than every trial of b). Stars: **** < 1e-4, "
-           "*** < 1e-3, ** < 0.01, * < 0.05. Medians in % of cells.", ""]
-    md.append(tables.markdown(tests))
-    md.append("")
+    md = tables.tests_markdown(tests, how)
 
     verdicts = claims.check(tests)
     if not verdicts["verdict"].str.startswith("not tested").all():
@@ -163,13 +156,60 @@ def _conditions_table(by_condition: dict[str, list[Run]], conds: list[str]) -> l
     return rows + [""]
 
 
+def _competence_and_counts(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path,
+                           fig_dir: Path, choice: dict | None, notes: list[str] | None,
+                           out_tables: dict[str, pd.DataFrame],
+                           tools: tuple | None = ("stick1", "stick2")) -> list[str]:
+    """The competence part (where trials measured it) and the babbling and
+    tool-choice counts, of any scene; their tables into `out_tables`.
+    `tools`: the producers counted (None: every one chosen)."""
+    md: list[str] = []
+    # Only where trials measured it: a sweep without competence files is
+    # reported as it was before competence was measured.
+    if competence.present(by_condition):
+        section, tabs, said = competence.section(label, slug, by_condition, out, fig_dir,
+                                                 choice)
+        md += section
+        out_tables.update(tabs)
+        if notes is not None:
+            notes += said
+
+    babbling = tables.babbling_counts(by_condition)
+    tool_counts = tables.tool_counts(by_condition, tools)
+    out_tables["babbling_counts"] = babbling
+    out_tables["tool_counts"] = tool_counts
+    if not babbling.empty:
+        md += ["### How often each module babbled (mean per trial)", "",
+               tables.markdown(babbling, ".1f"), ""]
+    if not tool_counts.empty:
+        md += ["### Tool choices (mean per trial)", "", tables.markdown(tool_counts, ".1f"), ""]
+    return md
+
+
+def _scene_section(label: str, slug: str, by_condition: dict[str, list[Run]], out: Path,
+                   fig_dir: Path, choice: dict | None, notes: list[str] | None,
+                   picture: tuple) -> tuple[list[str], dict[str, pd.DataFrame]]:
+    """The rest of a setting's section in a scene of its own (scene.py):
+    `picture`, report.md's link to the scene at rest, or None and why not."""
+    link, why = picture
+    md = ([f"![the scene]({link})", "", "The scene at rest (`tooluse render`, from the values "
+           "config.json records).", ""] if link else [f"(The scene is not rendered: {why})", ""])
+    section, out_tables = scene.section(label, slug, by_condition, out, fig_dir, choice)
+    md += section
+    md += _competence_and_counts(label, slug, by_condition, out, fig_dir, choice, notes,
+                                 out_tables, tools=None)
+    return md, out_tables
+
+
 def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir: Path,
              profile: str = "", reference: pd.DataFrame | None = None,
-             choice: dict | None = None,
-             notes: list[str] | None = None) -> tuple[list[str], dict[str, pd.DataFrame]]:
+             choice: dict | None = None, notes: list[str] | None = None,
+             picture: tuple = (None, None)) -> tuple[list[str], dict[str, pd.DataFrame]]:
     """One setting's section. `choice`: the pairs to test (--reference,
     --pairs), else the draft's where its conditions ran, and all others.
-    What the user must hear of on stderr is added to `notes`."""
+    What the user must hear of on stderr is added to `notes`. A setting of
+    another scene than the study's is reported by _scene_section (`picture`:
+    report.md's link to the scene at rest, or None and why not)."""
     slug = _slug(label)
     md = [f"## {label}", ""]
     conds = figures.ordered_conditions(by_condition)
@@ -179,6 +219,10 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
               f". Seeds: {seeds_text(seeds)}.")
     md.append("")
     md += _conditions_table(by_condition, conds)
+    if not by_condition[conds[0]][0].classic:  # a setting is of one scene
+        section, out_tables = _scene_section(label, slug, by_condition, out, fig_dir, choice,
+                                             notes, picture)
+        return md + section, out_tables
     spaces = tables.spaces_of(by_condition)
     others = [sp for sp in spaces if sp not in SPACES]
 
@@ -248,25 +292,8 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
         if d:
             out_tables["authors_distance"] = pd.DataFrame([d])
 
-    # Only where trials measured it: a sweep without competence files is
-    # reported as it was before competence was measured.
-    if competence.present(by_condition):
-        section, tabs, said = competence.section(label, slug, by_condition, out, fig_dir,
-                                                 choice)
-        md += section
-        out_tables.update(tabs)
-        if notes is not None:
-            notes += said
-
-    babbling = tables.babbling_counts(by_condition)
-    tools = tables.tool_counts(by_condition)
-    out_tables["babbling_counts"] = babbling
-    out_tables["tool_counts"] = tools
-    if not babbling.empty:
-        md += ["### How often each module babbled (mean per trial)", "",
-               tables.markdown(babbling, ".1f"), ""]
-    if not tools.empty:
-        md += ["### Tool choices (mean per trial)", "", tables.markdown(tools, ".1f"), ""]
+    md += _competence_and_counts(label, slug, by_condition, out, fig_dir, choice, notes,
+                                 out_tables)
 
     # Figs. 4 and 5 and the waves: one trial each, by a stated rule.
     medians = {c: median_trial(by_condition[c]) for c in conds}
@@ -326,22 +353,87 @@ def _section(label: str, by_condition: dict[str, list[Run]], out: Path, fig_dir:
     return md, out_tables
 
 
-def _comparison(labelled: dict[str, dict[str, list[Run]]], out: Path,
-                fig_dir: Path) -> tuple[list[str], pd.DataFrame]:
-    path = fig_dir / "settings-comparison.png"
-    figures.settings_comparison(labelled, path)
-    md = ["## Comparison of settings", "",
+def _comparison(labelled: dict[str, dict[str, list[Run]]], out: Path, fig_dir: Path,
+                scene_name: str | None = None,
+                spaces: list[str] | None = None) -> tuple[list[str], pd.DataFrame]:
+    """The comparison of settings of one scene: the classic scene's five
+    spaces, or `spaces` of scene `scene_name`."""
+    path = fig_dir / ("settings-comparison.png" if scene_name is None else
+                      f"settings-comparison-{_slug(scene_name)}.png")
+    figures.settings_comparison(labelled, path, spaces)
+    md = ["## Comparison of settings" + (f": scene `{scene_name}`" if scene_name else ""), "",
           "Final exploration of each condition under each setting (what the runs' options "
           "and profile chose: engine and contact mode, learning rule and interest measure, "
           "profile, iterations; a condition file's own [learning] keys make it another "
           "condition, not another setting), mean and standard deviation over trials.", "",
           f"![settings]({path.relative_to(out)})", ""]
-    t = tables.settings_tests(labelled)
+    t = tables.settings_tests(labelled, spaces)
     if not t.empty:
         md += ["Mann-Whitney U tests between settings, per condition and space (Holm over the "
                "spaces of one condition and pair; `settings_tests.csv`):", "",
                tables.markdown(t), ""]
     return md, t
+
+
+def _comparisons(groups: dict[str, dict[str, list[Run]]], out: Path,
+                 fig_dir: Path) -> tuple[list[str], pd.DataFrame]:
+    """The comparisons of settings, each among the settings of one scene: the
+    classic scene's (every profile of the study's scene, as ever) and each
+    other scene's (one profile's values), on that scene's spaces; settings
+    of different scenes are never compared, and report.md says so."""
+    families: dict[tuple, dict[str, dict[str, list[Run]]]] = {}
+    for label, by_condition in groups.items():
+        key = scene_of(next(iter(by_condition.values()))[0])
+        families.setdefault(key, {})[label] = by_condition
+    md, frames = [], []
+    # Two scenes of one name (a scene file edited between sweeps) are told apart.
+    names = Counter(key[1] for key in families if key[0] == "scene")
+    for key, labelled in families.items():
+        if len(labelled) < 2:
+            continue
+        if key[0] == "classic":
+            section, t = _comparison(labelled, out, fig_dir)
+        else:
+            name = key[1] + (f" [{fingerprint(key[2])[:6]}]" if names[key[1]] > 1 else "")
+            spaces = [s for s in scene.element_spaces(next(iter(labelled.values())))
+                      if all(s in scene.element_spaces(by) for by in labelled.values())]
+            section, t = _comparison(labelled, out, fig_dir, name, spaces)
+        md += section
+        if not t.empty:
+            frames.append(t)
+    if len(families) > 1:
+        md += ["## Settings of different scenes", "",
+               "Not compared with one another: a setting is compared only with the settings "
+               "of its scene, as the spaces of one scene are not those of another. The "
+               "scenes and their settings:", ""]
+        md += [("- the classic scene: " if key[0] == "classic" else f"- scene `{key[1]}`: ") +
+               "; ".join(f"`{label}`" for label in labelled) for key, labelled in families.items()]
+        md += [""]
+    return md, pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+
+def _scene_picture(tooluse: str | None, run: Run, path: Path, out: Path,
+                   pictures: dict[tuple, tuple]) -> tuple[str | None, str | None]:
+    """A picture of the run's scene at rest: report.md's link to it, or None
+    and why not. Drawn from the values the run recorded (profile_toml.py: a
+    scene file is recorded by its name, and may have been edited since), in a
+    file named as the profile for the caption, once per scene (`pictures`)."""
+    key = scene_of(run)
+    if key not in pictures:
+        try:
+            text = profile_toml.profile_text(run.config.get("profile_values"))
+        except ValueError as e:
+            pictures[key] = (None, f"{run.path / 'config.json'}: profile_values: {e}")
+            return pictures[key]
+        name = run.config["profile"]
+        if not re.fullmatch(r"[A-Za-z0-9_-][A-Za-z0-9._-]*", name):
+            name = _slug(name) or "scene"
+        with tempfile.TemporaryDirectory(prefix="tooluse-scene-") as folder:
+            profile = Path(folder) / f"{name}.toml"
+            profile.write_text(text)
+            error = _render_scene(tooluse, str(profile), path)
+        pictures[key] = (None, error) if error else (str(path.relative_to(out)), None)
+    return pictures[key]
 
 
 def _authors_summary(distances: list[tuple[str, dict]]) -> list[str]:
@@ -412,20 +504,29 @@ def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None
               f"Runs read from `{root}`: {len(runs)} in {len(groups)} setting(s).", ""]
         md += ["## Provenance", ""] + _provenance(runs, root) + [""]
         md += _left_out(found)
-        profiles = sorted({r.config["profile"] for r in runs})
-        fig1 = fig_dir / "fig1-scene.png"
-        error = _render_scene(tooluse, profiles[0], fig1)
-        md += ["## Fig. 1: the scene", ""]
-        md += ([f"![Fig. 1]({fig1.relative_to(tmp)})", "",
-                f"Profile `{profiles[0]}` at rest: the arm, the long stick (left), the short "
-                "stick (right), the sphere and the ten boxes."] if error is None
-               else [f"(not rendered: {error})"]) + [""]
+        # Fig. 1 is the classic scene's; a scene of its own is drawn in the
+        # sections of its settings.
+        profiles = sorted({r.config["profile"] for r in runs if r.classic})
+        if profiles:
+            fig1 = fig_dir / "fig1-scene.png"
+            error = _render_scene(tooluse, profiles[0], fig1)
+            md += ["## Fig. 1: the scene", ""]
+            md += ([f"![Fig. 1]({fig1.relative_to(tmp)})", "",
+                    f"Profile `{profiles[0]}` at rest: the arm, the long stick (left), the "
+                    "short stick (right), the sphere and the ten boxes."] if error is None
+                   else [f"(not rendered: {error})"]) + [""]
+        pictures: dict[tuple, tuple] = {}
         all_tables = []
         distances = []
         notes: list[str] = []
         for label, by_condition in groups.items():
+            first = next(iter(by_condition.values()))[0]
+            picture = (None, None)
+            if not first.classic:
+                picture = _scene_picture(tooluse, first, fig_dir / f"scene-{_slug(label)}.png",
+                                         tmp, pictures)
             section, tabs = _section(label, by_condition, tmp, fig_dir, profile_of[label],
-                                     reference, choice, notes)
+                                     reference, choice, notes, picture)
             md += section
             if "authors_distance" in tabs:
                 distances.append((label, tabs.pop("authors_distance").iloc[0].to_dict()))
@@ -441,14 +542,20 @@ def write_report(root: Path, out: Path, tooluse: str | None, assets: Path | None
             md += _authors_summary(distances)
         names = {n for n, _, _ in all_tables}
         if len(groups) > 1:
-            section, settings = _comparison(groups, tmp, fig_dir)
+            section, settings = _comparisons(groups, tmp, fig_dir)
             md += section
             if not settings.empty:  # its rows name their two settings
                 settings.to_csv(tmp / "settings_tests.csv", index=False)
                 names.add("settings_tests")
         for name in sorted(names - {"settings_tests"}):
             frames = [df.assign(setting=label) for n, label, df in all_tables if n == name]
-            pd.concat(frames, ignore_index=True).to_csv(tmp / f"{name}.csv", index=False)
+            merged = pd.concat(frames, ignore_index=True)
+            if len({tuple(f.columns) for f in frames}) > 1:
+                # Where the settings' tables differ in columns (a scene's final
+                # exploration has its IQR, the classic one not): `setting`
+                # last, as in each, not amid the columns only some have.
+                merged = merged[[c for c in merged.columns if c != "setting"] + ["setting"]]
+            merged.to_csv(tmp / f"{name}.csv", index=False)
         md += ["## Files", "",
                "Tables as CSV beside this file: " +
                ", ".join(f"`{n}.csv`" for n in sorted(names)) + ".",

@@ -12,8 +12,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-# The study's five grids, in every run; a condition's other goal spaces
-# follow them in exploration.csv (docs/run-outputs.md).
+# The study's five grids, in every run of its scene (classic_scene); a
+# condition's other goal spaces follow them in exploration.csv
+# (docs/run-outputs.md). A run of another scene has its element spaces instead.
 SPACES = ["hand", "stick1", "stick2", "object", "boxes"]
 TABLES = ["exploration", "behaviours", "interests", "babbling", "tool_choices",
           "sphere_positions"]
@@ -68,9 +69,10 @@ class Tables(dict):
     """A run's tables, each read from its CSV file on first use: a report on
     hundreds of runs reads only the tables it draws from."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, classic: bool = True):
         super().__init__()
         self.path = path
+        self.classic = classic
 
     def __missing__(self, name: str) -> pd.DataFrame:
         if name not in TABLES:
@@ -81,15 +83,16 @@ class Tables(dict):
         except (OSError, UnicodeDecodeError, pd.errors.ParserError,
                 pd.errors.EmptyDataError) as e:
             raise ReportError(f"{table}: cannot read the table: {e}")
-        _check_table(table, df, COLUMNS[name])
+        _check_table(table, df, COLUMNS[name], self.classic)
         self[name] = df
         return df
 
 
-def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
+def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str],
+                 classic: bool = True) -> None:
     """The header is `columns` (and the goal columns of tool_choices.csv); the
-    integer and real columns hold integers and finite numbers; each
-    exploration row's iteration holds the five spaces, once each."""
+    integer and real columns hold integers and finite numbers; exploration.csv
+    as _check_exploration() says (`classic`: the run's scene is the study's)."""
     names = list(df.columns)
     kinds = dict(columns)
     if path.name == "tool_choices.csv":
@@ -110,20 +113,51 @@ def _check_table(path: Path, df: pd.DataFrame, columns: dict[str, str]) -> None:
             raise ReportError(f"{path}: column '{name}' holds a value that is not a finite "
                               "number")
     if path.name == "exploration.csv":
-        if df.empty:
-            raise ReportError(f"{path}: no rows (a run measures at least iteration 0)")
-        first = None
-        for iteration, spaces in df.groupby("iteration", sort=False)["space"]:
-            spaces = list(map(str, spaces))
-            if spaces[:len(SPACES)] != SPACES or len(set(spaces)) != len(spaces):
-                raise ReportError(f"{path}: iteration {iteration} has the spaces {spaces} "
-                                  f"(expected {', '.join(SPACES)} once each, then the "
-                                  "condition's other goal spaces once each)")
-            if first is None:
-                first = spaces
-            elif spaces != first:
-                raise ReportError(f"{path}: iteration {iteration} has the spaces {spaces}, "
-                                  f"the first measured iteration {first}")
+        _check_exploration(path, df, classic)
+
+
+def _check_exploration(path: Path, df: pd.DataFrame, classic: bool) -> None:
+    """At least one measured iteration, each with the same spaces, once each:
+    in the classic scene the study's five then the condition's other goal
+    spaces; in another scene whatever the first measured iteration lists (the
+    scene's element spaces, then the condition's others: the file is its own
+    rule). A disagreeing iteration is named with its first line that differs."""
+    if df.empty:
+        raise ReportError(f"{path}: no rows (a run measures at least iteration 0)")
+    expected = (f"expected {', '.join(SPACES)} once each, then the condition's other goal "
+                "spaces once each" if classic else
+                "expected the spaces of the first measured iteration, once each")
+    first = None
+    for iteration, rows in df.groupby("iteration", sort=False)["space"]:
+        spaces = list(map(str, rows))
+        lines = [int(i) + 2 for i in rows.index]  # the header is line 1
+        if classic and spaces[:len(SPACES)] != SPACES:
+            k = next((k for k, (a, b) in enumerate(zip(spaces, SPACES)) if a != b),
+                     min(len(spaces), len(SPACES)) - 1)
+            raise ReportError(f"{path}:{lines[k]}: iteration {iteration} has the spaces "
+                              f"{spaces} ({expected})")
+        twice = next((k for k, s in enumerate(spaces) if s in spaces[:k]), None)
+        if twice is not None:
+            raise ReportError(f"{path}:{lines[twice]}: iteration {iteration} has the spaces "
+                              f"{spaces} ({expected})")
+        if first is None:
+            first = spaces
+        elif spaces != first:
+            k = next((k for k, (a, b) in enumerate(zip(spaces, first)) if a != b),
+                     min(len(spaces), len(first)) - 1)
+            raise ReportError(f"{path}:{lines[k]}: iteration {iteration} has the spaces "
+                              f"{spaces}, the first measured iteration {first}")
+
+
+def classic_scene(config: dict) -> bool:
+    """Whether the run's scene is the 2016 study's (a sphere that either stick
+    moves, ten boxes), where exploration.csv begins with the study's five
+    grids and behaviours.csv and sphere_positions.csv are measured: its
+    profile_values' environment has a `sphere` table (docs/scenes.md §1).
+    Runs made before config.json recorded profile_values ran no other scene."""
+    values = config.get("profile_values")
+    environment = values.get("environment") if isinstance(values, dict) else None
+    return not isinstance(environment, dict) or "sphere" in environment
 
 
 def read_json(path: Path, what: str) -> dict:
@@ -168,10 +202,12 @@ class Run:
     def setting(self) -> tuple:
         """What the run's setting is: the profile (its name and values), engine,
         contact, N and the rules of the setting (setting_rules: what the run's
-        options and the profile chose, before a condition file's own)."""
+        options and the profile chose, before a condition file's own), and
+        whether its scene is the classic one: runs of one profile's fingerprint
+        that disagree on it (a damaged config.json) are never pooled."""
         c = self.config
-        return (c.get("profile"), self.profile_identity, c.get("engine"), c.get("contact"),
-                c.get("iterations")) + tuple(setting_rules(self).values())
+        return ((c.get("profile"), self.profile_identity, c.get("engine"), c.get("contact"),
+                 c.get("iterations")) + tuple(setting_rules(self).values()) + (self.classic,))
 
     @property
     def profile_identity(self) -> str | None:
@@ -219,15 +255,23 @@ class Run:
                                                   "interest_window"] + RULE_KEYS)
 
     @property
+    def classic(self) -> bool:
+        """A run of the study's scene (classic_scene)."""
+        return classic_scene(self.config)
+
+    @property
     def spaces(self) -> list[str]:
-        """The spaces of exploration.csv: the five, then the condition's others."""
+        """The spaces of exploration.csv: in the classic scene the five, then the
+        condition's others; in another, the scene's element spaces, then the
+        condition's others."""
         e = self.tables["exploration"]
         return list(map(str, e[e["iteration"] == e["iteration"].iloc[0]]["space"]))
 
     def grid_of(self, space: str):
         """What the space's cells are (comparable only between equal grids): the
-        study's for the five, else the run's declared grid or its total."""
-        if space in SPACES:
+        study's for the five of the classic scene, else the run's declared grid
+        or its total (another scene's element spaces are on default grids)."""
+        if space in SPACES and self.classic:
             return "study"
         for g in self.config.get("exploration_grids") or []:
             if isinstance(g, dict) and g.get("space") == space:
@@ -309,7 +353,8 @@ def _read_run(path: Path) -> Run:
     prov_path = path / "provenance.json"
     provenance = read_json(prov_path, "the run's provenance") if prov_path.exists() else {}
     check_number(prov_path, provenance, "seconds")
-    run = Run(path=path, config=config, provenance=provenance, tables=Tables(path))
+    run = Run(path=path, config=config, provenance=provenance,
+              tables=Tables(path, classic_scene(config)))
     for name in TABLES:
         if not (path / f"{name}.csv").is_file():
             raise ReportError(f"{path / (name + '.csv')}: cannot read the table: no such file")
@@ -459,6 +504,15 @@ def count_once(runs: list[Run]) -> tuple[list[Run], list[str]]:
     return kept, duplicates
 
 
+def scene_of(run: Run) -> tuple:
+    """Which scene the run ran: ("classic",) for the study's (every profile of
+    it, whose spaces are the same five), else ("scene", its profile's name,
+    its values' identity)."""
+    if run.classic:
+        return ("classic",)
+    return ("scene", run.config["profile"], run.profile_identity)
+
+
 def condition_labels(runs: list[Run]) -> dict[tuple, str]:
     """A label per condition identity: its name, unless several conditions
     of one name ran (a user's H1.toml beside the built-in H1, one file edited
@@ -500,7 +554,14 @@ def group_by_setting(runs: list[Run]) -> dict[str, dict[str, list[Run]]]:
         if label in labels:  # the same label, another setting: told apart
             label += f" [{fingerprint(list(key))[:6]}]"
         labels[label] = key
-    conditions = condition_labels(runs)
+    # Conditions are labelled among the runs of one scene: a built-in on
+    # another scene is the same condition on other columns (another
+    # fingerprint), never in a table beside its runs of the classic scene.
+    scenes: dict[tuple, list[Run]] = {}
+    for run in runs:
+        scenes.setdefault(scene_of(run), []).append(run)
+    conditions = {(scene, key): label for scene, rs in scenes.items()
+                  for key, label in condition_labels(rs).items()}
     groups: dict[str, dict[str, list[Run]]] = {}
     for label, key in sorted(labels.items()):
         # One condition under one setting runs with one set of rules, unless
@@ -508,10 +569,11 @@ def group_by_setting(runs: list[Run]) -> dict[str, dict[str, list[Run]]]:
         # a condition file sets its own: then they are told apart.
         variants: dict[str, set] = {}
         for run in settings[key]:
-            variants.setdefault(conditions[run.condition_identity], set()).add(run.rules_in_force)
+            variants.setdefault(conditions[(scene_of(run), run.condition_identity)],
+                                set()).add(run.rules_in_force)
         by_condition: dict[str, list[Run]] = {}
         for run in settings[key]:
-            name = conditions[run.condition_identity]
+            name = conditions[(scene_of(run), run.condition_identity)]
             if len(variants[name]) > 1:
                 name += " (" + _rules_that_differ(run, variants[name]) + ")"
             by_condition.setdefault(name, []).append(run)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -26,10 +27,13 @@ BOTH_STICKS_REACH = 1.3
 
 
 def spaces_of(by_condition: dict[str, list[Run]]) -> list[str]:
-    """The spaces measured: the study's five, then every other goal space of
-    the conditions in the order they first appear (a condition that does not
-    babble in one has no value there)."""
-    out = list(SPACES)
+    """The spaces measured: in the classic scene the study's five, in another
+    its element spaces (every trial measures them, first in its
+    exploration.csv), then every other goal space of the conditions in the
+    order they first appear (a condition that does not babble in one has no
+    value there)."""
+    classic = all(r.classic for rs in by_condition.values() for r in rs)
+    out = list(SPACES) if classic else []
     for cond in ordered_conditions(by_condition):
         for r in by_condition[cond]:
             out += [s for s in r.spaces if s not in out]
@@ -149,20 +153,36 @@ def _adjust(family: list[dict]) -> None:
         row["stars_holm"] = stats.stars(p_holm)
 
 
-def settings_tests(labelled: dict[str, dict[str, list[Run]]]) -> pd.DataFrame:
+def settings_tests(labelled: dict[str, dict[str, list[Run]]],
+                   spaces: list[str] | None = None) -> pd.DataFrame:
     """Mann-Whitney U tests of final exploration between every two settings
-    (label -> condition -> runs), per condition both ran and per space; Holm
-    over the spaces of one condition and pair of settings."""
+    (label -> condition -> runs), per condition both ran and per space (the
+    study's five unless `spaces` are given: settings of one scene); Holm over
+    the spaces of one condition and pair of settings."""
     rows = []
     for (la, a), (lb, b) in itertools.combinations(labelled.items(), 2):
         for cond in ordered_conditions(set(a) & set(b)):
             groups = {space: {la: [r.final_exploration()[space] for r in a[cond]],
                               lb: [r.final_exploration()[space] for r in b[cond]]}
-                      for space in SPACES}
+                      for space in spaces or SPACES}
             t = mann_whitney_table(groups, [(la, lb)], holm_over="all")
             t.insert(0, "condition", cond)
             rows.append(t)
     return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
+
+
+def tests_markdown(tests: pd.DataFrame, how: str) -> list[str]:
+    """report.md's lines of the U tests of final exploration between
+    conditions (`how`: which pairs they are)."""
+    return ["### Mann-Whitney U tests (final exploration)", "",
+            f"Pairs: {how}. "
+            "Two-sided, `scipy.stats.mannwhitneyu(a, b, alternative='two-sided')`; the `method` "
+            "column says which one scipy used (exact for small samples without ties, otherwise "
+            "the normal approximation with tie and continuity corrections). `p_holm`: "
+            "Holm-adjusted over the pairs of one space. `rank_biserial` = 2U/(n_a n_b) - 1 "
+            "(+1: every trial of a explored more than every trial of b). Stars: **** < 1e-4, "
+            "*** < 1e-3, ** < 0.01, * < 0.05. Medians in % of cells.", "",
+            markdown(tests), ""]
 
 
 def condition_tests(by_condition: dict[str, list[Run]], pairs=None,
@@ -183,20 +203,31 @@ def babbling_counts(by_condition: dict[str, list[Run]]) -> pd.DataFrame:
             continue
         mean = pd.concat(counts, axis=1).fillna(0).mean(axis=1)
         row = {"condition": cond}
-        row.update({m: float(mean.get(m, 0)) for m in sorted(mean.index)})
+        row.update({m: float(mean.get(m, 0)) for m in sorted(mean.index, key=_numbered)})
         rows.append(row)
     return pd.DataFrame(rows)
 
 
-def tool_counts(by_condition: dict[str, list[Run]]) -> pd.DataFrame:
+def _numbered(name: str) -> tuple:
+    """A sort key that puts mod2 before mod10 (a scene's architecture has
+    15 modules), and names alike but for their digits in their numbers' order."""
+    return tuple((0, int(part), "") if part.isdigit() else (1, 0, part)
+                 for part in re.split(r"([0-9]+)", str(name)) if part)
+
+
+def tool_counts(by_condition: dict[str, list[Run]],
+                tools: tuple | None = ("stick1", "stick2")) -> pd.DataFrame:
+    """Mean number of choices of each producer (`tools`: the study's two
+    sticks; None: every producer some trial chose, as another scene's
+    producers are its own) per trial, per condition."""
     rows = []
     for cond in ordered_conditions(by_condition):
         per_trial = [r.tables["tool_choices"]["tool"].value_counts() for r in by_condition[cond]]
         if all(c.empty for c in per_trial):
             continue
+        names = tools or sorted({str(t) for c in per_trial for t in c.index})
         rows.append({"condition": cond,
-                     "stick1": float(np.mean([c.get("stick1", 0) for c in per_trial])),
-                     "stick2": float(np.mean([c.get("stick2", 0) for c in per_trial]))})
+                     **{t: float(np.mean([c.get(t, 0) for c in per_trial])) for t in names}})
     return pd.DataFrame(rows)
 
 

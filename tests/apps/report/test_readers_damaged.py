@@ -253,11 +253,13 @@ def test_an_exploration_without_every_space_is_refused_by_name(sweep, capsys):
     e = root / "H0-MB" / "trial-00" / "exploration.csv"
     lines = e.read_text().splitlines()
     e.write_text("\n".join(lines[:-1]) + "\n")
-    refused(root, r"H0-MB/trial-00/exploration.csv: iteration 1000 has the spaces \['hand', "
+    # The line named is the iteration's first that differs (here its last:
+    # boxes is missing after it).
+    refused(root, r"H0-MB/trial-00/exploration.csv:15: iteration 1000 has the spaces \['hand', "
                   r"'stick1', 'stick2', 'object'\] \(expected hand, stick1, stick2, object, "
                   r"boxes once each, then the condition's other goal spaces once each\)", capsys)
     e.write_text("\n".join(lines[:-1] + [lines[-1].replace("boxes", "b")]) + "\n")
-    refused(root, r"exploration.csv: iteration 1000 has the spaces \[.*'b'\]", capsys)
+    refused(root, r"exploration.csv:16: iteration 1000 has the spaces \[.*'b'\]", capsys)
     e.write_text(lines[0] + "\n")
     refused(root, r"H0-MB/trial-00/exploration.csv: no rows", capsys)
 
