@@ -18,7 +18,7 @@ from .runs import SPACES, Run  # noqa: E402
 CONDITION_ORDER = ["H0-MB", "H0-GB", "H0-TR", "H1", "H1-GR", "H1-CL", "H1-RMB",
                    "F-RmB", "F-RGB", "F-AGB", "H-RGB-P-AMB", "H-RGB-GR-AMB", "H-RGB-RMB",
                    "H-RGB-P-AMB-PGITC", "H-RGB-P-AMB-RTC", "RmB", "F-NN", "M-NN-RMB",
-                   "M-NN-LP-AMB"]
+                   "M-NN-LP-AMB", "F-LWLR", "M-LWLR-RMB", "M-LWLR-LP-AMB"]
 # The authors' conditions that equal ours share their colour.
 COLOURS = {"H0-MB": "#7f7f7f", "H0-GB": "#1f77b4", "H0-TR": "#17becf", "H1": "#d62728",
            "H1-GR": "#ff7f0e", "H1-CL": "#2ca02c", "H1-RMB": "#9467bd",
@@ -26,8 +26,10 @@ COLOURS = {"H0-MB": "#7f7f7f", "H0-GB": "#1f77b4", "H0-TR": "#17becf", "H1": "#d
            "H-RGB-GR-AMB": "#e6a000", "H-RGB-RMB": "#9467bd", "H-RGB-P-AMB-PGITC": "#e377c2",
            "H-RGB-P-AMB-RTC": "#8c564b",
            # The authors' IROS 2016 conditions (set iros2016): a hash of their
-           # names gave two of them one colour.
-           "RmB": "#7f7f7f", "F-NN": "#1f77b4", "M-NN-RMB": "#9467bd", "M-NN-LP-AMB": "#d62728"}
+           # names gave two of them one colour. An LWLR learner has the lighter
+           # shade of its nearest-neighbour twin.
+           "RmB": "#7f7f7f", "F-NN": "#1f77b4", "M-NN-RMB": "#9467bd", "M-NN-LP-AMB": "#d62728",
+           "F-LWLR": "#6baed6", "M-LWLR-RMB": "#c5b0d5", "M-LWLR-LP-AMB": "#ff9896"}
 # Other names (user conditions) get one of these, by a hash of the name: the
 # same colour in every report.
 PALETTE = ["#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#31a354",
