@@ -78,14 +78,12 @@ void LwlrModel::forward(std::span<const double> xq, std::vector<double>& y) cons
     ys_index_.distinct_point(ys_index_.distinct_of(id), t);
     for (int j = 0; j < dy; ++j) t[j] *= w[i];
   }
-  // pinv((WX)^T WX) (WX)^T (WY) = pinv(WX) (WY), with numpy's cutoff.
-  solver_.solve(rows, cols, design_.data(), dy, targets_.data(), beta_);
-  y.assign(static_cast<std::size_t>(dy), 0.0);
-  for (int j = 0; j < dy; ++j) {
-    double sum = beta_[static_cast<std::size_t>(j)];
-    for (int c = 1; c < cols; ++c) sum += xq[c - 1] * beta_[static_cast<std::size_t>(c) * dy + j];
-    y[j] = sum;
-  }
+  // y = (1, x) pinv((WX)^T WX) (WX)^T (WY) = (1, x) pinv(WX) (WY), with
+  // numpy's cutoff, without forming beta.
+  query_.resize(static_cast<std::size_t>(cols));
+  query_[0] = 1;
+  for (int c = 1; c < cols; ++c) query_[c] = xq[c - 1];
+  solver_.predict(rows, cols, design_.data(), dy, targets_.data(), query_.data(), y);
 }
 
 double LwlrModel::error(std::span<const double> x, std::span<const double> goal) const {

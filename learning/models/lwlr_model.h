@@ -114,7 +114,7 @@ class LwlrModel {
   NearestIndex ys_index_;
   // forward()'s and optimise()'s room; logically const.
   mutable std::vector<Neighbour> neighbours_;
-  mutable std::vector<double> weights_, design_, targets_, beta_, predicted_, row_;
+  mutable std::vector<double> weights_, design_, targets_, query_, predicted_, row_;
   mutable TruncatedLeastSquares solver_;
   mutable LbfgsbMinimizer minimizer_;
 };

@@ -45,20 +45,21 @@ bool rotate(double* x, int n, double* v, int nv, int p, int q) {
 
 }  // namespace
 
-int TruncatedLeastSquares::solve(int rows, int cols, const double* m, int rhs, const double* b,
-                                 std::vector<double>& beta) {
+int TruncatedLeastSquares::decompose(int rows, int cols, const double* m) {
   // Orthogonalise the columns of M (rows >= cols) or of M^T (rows < cols),
   // whichever has fewer: X V = C with C's columns orthogonal, |c_j| = sigma_j.
   //   M:   M = (C S^-1) S V^T, so pinv(M) B = sum_j v_j (c_j^T B) / sigma_j^2
   //   M^T: M = V S (C S^-1)^T, so pinv(M) B = sum_j c_j (v_j^T B) / sigma_j^2
-  const bool transposed = rows < cols;
-  const int n = transposed ? cols : rows;  // column length
-  const int c = transposed ? rows : cols;  // columns
+  rows_ = rows;
+  cols_ = cols;
+  transposed_ = rows < cols;
+  const int n = n_ = transposed_ ? cols : rows;  // column length
+  const int c = c_ = transposed_ ? rows : cols;  // columns
   a_.resize(static_cast<std::size_t>(n) * c);
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < cols; ++j) {
       const double x = m[static_cast<std::ptrdiff_t>(i) * cols + j];
-      if (transposed)
+      if (transposed_)
         a_[static_cast<std::size_t>(i) * n + j] = x;  // column i of M^T
       else
         a_[static_cast<std::size_t>(j) * n + i] = x;  // column j of M
@@ -75,7 +76,7 @@ int TruncatedLeastSquares::solve(int rows, int cols, const double* m, int rhs, c
     }
     if (!rotated) break;
   }
-  double max_s2 = 0;
+  max_s2_ = 0;
   std::vector<double>& s2 = scratch_s2_;
   s2.assign(static_cast<std::size_t>(c), 0.0);
   for (int j = 0; j < c; ++j) {
@@ -83,27 +84,63 @@ int TruncatedLeastSquares::solve(int rows, int cols, const double* m, int rhs, c
     double sum = 0;
     for (int i = 0; i < n; ++i) sum += cj[i] * cj[i];
     s2[j] = sum;
-    max_s2 = std::max(max_s2, sum);
+    max_s2_ = std::max(max_s2_, sum);
   }
+  int rank = 0;
+  for (int j = 0; j < c; ++j) rank += kept(j) ? 1 : 0;
+  return rank;
+}
+
+const double* TruncatedLeastSquares::left(int j) const {
+  return transposed_ ? v_.data() + static_cast<std::ptrdiff_t>(j) * c_
+                     : a_.data() + static_cast<std::ptrdiff_t>(j) * n_;
+}
+
+const double* TruncatedLeastSquares::right(int j) const {
+  return transposed_ ? a_.data() + static_cast<std::ptrdiff_t>(j) * n_
+                     : v_.data() + static_cast<std::ptrdiff_t>(j) * c_;
+}
+
+int TruncatedLeastSquares::solve(int rows, int cols, const double* m, int rhs, const double* b,
+                                 std::vector<double>& beta) {
+  const int rank = decompose(rows, cols, m);
   beta.assign(static_cast<std::size_t>(cols) * rhs, 0.0);
-  int kept = 0;
-  for (int j = 0; j < c; ++j) {
-    if (!(s2[j] > kCutoff * max_s2)) continue;
-    ++kept;
-    const double* cj = a_.data() + static_cast<std::ptrdiff_t>(j) * n;
-    const double* vj = v_.data() + static_cast<std::ptrdiff_t>(j) * c;
+  for (int j = 0; j < c_; ++j) {
+    if (!kept(j)) continue;
     // The projection of B on the left singular direction (times sigma_j),
     // spread over the right one (times sigma_j): / sigma_j^2 in all.
-    const double* left = transposed ? vj : cj;   // length rows
-    const double* right = transposed ? cj : vj;  // length cols
-    for (int r = 0; r < rhs; ++r) {
+    const double* l = left(j);
+    const double* r = right(j);
+    for (int k = 0; k < rhs; ++k) {
       double proj = 0;
-      for (int i = 0; i < rows; ++i) proj += left[i] * b[static_cast<std::ptrdiff_t>(i) * rhs + r];
-      proj /= s2[j];
-      for (int i = 0; i < cols; ++i) beta[static_cast<std::size_t>(i) * rhs + r] += right[i] * proj;
+      for (int i = 0; i < rows; ++i) proj += l[i] * b[static_cast<std::ptrdiff_t>(i) * rhs + k];
+      proj /= scratch_s2_[j];
+      for (int i = 0; i < cols; ++i) beta[static_cast<std::size_t>(i) * rhs + k] += r[i] * proj;
     }
   }
-  return kept;
+  return rank;
+}
+
+int TruncatedLeastSquares::predict(int rows, int cols, const double* m, int rhs, const double* b,
+                                   const double* at, std::vector<double>& y) {
+  const int rank = decompose(rows, cols, m);
+  // z = at^T pinv(M) = sum_j (at . right_j) left_j^T / sigma_j^2.
+  z_.assign(static_cast<std::size_t>(rows), 0.0);
+  for (int j = 0; j < c_; ++j) {
+    if (!kept(j)) continue;
+    const double* l = left(j);
+    const double* r = right(j);
+    double along = 0;
+    for (int i = 0; i < cols; ++i) along += at[i] * r[i];
+    along /= scratch_s2_[j];
+    for (int i = 0; i < rows; ++i) z_[i] += along * l[i];
+  }
+  y.assign(static_cast<std::size_t>(rhs), 0.0);
+  for (int i = 0; i < rows; ++i) {
+    const double* bi = b + static_cast<std::ptrdiff_t>(i) * rhs;
+    for (int k = 0; k < rhs; ++k) y[k] += z_[i] * bi[k];
+  }
+  return rank;
 }
 
 }  // namespace tooluse::learning

@@ -28,7 +28,27 @@ class TruncatedLeastSquares {
   int solve(int rows, int cols, const double* m, int rhs, const double* b,
             std::vector<double>& beta);
 
+  // at^T beta (`at`: cols values) into y (rhs values) without forming beta:
+  // the weights z = at^T pinv(M) over the rows first, then y = z^T B. A
+  // prediction needs only this, and for many right-hand sides (93 outcome
+  // columns in the IROS 2016 scene) it costs rows x rhs products instead of
+  // rank x (rows + cols) x rhs. Returns the rank kept, as solve().
+  int predict(int rows, int cols, const double* m, int rhs, const double* b, const double* at,
+              std::vector<double>& y);
+
  private:
+  // The Jacobi decomposition of M into a_ (orthogonalised columns), v_
+  // (rotations) and scratch_s2_; returns the rank the cutoff keeps.
+  int decompose(int rows, int cols, const double* m);
+  // The singular directions of pair j: left (length rows), right (length cols).
+  const double* left(int j) const;
+  const double* right(int j) const;
+  bool kept(int j) const { return scratch_s2_[j] > kCutoff * max_s2_; }
+
+  int rows_ = 0, cols_ = 0, n_ = 0, c_ = 0;
+  bool transposed_ = false;
+  double max_s2_ = 0;
+  std::vector<double> z_;           // predict()'s row weights
   std::vector<double> a_;           // the matrix whose columns are orthogonalised
   std::vector<double> v_;           // the accumulated rotations
   std::vector<double> scratch_s2_;  // the squared singular values

@@ -43,5 +43,33 @@ TEST(TruncatedLeastSquares, DropsWhatNumpysCutoffDrops) {
   EXPECT_NEAR(beta[1], 1e7, 1e-3);
 }
 
+// predict() is at^T solve(), to rounding, with the rank solve() sees, on a
+// rank-deficient system with more columns than rows and on a tall one.
+TEST(TruncatedLeastSquares, PredictsWhatTheSolutionPredicts) {
+  TruncatedLeastSquares ls;
+  std::vector<double> beta, y;
+  const std::vector<double> wide{1, 0.5, 0.25, 2, 1, 0.5};  // 2 x 3, rank 1
+  const std::vector<double> tall{1, 0, 1, 1, 1, 2, 1, 3};   // 4 x 2, rank 2
+  const std::vector<double> b_wide{1, 2, 3, 4, 5, 6};        // 2 x 3
+  const std::vector<double> b_tall{1, -1, 2, 0, 4, 1, 8, 3}; // 4 x 2
+  struct Case {
+    int rows, cols, rhs;
+    const std::vector<double>& m;
+    const std::vector<double>& b;
+    std::vector<double> at;
+  };
+  for (const Case& c : {Case{2, 3, 3, wide, b_wide, {1, 0.3, -0.7}},
+                        Case{4, 2, 2, tall, b_tall, {1, 2.5}}}) {
+    const int rank = ls.solve(c.rows, c.cols, c.m.data(), c.rhs, c.b.data(), beta);
+    EXPECT_EQ(ls.predict(c.rows, c.cols, c.m.data(), c.rhs, c.b.data(), c.at.data(), y), rank);
+    ASSERT_EQ(y.size(), static_cast<std::size_t>(c.rhs));
+    for (int k = 0; k < c.rhs; ++k) {
+      double expected = 0;
+      for (int i = 0; i < c.cols; ++i) expected += c.at[i] * beta[static_cast<std::size_t>(i) * c.rhs + k];
+      EXPECT_NEAR(y[k], expected, 1e-12) << c.rows << "x" << c.cols << " column " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tooluse::learning
