@@ -6,6 +6,9 @@ add_library(sim STATIC
   dmp.cc
   kinematics.cc
   scene.cc
+  scene_random.cc
+  scene_rules.cc
+  scene_readout.cc
   scene_engine.cc
   sensory.cc
   outcome.cc
@@ -13,6 +16,7 @@ add_library(sim STATIC
   engine_kind.cc
   catch_bound.cc
   analytic_engine.cc
+  box2d_arm.cc
   box2d_engine.cc
   environment.cc
 )

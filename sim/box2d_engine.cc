@@ -26,6 +26,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sim/box2d_arm.h"
 
 namespace tooluse::sim {
 
@@ -48,88 +49,6 @@ struct Pose {
     const float a = body.GetAngle();
     if (a != static_cast<float>(angle)) angle = a;
   }
-};
-
-// The arm: links with their mass at their own joint and a large inertia,
-// revolute motors that steer each joint towards a target angle within one
-// world step (docs/architecture.md §4). The links have no shapes: they touch nothing.
-// Its world runs without warm starting: every sub-step asks the motors for a
-// new speed, so the impulses of the previous step, applied again at the
-// start of the solve, are an error that the iterations must first undo
-// (measured: 4 times the tracking error with 8 iterations).
-class Arm {
- public:
-  Arm(const ArmDef& arm, const Box2dSettings& s) : def_(arm), settings_(s) {}
-
-  void build(b2World& world, b2Body* ground) {
-    // Every joint is at 0 at rest, so each link starts along the base angle;
-    // the joint points are where Box2D's float arithmetic puts each link's
-    // end, so that the chain starts exactly connected.
-    const float angle = static_cast<float>(kPi * def_.base_angle);
-    std::array<b2Vec2, kJoints> joint_points;
-    joint_points[0] = to_b2(def_.base);
-    for (int i = 0; i + 1 < kJoints; ++i) {
-      const b2Transform xf(joint_points[i], b2Rot(angle));
-      joint_points[i + 1] = b2Mul(xf, b2Vec2(static_cast<float>(def_.link_lengths[i]), 0));
-    }
-    // Created tip first, so that Box2D's island search starts at link 1 and
-    // lists the joints from the base out: its velocity solver then settles
-    // the joints in that order, each motor moving mostly its own (lighter)
-    // link, and a few iterations track the targets (docs/architecture.md §4).
-    for (int i = kJoints - 1; i >= 0; --i) {
-      b2BodyDef bd;
-      bd.type = b2_dynamicBody;
-      bd.position = joint_points[i];
-      bd.angle = angle;
-      links_[i] = world.CreateBody(&bd);
-      b2MassData mass;
-      const double taper = std::pow(settings_.link_taper, i);
-      mass.mass = static_cast<float>(settings_.link_mass * taper);
-      mass.center.SetZero();
-      mass.I = static_cast<float>(settings_.link_inertia * taper);
-      links_[i]->SetMassData(&mass);
-    }
-    for (int i = kJoints - 1; i >= 0; --i) {
-      b2Body* parent = i == 0 ? ground : links_[i - 1];
-      b2RevoluteJointDef jd;
-      jd.bodyA = parent;
-      jd.bodyB = links_[i];
-      jd.localAnchorA = parent->GetLocalPoint(joint_points[i]);
-      jd.localAnchorB.SetZero();
-      jd.referenceAngle = i == 0 ? angle : 0.0f;
-      jd.enableMotor = true;
-      jd.maxMotorTorque = static_cast<float>(settings_.max_motor_torque);
-      jd.collideConnected = false;
-      joints_[i] = static_cast<b2RevoluteJoint*>(world.CreateJoint(&jd));
-    }
-  }
-
-  // Motor speeds that bring every joint to `target` (units of pi) at the end
-  // of a world step of `h` seconds; the torque bound keeps it finite.
-  void steer(const JointAngles& target, double h) {
-    for (int j = 0; j < kJoints; ++j) {
-      const double error = kPi * target[j] - joints_[j]->GetJointAngle();
-      joints_[j]->SetMotorSpeed(static_cast<float>(error / h));
-    }
-  }
-
-  b2Vec2 hand() const {
-    return links_[kJoints - 1]->GetWorldPoint(
-        b2Vec2(static_cast<float>(def_.link_lengths[kJoints - 1]), 0));
-  }
-  float hand_angle() const { return links_[kJoints - 1]->GetAngle(); }  // radians
-  b2Body* last_link() const { return links_[kJoints - 1]; }
-  JointAngles joint_angles() const {  // relative, units of pi
-    JointAngles q;
-    for (int j = 0; j < kJoints; ++j) q[j] = joints_[j]->GetJointAngle() / kPi;
-    return q;
-  }
-
- private:
-  const ArmDef& def_;
-  const Box2dSettings& settings_;
-  std::array<b2Body*, kJoints> links_{};
-  std::array<b2RevoluteJoint*, kJoints> joints_{};
 };
 
 b2Body* make_static_body(b2World& world, Vec2 position, double angle) {
@@ -172,7 +91,8 @@ class Box2dEngine final : public Engine {
         s_(env.box2d),
         contact_(contact),
         layout_(env),
-        arm_(env.arm, env.box2d),
+        arm_({env.arm.link_lengths.begin(), env.arm.link_lengths.end()}, env.arm.base,
+             env.arm.base_angle, env.box2d),
         h_(env.dmp.dt / env.box2d.substeps) {}
 
   void run(const CommandTrajectory& commands, bool record_states, Outcome& out) override {
@@ -215,12 +135,12 @@ class Box2dEngine final : public Engine {
 
   void record(const StepCommand& c, int t, bool record_states, std::vector<SceneState>& states) {
     StepObservation& o = observations_[t];
-    o.hand = to_vec(arm_.hand());
+    o.hand = arm_.hand();
     o.gripper = c.gripper;
     for (int i = 0; i < kSticks; ++i) o.stick_ends[i] = far_end_of(i);
     if (!record_states) return;
     SceneState s;
-    s.joints = arm_.joint_angles();
+    for (int j = 0; j < kJoints; ++j) s.joints[j] = arm_.joint_angle(j);
     s.gripper = c.gripper;
     for (int i = 0; i < kSticks; ++i) {
       s.sticks[i].handle = sticks_[i].pose.position;
@@ -235,7 +155,7 @@ class Box2dEngine final : public Engine {
 
   void finish(Outcome& out) {
     assemble_sensory(env_, layout_, observations_, sphere_.position, out.sensory);
-    out.final.hand = to_vec(arm_.hand());
+    out.final.hand = arm_.hand();
     for (int i = 0; i < kSticks; ++i) out.final.stick_ends[i] = far_end_of(i);
     out.final.sphere = sphere_.position;
     out.final.held = (sticks_[0].held ? 1 : 0) + (sticks_[1].held ? 2 : 0);
@@ -270,7 +190,7 @@ class Box2dEngine final : public Engine {
     b2World& world = arm_world_.emplace(b2Vec2(0, 0));
     world.SetAllowSleeping(false);      // the motors drive every step; nothing should freeze
     world.SetContinuousPhysics(false);  // nothing has a shape: no time of impact to find
-    world.SetWarmStarting(false);       // see Arm
+    world.SetWarmStarting(false);       // see sim/box2d_arm.h
     b2Body* ground = make_static_body(world, {}, 0);
     reset_sticks();
     for (Stick& st : sticks_) st.body = make_static_body(world, st.pose.position, st.pose.angle);
@@ -308,8 +228,8 @@ class Box2dEngine final : public Engine {
       // Grasp and follow (docs/model.md §2.3) with the hand Box2D reached; a held
       // stick is put exactly on the hand, as the rule says, which also
       // removes whatever the weld gave during the sub-steps.
-      const b2Vec2 hand = arm_.hand();
-      const float hand_angle = arm_.hand_angle();
+      const b2Vec2 hand = to_b2(arm_.hand());
+      const float hand_angle = static_cast<float>(arm_.hand_angle());
       for (Stick& st : sticks_) {
         if (!st.held && c.change == 1 && squared_norm(to_vec(hand) - st.pose.position) < tol2) {
           st.body->SetTransform(hand, hand_angle);
@@ -482,7 +402,7 @@ class Box2dEngine final : public Engine {
         bool moving = sphere->IsAwake();
         for (Stick& st : sticks_) {
           if (!st.held) continue;
-          aim(st.body, arm_.hand(), arm_.hand_angle(), h_);
+          aim(st.body, to_b2(arm_.hand()), static_cast<float>(arm_.hand_angle()), h_);
           moving = true;
         }
         // With no stick held and the sphere asleep every table body is static
@@ -494,8 +414,8 @@ class Box2dEngine final : public Engine {
       // A grasped stick is brought into the hand ("at once", docs/model.md §2.3) by a
       // sweep of extra table steps while the arm waits, not by a teleport,
       // which could drop it onto the sphere.
-      const b2Vec2 hand = arm_.hand();
-      const float hand_angle = arm_.hand_angle();
+      const b2Vec2 hand = to_b2(arm_.hand());
+      const float hand_angle = static_cast<float>(arm_.hand_angle());
       bool grasped = false;
       for (Stick& st : sticks_) {
         if (!st.held && c.change == 1 && squared_norm(to_vec(hand) - st.pose.position) < tol2) {
@@ -526,7 +446,7 @@ class Box2dEngine final : public Engine {
   const Box2dSettings& s_;
   ContactMode contact_;
   SensoryLayout layout_;
-  Arm arm_;
+  Box2dArm arm_;
   double h_;  // seconds per world step
   std::optional<b2World> arm_world_;
   std::optional<b2World> table_world_;  // physical contact only

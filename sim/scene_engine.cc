@@ -2,76 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
-#include "core/error.h"
 #include "sim/kinematics.h"
+#include "sim/scene_rules.h"
 
 namespace tooluse::sim {
 
 namespace {
-
 constexpr double kPi = 3.14159265358979323846;
-
-// The far end of a stick held or lying at (handle, angle): straight, or bent
-// at a fraction of its length (the far part turned by bend_angle).
-void place(const SceneStick& def, StickFrame& s) {
-  if (def.bend_at >= 1) {
-    s.end = far_end(s.handle, s.angle, def.length);
-    s.bend = s.end;
-    return;
-  }
-  const double a = kPi * s.angle;
-  s.bend = {s.handle.x + std::cos(a) * def.length * def.bend_at,
-            s.handle.y + std::sin(a) * def.length * def.bend_at};
-  const double rest = def.length * (1.0 - def.bend_at);
-  s.end = {s.bend.x + std::cos(a + kPi * def.bend_angle) * rest,
-           s.bend.y + std::sin(a + kPi * def.bend_angle) * rest};
 }
-
-bool moves(const SceneObject& o, const SceneStick& s) {
-  return std::any_of(o.moved_by.begin(), o.moved_by.end(),
-                     [&](const std::string& k) { return k == "any" || k == s.end; });
-}
-
-}  // namespace
 
 SceneEngine::SceneEngine(const SceneDef& scene, int steps, std::uint64_t seed)
-    : scene_(scene), steps_(steps), layout_(scene), random_(seed) {
-  sampled_.assign(steps, 0);
-  for (int t : scene.sensory.sample_steps) {
-    if (t < steps) sampled_[t] = 1;
-  }
-  samples_.resize(scene.sensory.sample_steps.size());
-}
-
-void SceneEngine::seed(std::uint64_t seed) {
-  random_.seed(seed);
-  normal_.reset();
-}
-
-std::string SceneEngine::random_state() const {
-  std::ostringstream out;
-  out << random_ << ' ' << normal_;
-  return out.str();
-}
-
-void SceneEngine::set_random_state(const std::string& state) {
-  std::istringstream in(state);
-  std::mt19937_64 r;
-  std::normal_distribution<double> n;
-  in >> r >> n;
-  if (!in) throw core::InputError("a scene's random state is malformed");
-  random_ = r;
-  normal_ = n;
-}
+    : scene_(scene), readout_(scene, steps), random_(seed) {}
 
 void SceneEngine::run(std::span<const double> commands, bool record_states, Outcome& out) {
   const SceneArm& arm = scene_.arm;
   const int links = arm.links();
   const int dofs = arm.dofs();
   const int steps = static_cast<int>(commands.size()) / dofs;
-  const SceneSensory& sens = scene_.sensory;
 
   // The rest.
   joints_.assign(links, 0.0);
@@ -82,7 +30,7 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
     s.handle = scene_.sticks[i].handle;
     s.angle = scene_.sticks[i].angle;
     s.held = false;
-    place(scene_.sticks[i], s);
+    place_stick(scene_.sticks[i], s);
   }
   objects_.resize(scene_.objects.size());
   caught_by_.assign(scene_.objects.size(), -1);
@@ -99,25 +47,19 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
     return wrap_angle(a);
   };
   arm_points();
-  double gripper_state = 0;
+  gripper_state_ = 0;
   out.frames.clear();
   auto record = [&]() {
-    out.frames.push_back({points_, gripper_state, sticks_, objects_});
+    out.frames.push_back({points_, gripper_state_, sticks_, objects_});
   };
   if (record_states) record();
 
   double previous_gripper = 0;  // before step 0: no grasp or release at step 0
-  int sample = 0;
+  readout_.start();
   for (int t = 0; t < steps; ++t) {
     const double* row = &commands[static_cast<std::size_t>(t) * dofs];
-    for (int j = 0; j < links; ++j) {
-      double c = row[j];
-      if (!arm.joint_offsets.empty()) c += arm.joint_offsets[j];
-      joints_[j] = std::clamp(c, -1.0, 1.0);
-    }
-    for (int j : arm.fixed_joints) joints_[j] = 0.0;
-    const double gripper =
-        arm.gripper ? (std::clamp(row[links], -1.0, 1.0) >= 0 ? 1.0 : -1.0) : 1.0;
+    joint_targets(arm, row, joints_);
+    const double gripper = gripper_state(arm, row);
     const double change = arm.gripper ? (previous_gripper - gripper) / 2 : 0.0;
     const double hand_angle = arm_points();
     const Vec2 hand = points_[links];
@@ -128,8 +70,8 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
       auto follow = [&]() {
         s.handle = hand;
         s.angle = hand_angle;
-        if (def.angle_noise > 0) s.angle = wrap_angle(hand_angle + def.angle_noise * normal_(random_));
-        place(def, s);
+        if (def.angle_noise > 0) s.angle = wrap_angle(hand_angle + def.angle_noise * random_.gaussian());
+        place_stick(def, s);
       };
       if (!s.held) {
         if (change == 1 && squared_norm(hand - s.handle) < def.grasp_tolerance * def.grasp_tolerance) {
@@ -146,94 +88,21 @@ void SceneEngine::run(std::span<const double> commands, bool record_states, Outc
     for (std::size_t i = 0; i < objects_.size(); ++i) {
       const SceneObject& def = scene_.objects[i];
       if (def.walks()) {
-        const double dx = normal_(random_);
-        const double dy = normal_(random_);
-        objects_[i] = {objects_[i].x + def.walk_sigma * dx, objects_[i].y + def.walk_sigma * dy};
-        if (def.walk_bounded) objects_[i] = {def.walk_x.clip(objects_[i].x), def.walk_y.clip(objects_[i].y)};
+        walk(def, objects_[i], random_);
         continue;
       }
       if (!def.movable()) continue;
       int& by = caught_by_[i];
-      if (by < 0) {
-        const double r2 = def.catch_radius * def.catch_radius;
-        for (std::size_t k = 0; k < sticks_.size(); ++k) {
-          if (moves(def, scene_.sticks[k]) && squared_norm(sticks_[k].end - objects_[i]) < r2) {
-            by = static_cast<int>(k);
-            break;
-          }
-        }
-      }
+      if (by < 0) by = catching_stick(scene_, static_cast<int>(i), objects_[i], sticks_);
       if (by >= 0) objects_[i] = sticks_[by].end;
     }
 
-    gripper_state = gripper;
+    gripper_state_ = gripper;
     previous_gripper = gripper;
-    if (sampled_[t]) {
-      std::vector<double>& v = samples_[sample++];
-      v.clear();
-      if (sens.sample_hand) {
-        v.push_back(hand.x);
-        v.push_back(hand.y);
-      }
-      if (sens.sample_gripper) v.push_back(gripper);
-      if (sens.sample_sticks) {
-        for (const StickFrame& s : sticks_) {
-          v.push_back(s.end.x);
-          v.push_back(s.end.y);
-        }
-      }
-      if (sens.sample_objects) {
-        for (const Vec2 o : objects_) {
-          v.push_back(o.x);
-          v.push_back(o.y);
-        }
-      }
-      if (sens.uniform_noise > 0) {
-        std::uniform_real_distribution<double> noise(0.0, sens.uniform_noise);
-        for (double& x : v) x += noise(random_);
-      }
-    }
+    if (readout_.samples_at(t)) readout_.sample(hand, gripper, sticks_, objects_, random_);
     if (record_states) record();
   }
-
-  // The vector: each sampled channel's samples together, then the end.
-  const int k = static_cast<int>(sens.sample_steps.size());
-  out.sensory.resize(layout_.dims());
-  const std::size_t channels = k > 0 && sample == k ? samples_[0].size() : 0;
-  std::size_t i = 0;
-  for (std::size_t c = 0; c < channels; ++c) {
-    for (int s = 0; s < k; ++s) out.sensory[i++] = samples_[s][c];
-  }
-  if (sens.end_objects) {
-    for (const Vec2 o : objects_) {
-      out.sensory[i++] = o.x;
-      out.sensory[i++] = o.y;
-    }
-  }
-  if (sens.end_boxes) {
-    const Vec2 p = objects_[scene_.boxes.object];
-    out.sensory[i++] = box_containing(scene_.boxes.side, scene_.boxes.centres, p);
-    out.sensory[i++] = box_distance(scene_.boxes.distance_cap, scene_.boxes.centres, p);
-  }
-  const auto& bounds = layout_.bounds();
-  for (std::size_t j = 0; j < out.sensory.size(); ++j) out.sensory[j] = bounds[j].clip(out.sensory[j]);
-
-  std::vector<double>& f = out.final_columns;
-  f.clear();
-  f.push_back(points_[links].x);
-  f.push_back(points_[links].y);
-  int held = 0;
-  for (std::size_t s = 0; s < sticks_.size(); ++s) {
-    f.push_back(sticks_[s].end.x);
-    f.push_back(sticks_[s].end.y);
-    if (sticks_[s].held) held |= 1 << s;
-  }
-  for (const Vec2 o : objects_) {
-    f.push_back(o.x);
-    f.push_back(o.y);
-  }
-  f.push_back(held);
-  if (scene_.boxes.object >= 0) f.push_back(box_containing(scene_.boxes.side, scene_.boxes.centres, objects_[scene_.boxes.object]));
+  readout_.finish(points_[links], sticks_, objects_, out);
 }
 
 SceneFrame scene_rest_frame(const SceneDef& scene) {

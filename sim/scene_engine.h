@@ -7,18 +7,19 @@
 // outcome bit for bit (tested); that engine stays the classic scene's path
 // because it skips the steps nothing can happen at.
 #include <cstdint>
-#include <random>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "sim/outcome.h"
 #include "sim/scene.h"
-#include "sim/sensory.h"
+#include "sim/scene_random.h"
+#include "sim/scene_readout.h"
+#include "sim/scene_runner.h"
 
 namespace tooluse::sim {
 
-class SceneEngine {
+class SceneEngine final : public SceneRunner {
  public:
   // `scene` must outlive the engine (it lives in the shared Profile).
   // `seed`: the stream of its random draws (walks, stick and sensory noise);
@@ -28,27 +29,24 @@ class SceneEngine {
   // `commands`: steps x dofs, row-major, not clipped. Fills out.sensory,
   // out.final_columns and, if record_states, out.frames (the rest, then one
   // per step).
-  void run(std::span<const double> commands, bool record_states, Outcome& out);
+  void run(std::span<const double> commands, bool record_states, Outcome& out) override;
 
   // The random stream: restarted from a seed, or saved and restored as text
   // (a resumed trial goes on with the same draws).
-  void seed(std::uint64_t seed);
-  std::string random_state() const;
-  void set_random_state(const std::string& state);  // throws InputError if malformed
+  void seed(std::uint64_t seed) override { random_.seed(seed); }
+  std::string random_state() const override { return random_.state(); }
+  void set_random_state(const std::string& state) override { random_.set_state(state); }
 
  private:
   const SceneDef& scene_;
-  int steps_;
-  SensoryLayout layout_;
-  std::mt19937_64 random_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
-  std::vector<char> sampled_;                 // per step: a sample step
-  std::vector<std::vector<double>> samples_;  // per sample step, the sampled channels
+  SceneReadout readout_;
+  SceneRandom random_;
   std::vector<double> joints_;
   std::vector<Vec2> points_;
   std::vector<StickFrame> sticks_;
   std::vector<Vec2> objects_;
   std::vector<int> caught_by_;
+  double gripper_state_ = 0;
 };
 
 // The scene before step 0.
