@@ -93,16 +93,6 @@ std::vector<AnswerRule> parse_answer_rules(std::string_view list) {
   return rules;
 }
 
-namespace {
-
-const Module* first_lwlr_module(const ModuleView& view) {
-  for (const Module* m : view.modules) {
-    if (!m->nearest_neighbour()) return m;
-  }
-  return nullptr;
-}
-
-}  // namespace
 
 CompetenceEvaluation::CompetenceEvaluation(const EvaluationPlan& plan, const Condition& condition,
                                            const sim::Environment& environment,
@@ -141,18 +131,6 @@ CompetenceEvaluation::CompetenceEvaluation(const EvaluationPlan& plan, const Con
         not_evaluated_.push_back(why);
       } else if (no_model) {
         s->exploit_data = std::make_unique<DatasetAnswer>(s->space, environment.motor_dims());
-      } else if (const Module* lwlr = first_lwlr_module(view_)) {
-        // ExploitAnswer follows the stored pairs of nearest-neighbour
-        // models down the graph; an LWLR model answers by optimisation,
-        // which it does not know.
-        const std::string why =
-            "module '" + lwlr->name + "' of the architecture '" + condition.graph->name +
-            "' (condition " + condition.name +
-            ") learns with model = \"lwlr\", and the exploit answer knows nearest-neighbour "
-            "models only, so the goals of the set '" + goals->name +
-            "' are not asked of the learner; --answer dataset asks the trial's data instead";
-        if (!defaults) throw core::InputError(goals->file + ": " + why);
-        not_evaluated_.push_back(why);
       } else {
         s->exploit = std::make_unique<ExploitAnswer>(view_, s->space, environment.motor_dims());
       }

@@ -81,10 +81,14 @@ void ExploitAnswer::catch_up(Candidate& c) {
   // The module's outcomes on the goal's columns, added as the model grew
   // since the last checkpoint: its pair ids are the index's ids, and of
   // equal projections the oldest pair answers.
-  const NearestNeighbourModel& model = view_.modules[c.module]->model;
+  const Module& module = *view_.modules[c.module];
   projected_.resize(c.positions.size());
-  for (std::size_t i = c.index->size(); i < model.size(); ++i) {
-    model.output_of_value(model.output_value(static_cast<std::uint32_t>(i)), point_);
+  for (std::size_t i = c.index->size(); i < module.size(); ++i) {
+    if (module.lwlr) {
+      point_ = module.lwlr->y(i);
+    } else {
+      module.model.output_of_value(module.model.output_value(static_cast<std::uint32_t>(i)), point_);
+    }
     for (std::size_t j = 0; j < c.positions.size(); ++j) projected_[j] = point_[c.positions[j]];
     c.index->add(projected_);
   }
@@ -92,12 +96,13 @@ void ExploitAnswer::catch_up(Candidate& c) {
 
 bool ExploitAnswer::nearest(Candidate& c, std::span<const double> goal, std::uint32_t& pair,
                             double& d2) {
-  const NearestNeighbourModel& model = view_.modules[c.module]->model;
-  if (model.size() == 0) return false;
+  const Module& module = *view_.modules[c.module];
+  if (module.size() == 0) return false;
   if (c.exact) {
     // The model's own inverse: its index and its tie rule among copies.
-    pair = model.inverse_pair(goal, /*drawn=*/true);
-    const double d = *model.nearest_output_distance(goal);
+    pair = module.lwlr ? module.lwlr->nearest_output_pair(goal)
+                       : module.model.inverse_pair(goal, /*drawn=*/true);
+    const double d = *module.nearest_output_distance(goal);
     d2 = d * d;
     return true;
   }
@@ -108,12 +113,23 @@ bool ExploitAnswer::nearest(Candidate& c, std::span<const double> goal, std::uin
   return true;
 }
 
+void ExploitAnswer::invert_lwlr(const LwlrModel& model, std::span<const double> goal,
+                                std::span<const int> positions, std::uint32_t start) {
+  // From the stored input of the pair nearest the goal, the model's own
+  // optimisation, without its exploration noise; a model that does not
+  // answer yet (fewer than k pairs, or every outcome the same) would draw
+  // at random, so it answers with that stored input instead.
+  point_ = model.x(start);
+  if (model.answers()) model.optimise_from(goal, positions, point_);
+}
+
 void ExploitAnswer::answer(std::span<const double> goal, GoalAnswer& out) {
   out.module = -1;
   out.tool = -1;
   std::uint32_t pair = NearestNeighbourModel::kNoPair;
   double best = kInfinity;
   int m = -1;
+  const Candidate* chosen = nullptr;
   for (Candidate& c : candidates_) {
     std::uint32_t p = 0;
     double d2 = 0;
@@ -122,15 +138,30 @@ void ExploitAnswer::answer(std::span<const double> goal, GoalAnswer& out) {
       best = d2;
       pair = p;
       m = c.module;
+      chosen = &c;
     }
   }
   out.module = m;
   if (candidates_.size() > 1) out.tool = m;
+  bool first = true;
   while (m >= 0 && pair != NearestNeighbourModel::kNoPair) {
-    const NearestNeighbourModel& model = view_.modules[m]->model;
-    // The stored input, as it was learnt: no exploration noise.
-    point_ = model.x(pair);
-    if (model.input().motor) {
+    const Module& module = *view_.modules[m];
+    if (module.lwlr) {
+      // The goal on the columns it names at first, then the whole point
+      // a module above asked for.
+      if (first) {
+        invert_lwlr(*module.lwlr, goal, chosen->exact ? std::span<const int>() : chosen->positions,
+                    pair);
+      } else {
+        asked_ = point_;
+        invert_lwlr(*module.lwlr, asked_, {}, pair);
+      }
+    } else {
+      // The stored input, as it was learnt: no exploration noise.
+      point_ = module.model.x(pair);
+    }
+    first = false;
+    if (module.input().motor) {
       out.motor = point_;
       return;
     }
@@ -139,19 +170,22 @@ void ExploitAnswer::answer(std::span<const double> goal, GoalAnswer& out) {
     if (from.size() > 1) {
       // Exploit mode's tool: the producer that reached nearest this point.
       double nearest_d = kInfinity;
-      int chosen = 0;
+      int chosen_producer = 0;
       for (std::size_t i = 0; i < from.size(); ++i) {
-        const auto d = view_.modules[from[i]]->model.nearest_output_distance(point_);
+        const auto d = view_.modules[from[i]]->nearest_output_distance(point_);
         if (d && *d < nearest_d) {
           nearest_d = *d;
-          chosen = static_cast<int>(i);
+          chosen_producer = static_cast<int>(i);
         }
       }
-      next = from[chosen];
+      next = from[chosen_producer];
       out.tool = next;
     }
     m = next;
-    pair = view_.modules[m]->model.inverse_pair(point_, /*drawn=*/false);
+    const Module& below = *view_.modules[m];
+    if (below.size() == 0) break;
+    pair = below.lwlr ? below.lwlr->nearest_output_pair(point_)
+                      : below.model.inverse_pair(point_, /*drawn=*/false);
   }
   // No data on the way down: the rest command.
   out.motor.assign(static_cast<std::size_t>(motor_dims_), 0.0);

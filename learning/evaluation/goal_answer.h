@@ -8,8 +8,10 @@
 //     the one whose nearest stored outcome (on those columns) is nearest
 //     the goal inverts it, and each point below is inverted by the module
 //     producing it; where several produce it (the study's tool), again the
-//     one with the nearest stored outcome. No draw: an empty model answers
-//     with the zero motor command (the arm at rest).
+//     one with the nearest stored outcome. A module learning with LWLR
+//     optimises its input from that pair's, as its inverse does, without
+//     the noise. No draw: an empty model answers with the zero motor
+//     command (the arm at rest).
 //   dataset: every iteration the trial made, as one nearest-neighbour model
 //     from the motor space to the goal's space: the authors' measure of
 //     their next study, which replayed a trial's log into such a model. It
@@ -69,12 +71,16 @@ class ExploitAnswer {
   void catch_up(Candidate& c);
   // The nearest stored outcome's pair and squared distance; false when empty.
   bool nearest(Candidate& c, std::span<const double> goal, std::uint32_t& pair, double& d2);
+  // An LWLR module's answer to `goal` (on its output's `positions`; all
+  // when empty) into point_, from the stored pair `start`.
+  void invert_lwlr(const LwlrModel& model, std::span<const double> goal,
+                   std::span<const int> positions, std::uint32_t start);
 
   const ModuleView& view_;
   SpaceDef space_;
   int motor_dims_;
   std::vector<Candidate> candidates_;
-  std::vector<double> point_, projected_;
+  std::vector<double> point_, projected_, asked_;
 };
 
 class DatasetAnswer {

@@ -100,8 +100,26 @@ LbfgsbResult LwlrModel::optimise(std::span<const double> goal, std::vector<doubl
   assert(size() > 0 && static_cast<int>(goal.size()) == output_.size);
   x.resize(static_cast<std::size_t>(input_.size));
   xs_index_.distinct_point(nearest_output_pair(goal), x.data());
-  const LbfgsbResult result = minimizer_.minimize(
-      [&](std::span<const double> m) { return error(m, goal); }, input_.bounds, x);
+  return optimise_from(goal, {}, x);
+}
+
+LbfgsbResult LwlrModel::optimise_from(std::span<const double> goal, std::span<const int> positions,
+                                      std::vector<double>& x) const {
+  assert(size() > 0 && static_cast<int>(x.size()) == input_.size);
+  auto part_error = [&](std::span<const double> m) {
+    forward(m, predicted_);
+    double sum = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      const double e = predicted_[positions[i]] - goal[i];
+      sum += e * e;
+    }
+    return sum;
+  };
+  const LbfgsbResult result =
+      positions.empty()
+          ? minimizer_.minimize([&](std::span<const double> m) { return error(m, goal); },
+                                input_.bounds, x)
+          : minimizer_.minimize(part_error, input_.bounds, x);
   // explauto's _enforce_bounds: a violation within a 1e-10 of the range is
   // rounding, put back on the bound; a larger one is left as it is.
   for (int j = 0; j < input_.size; ++j) {

@@ -71,6 +71,12 @@ class LwlrModel {
   // the input of the stored output nearest the goal. Requires size() > 0.
   // Returns the optimiser's account (evaluations, iterations, last task).
   LbfgsbResult optimise(std::span<const double> goal, std::vector<double>& x) const;
+  // The same from the input already in x, on the output's dimensions at
+  // `positions` only (goal[i] is the target of dimension positions[i]; all
+  // dimensions, in order, when empty): a goal in a part of the output (the
+  // exploit answer to a test goal, docs/competence.md). Requires size() > 0.
+  LbfgsbResult optimise_from(std::span<const double> goal, std::span<const int> positions,
+                             std::vector<double>& x) const;
   // The pair optimise() starts from: of the stored outputs nearest the
   // goal, the oldest (explauto takes its k-d tree's first). Requires size() > 0.
   std::uint32_t nearest_output_pair(std::span<const double> goal) const {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -139,30 +140,48 @@ TEST(CompetenceEvaluation, AShippedSetNoModuleHoldsIsLeftOutAndSaid) {
   EXPECT_EQ(data.evaluation()->rows().size(), 1000u);
 }
 
-// The exploit answer follows nearest-neighbour models' pairs: with an LWLR
-// module in the architecture a shipped set is left out of it and said (and
-// with nothing else to ask, the evaluation is refused), a set given is
-// refused, and the dataset answer still asks the trial's data.
-TEST(CompetenceEvaluation, AnArchitectureWithAnLwlrModuleIsAnsweredFromTheData) {
-  const std::string file =
-      std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/lwlr/F-LWLR.toml";
-  Trial alone(config(file, 300));
-  EXPECT_NE(error_of([&] { alone.evaluate(plan({300})); }).find("learns with model = \"lwlr\""),
-            std::string::npos);
-  Trial given(config(file, 300));
-  EXPECT_NE(error_of([&] { given.evaluate(plan({300}, "hand")); }).find("model = \"lwlr\""),
-            std::string::npos);
-  Trial t(config(file, 300));
-  t.evaluate(plan({300}, "", {AnswerRule::exploit, AnswerRule::dataset}));
-  int lwlr = 0;
-  for (const std::string& why : t.evaluation()->not_evaluated()) {
-    lwlr += why.find("the set 'hand'") != std::string::npos &&
-            why.find("learns with model = \"lwlr\"") != std::string::npos;
+// A module learning with LWLR answers by its own optimisation: a flat one
+// on the hand's final position (two of its output's columns), a hierarchy
+// whose two lowest modules are LWLR on the object through mod3 (nearest
+// neighbour) down to them. The trial is the same with and without the
+// evaluation.
+TEST(CompetenceEvaluation, LwlrModulesAnswerByTheirOptimisation) {
+  const std::string dir = std::string(TOOLUSE_SOURCE_DIR) + "/tests/data/conditions/lwlr/";
+  Trial flat(config(dir + "F-LWLR.toml", 300)), alone(config(dir + "F-LWLR.toml", 300));
+  flat.evaluate(plan({0, 300}, "hand", {AnswerRule::exploit, AnswerRule::dataset}));
+  EXPECT_TRUE(flat.evaluation()->not_evaluated().empty());
+  while (!flat.finished()) flat.step(), alone.step();
+  std::ostringstream sa, sb;
+  flat.save_state(sa);
+  alone.save_state(sb);
+  EXPECT_EQ(sa.str(), sb.str());
+  const auto& rows = flat.evaluation()->rows();
+  ASSERT_EQ(rows.size(), 4000u);  // 2 checkpoints x 2 rules x 1000 goals
+  int better = 0;
+  for (std::size_t g = 0; g < 1000; ++g) {
+    EXPECT_EQ(rows[g].module, 0);  // checkpoint 0 comes after the bootstrap
+    const CompetenceRow& exploit = rows[2000 + g];
+    const CompetenceRow& dataset = rows[3000 + g];
+    ASSERT_EQ(exploit.rule, AnswerRule::exploit);
+    ASSERT_EQ(dataset.rule, AnswerRule::dataset);
+    EXPECT_EQ(exploit.module, 0);
+    ASSERT_TRUE(std::isfinite(exploit.error));
+    better += exploit.error < dataset.error;
   }
-  EXPECT_EQ(lwlr, 1);
-  while (!t.finished()) t.step();
-  EXPECT_EQ(t.evaluation()->rows().size(), 2000u);  // both shipped sets, by the dataset rule
-  for (const auto& row : t.evaluation()->rows()) EXPECT_EQ(row.rule, AnswerRule::dataset);
+  // The optimisation moves the answer off the stored inputs: it differs
+  // from the nearest stored one for most goals (it is better for some).
+  EXPECT_GT(better, 100);
+
+  Trial h(config(dir + "H-LWLR.toml", 600));
+  h.evaluate(plan({600}, "object", {AnswerRule::exploit}));
+  while (!h.finished()) h.step();
+  int through_stick1 = 0;
+  for (const CompetenceRow& r : h.evaluation()->rows()) {
+    ASSERT_TRUE(std::isfinite(r.error));
+    through_stick1 += r.module == 2;  // mod3: the object by stick 1, above mod2 and mod1
+  }
+  EXPECT_EQ(h.evaluation()->rows().size(), 1000u);
+  EXPECT_GT(through_stick1, 0);
 }
 
 }  // namespace

@@ -352,5 +352,29 @@ TEST(LwlrModel, InverseReachesALinearTarget) {
   EXPECT_NEAR(x[1], 0.1, 1e-5);
 }
 
+// A goal on a part of the output: only those dimensions are fitted (the
+// exploit answer to a test goal in a space within the module's output);
+// with every dimension named it is optimise() itself, bit for bit.
+TEST(LwlrModel, OptimisesOnAPartOfTheOutput) {
+  LwlrModel model(box("m", 2, -1, 1, true), box("s", 2, -10, 10), false, 6, 2.0);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double a = -1 + 0.5 * i, b = -1 + 0.5 * j;
+      model.update(std::vector<double>{a, b}, std::vector<double>{a + b, a - b});
+    }
+  const std::vector<double> start{0.5, 0.5};
+  std::vector<double> x = start;
+  const std::vector<int> second{1};
+  model.optimise_from(std::vector<double>{0.4}, second, x);
+  EXPECT_NEAR(x[0] - x[1], 0.4, 1e-5);  // the second output reached
+  EXPECT_GT(std::abs(x[0] + x[1] - 0.3), 0.1);  // the first, not asked, is not 0.3
+  std::vector<double> whole, from_start;
+  const std::vector<double> goal{0.3, 0.1};
+  model.optimise(goal, whole);
+  from_start = model.x(model.nearest_output_pair(goal));
+  model.optimise_from(goal, {}, from_start);
+  EXPECT_EQ(whole, from_start);
+}
+
 }  // namespace
 }  // namespace tooluse::learning
