@@ -18,6 +18,7 @@ add_library(sim STATIC
   analytic_engine.cc
   box2d_arm.cc
   box2d_engine.cc
+  box2d_scene_engine.cc
   environment.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

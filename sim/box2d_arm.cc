@@ -78,6 +78,11 @@ Vec2 Box2dArm::hand() const {
 
 double Box2dArm::hand_angle() const { return links_.back()->GetAngle(); }
 
+Vec2 Box2dArm::joint(int j) const {
+  const b2Vec2 p = links_[j]->GetPosition();
+  return {p.x, p.y};
+}
+
 double Box2dArm::joint_angle(int j) const { return joints_[j]->GetJointAngle() / kPi; }
 
 }  // namespace tooluse::sim

@@ -35,6 +35,7 @@ class Box2dArm {
   b2Body* last_link() const { return links_.back(); }
   double last_length() const { return lengths_.back(); }
   double joint_angle(int j) const;  // relative, units of pi
+  Vec2 joint(int j) const;          // where link j starts (0: the base)
   int links() const { return static_cast<int>(lengths_.size()); }
 
  private:

@@ -7,6 +7,7 @@
 #include "core/toml_reader.h"
 #include "sim/analytic_engine.h"
 #include "sim/box2d_engine.h"
+#include "sim/box2d_scene_engine.h"
 #include "sim/scene_engine.h"
 
 namespace tooluse::sim {
@@ -36,12 +37,30 @@ Environment::Environment(std::shared_ptr<const Profile> profile, EngineKind engi
       layout_(profile_->scene),
       dmp_(profile_->environment.dmp) {
   if (!profile_->scene.classic) {
-    if (kind_ != EngineKind::analytic || contact_) {
-      throw InputError("profile '" + profile_->name +
-                       "': the box2d engine runs the classic scene only ([environment.sphere], "
-                       "two sticks); this scene runs on --engine analytic");
+    const int steps = profile_->environment.dmp.steps;
+    if (kind_ == EngineKind::analytic) {
+      if (contact_) {
+        throw InputError("the analytic engine has no contact mode (got '" +
+                         std::string(to_string(*contact_)) + "'); use --engine box2d");
+      }
+      scene_engine_ = std::make_unique<SceneEngine>(profile_->scene, steps);
+      return;
     }
-    scene_engine_ = std::make_unique<SceneEngine>(profile_->scene, profile_->environment.dmp.steps);
+    if (!contact_) contact_ = ContactMode::kinematic;
+    const Box2dSettings& box2d = profile_->environment.box2d;
+    if (const Box2dSceneRefusal r = box2d_scene_refusal(profile_->scene, box2d, *contact_);
+        !r.why.empty()) {
+      // Named where the element is: the profile's file and line.
+      if (profile_->document) {
+        core::TableReader env =
+            core::TableReader(*profile_->document, profile_->source, "").table("environment");
+        if (r.index < 0 && env.has(r.elements)) env.table(r.elements).fail(r.key, r.why);
+        if (r.index >= 0) env.tables(r.elements).at(static_cast<std::size_t>(r.index)).fail(r.key, r.why);
+      }
+      throw InputError("profile '" + profile_->name + "': " + r.key + ": " + r.why);
+    }
+    scene_engine_ = make_box2d_scene_engine(profile_->scene, box2d, profile_->environment.dmp.dt,
+                                            steps, *contact_);
     return;
   }
   if (kind_ == EngineKind::analytic) {

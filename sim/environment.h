@@ -22,7 +22,7 @@ namespace tooluse::sim {
 void validate_motor(std::span<const double> motor, int dims);
 
 class Engine;
-class SceneEngine;
+class SceneRunner;
 
 class Environment {
  public:
@@ -70,7 +70,7 @@ class Environment {
   SensoryLayout layout_;
   Dmp dmp_;
   std::unique_ptr<Engine> engine_;             // the classic scene
-  std::unique_ptr<SceneEngine> scene_engine_;  // any other
+  std::unique_ptr<SceneRunner> scene_engine_;  // any other scene
   CommandTrajectory scratch_;
   std::vector<double> flat_;
 };

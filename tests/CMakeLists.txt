@@ -33,6 +33,7 @@ tooluse_test(sim_tests
   sim/analytic_engine_test.cc
   sim/environment_test.cc
   sim/box2d_engine_test.cc
+  sim/box2d_scene_engine_test.cc
 )
 target_link_libraries(sim_tests PRIVATE sim)
 

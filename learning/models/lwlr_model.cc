@@ -1,7 +1,9 @@
 #include "learning/models/lwlr_model.h"
 
 #include <cassert>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tooluse::learning {
 
@@ -43,10 +45,53 @@ std::vector<double> LwlrModel::y(std::size_t i) const {
   return ys_index_.point(static_cast<std::uint32_t>(i));
 }
 
+void LwlrModel::neighbours_of(std::span<const double> x) const {
+  const int dx = input_.size;
+  if (anchor_gap_ >= 0 && anchor_size_ == size()) {
+    double moved2 = 0;
+    for (int d = 0; d < dx; ++d) moved2 += (x[d] - anchor_[d]) * (x[d] - anchor_[d]);
+    // Strictly within a third of the gap, with room for the rounding of
+    // the computed distances: then every one of the k is nearer x than any
+    // other point, and the k are the search's answer.
+    if (3 * std::sqrt(moved2) < anchor_gap_) {
+      neighbours_ = anchor_neighbours_;
+      row_.resize(static_cast<std::size_t>(dx));
+      for (Neighbour& n : neighbours_) {
+        // The search's sum: dims in order from 0, no contraction (row_distances.h).
+        xs_index_.distinct_point(n.id, row_.data());
+        double sum = 0;
+        for (int d = 0; d < dx; ++d) {
+          const double e = x[d] - row_[d];
+          sum += e * e;
+        }
+        n.squared_distance = sum;
+      }
+      std::sort(neighbours_.begin(), neighbours_.end(), [](const Neighbour& a, const Neighbour& b) {
+        return a.squared_distance < b.squared_distance ||
+               (a.squared_distance == b.squared_distance && a.id < b.id);
+      });
+      return;
+    }
+  }
+  xs_index_.knn(x, k_ + 1, neighbours_);
+  const std::size_t k = static_cast<std::size_t>(k_);
+  double gap = std::numeric_limits<double>::infinity();  // every pair is a neighbour
+  if (neighbours_.size() > k) {
+    const double inner = std::sqrt(neighbours_[k - 1].squared_distance);
+    const double outer = std::sqrt(neighbours_[k].squared_distance);
+    gap = (outer - inner) - 1e-9 * (1 + outer);
+    neighbours_.resize(k);
+  }
+  anchor_.assign(x.begin(), x.end());
+  anchor_neighbours_ = neighbours_;
+  anchor_gap_ = gap > 0 ? gap : -1;
+  anchor_size_ = size();
+}
+
 void LwlrModel::forward(std::span<const double> xq, std::vector<double>& y) const {
   assert(size() > 0 && static_cast<int>(xq.size()) == input_.size);
   const int dx = input_.size, dy = output_.size, cols = dx + 1;
-  xs_index_.knn(xq, k_, neighbours_);
+  neighbours_of(xq);
   const int rows = static_cast<int>(neighbours_.size());
   // The weights as explauto's LWLRForwardModel._weights computes them, from
   // the distance (its k-d tree returns distances, which it squares again).

@@ -118,6 +118,19 @@ class LwlrModel {
   // are the store: the model keeps no other copy.
   NearestIndex xs_index_;
   NearestIndex ys_index_;
+  // The k nearest inputs of x into neighbours_, ordered by (distance, id),
+  // as xs_index_.knn(x, k) gives them, bit for bit.
+  void neighbours_of(std::span<const double> x) const;
+  // The last search's query, its k nearest and the gap between the k-th
+  // and the (k+1)-th distances: a query within a third of that gap of it
+  // has the same k nearest (triangle inequality), whose distances to it are
+  // computed again, as the search computes them, and sorted. The optimiser's
+  // finite-difference gradient asks 12 such queries (1e-8 away) for every
+  // point it moves to: they then cost 10 distances, not a search.
+  mutable std::vector<double> anchor_;
+  mutable std::vector<Neighbour> anchor_neighbours_;
+  mutable double anchor_gap_ = -1;     // < 0: no anchor
+  mutable std::size_t anchor_size_ = 0;  // the pairs held when it was searched
   // forward()'s and optimise()'s room; logically const.
   mutable std::vector<Neighbour> neighbours_;
   mutable std::vector<double> weights_, design_, targets_, query_, predicted_, row_;

@@ -105,7 +105,7 @@ TEST_F(Iros, HasTheAuthorsVectorAndSpaces) {
                                               "cat", "dog", "static1", "static2", "static3",
                                               "static4"}));
   EXPECT_EQ(env.final_column_names().size(), 2u + 4 + 24 + 1);
-  EXPECT_THROW(Environment(profile, EngineKind::box2d), core::InputError);
+  EXPECT_THROW(Environment(profile, EngineKind::box2d, ContactMode::physical), core::InputError);
 }
 
 // The rest vector: the sticks' far ends and the objects where the authors'

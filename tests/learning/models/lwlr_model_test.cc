@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -374,6 +376,48 @@ TEST(LwlrModel, OptimisesOnAPartOfTheOutput) {
   from_start = model.x(model.nearest_output_pair(goal));
   model.optimise_from(goal, {}, from_start);
   EXPECT_EQ(whole, from_start);
+}
+
+// The finite-difference probes near the last query reuse its neighbours:
+// bit for bit what a search from scratch gives, at the probes 1e-8 away
+// and at points further, on 2 000 pairs in 12 dimensions with duplicates.
+TEST(LwlrModel, NearbyQueriesGiveWhatASearchGives) {
+  const SpaceDef motor = box("m", 12, -1, 1, true);
+  LwlrModel cached(motor, box("s", 3, -10, 10), false), fresh(motor, box("s", 3, -10, 10), false);
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> x(12), y(3);
+  for (int i = 0; i < 2000; ++i) {
+    if (i % 10 != 9) {
+      for (double& v : x) v = u(g);
+    }  // else a copy of the previous input
+    y = {x[0] * x[1], std::sin(3 * x[2]) + x[3], x[4] - x[5] * x[6]};
+    cached.update(x, y);
+    fresh.update(x, y);
+  }
+  const std::vector<double> far(12, 5.0);
+  auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  };
+  int compared = 0;
+  for (int q = 0; q < 50; ++q) {
+    std::vector<double> anchor(12);
+    for (double& v : anchor) v = 0.5 * u(g);
+    cached.forward(anchor);
+    for (int j = 0; j < 12; ++j) {
+      for (const double step : {1e-8, -1e-8, 1e-4, 0.05}) {
+        std::vector<double> probe = anchor;
+        probe[j] += step;
+        const std::vector<double> a = cached.forward(probe);
+        fresh.forward(far);  // its last query far away: a search
+        const std::vector<double> b = fresh.forward(probe);
+        ASSERT_TRUE(same_bits(a, b)) << "query " << q << " dim " << j << " step " << step;
+        cached.forward(anchor);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 50 * 12 * 4);
 }
 
 }  // namespace
