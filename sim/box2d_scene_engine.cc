@@ -14,6 +14,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "sim/box2d_arm.h"
@@ -487,7 +488,29 @@ class Box2dSceneEngine final : public SceneRunner {
 
 Box2dSceneRefusal box2d_scene_refusal(const SceneDef& scene, const Box2dSettings& settings,
                                       ContactMode contact) {
-  if (contact == ContactMode::kinematic) return {};
+  if (contact == ContactMode::kinematic) {
+    // A weld holds rigidly only when the welded body is light beside its
+    // parent: the links taper from the base out, and on a long arm the last
+    // one can be lighter than a carried stick, which then drags the hand
+    // (measured on the 7-link example: 4 mm off the analytic hand with a
+    // carried mass of 1.4 times the last link's, 0.1 mm with a hundredth).
+    const double taper = std::pow(settings.link_taper, scene.arm.links() - 1);
+    const double last_mass = settings.link_mass * taper, last_inertia = settings.link_inertia * taper;
+    for (const auto& [key, carried, link] :
+         {std::tuple{"carried_mass", settings.carried_mass, last_mass},
+          std::tuple{"carried_inertia", settings.carried_inertia, last_inertia}}) {
+      if (carried > link / 10) {
+        std::ostringstream m;
+        m << carried << " is not light beside the last of the arm's " << scene.arm.links()
+          << " links (" << link << ", link_" << (std::string(key) == "carried_mass" ? "mass" : "inertia")
+          << " x link_taper^" << scene.arm.links() - 1
+          << "): a welded stick would drag the hand; give [environment.box2d] a value of at most "
+             "a tenth of it";
+        return {"box2d", -1, key, m.str()};
+      }
+    }
+    return {};
+  }
   for (std::size_t i = 0; i < scene.sticks.size(); ++i) {
     const SceneStick& s = scene.sticks[i];
     if (s.angle_noise > 0) {

@@ -57,7 +57,13 @@ Environment::Environment(std::shared_ptr<const Profile> profile, EngineKind engi
         if (r.index < 0 && env.has(r.elements)) env.table(r.elements).fail(r.key, r.why);
         if (r.index >= 0) env.tables(r.elements).at(static_cast<std::size_t>(r.index)).fail(r.key, r.why);
       }
-      throw InputError("profile '" + profile_->name + "': " + r.key + ": " + r.why);
+      const std::string where = profile_->source.empty() ? "profile '" + profile_->name + "'"
+                                                         : profile_->source;
+      const std::string key = r.index < 0 ? "environment." + r.elements + "." + r.key +
+                                                " (the default, no [environment." + r.elements +
+                                                "] table)"
+                                          : r.elements + "." + r.key;
+      throw InputError(where + ": " + key + ": " + r.why);
     }
     scene_engine_ = make_box2d_scene_engine(profile_->scene, box2d, profile_->environment.dmp.dt,
                                             steps, *contact_);

@@ -325,5 +325,32 @@ TEST(Box2dSceneEngine, ABentStickIsCarriedWithItsBend) {
   EXPECT_GT(carried, 3);
 }
 
+// A long arm's last link is light: a carried mass that is not a tenth of
+// it is refused, by key and line, or as the default when the profile has
+// no [environment.box2d] (the shipped 7-link example sets its own).
+TEST(Box2dSceneEngine, ALongArmAsksForALighterCarriedMass) {
+  const std::string path = assets_dir() + "/examples/scenes/seven-links.toml";
+  const std::string text = read_text(path);
+  EXPECT_NO_THROW(Environment(load_profile(path), EngineKind::box2d));
+  std::string heavy = text;
+  heavy.replace(heavy.find("carried_mass = 1.0e-7"), 21, "carried_mass = 1.0e-5");
+  const std::string e = error_of(
+      [&] { Environment(profile_text(heavy, "heavy.toml"), EngineKind::box2d); });
+  EXPECT_NE(e.find("heavy.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("environment.box2d.carried_mass: 1e-05 is not light beside the last of the "
+                   "arm's 7 links (7.29e-06"),
+            std::string::npos)
+      << e;
+  std::string none = text;
+  none.erase(none.find("[environment.box2d]"), none.find("[learning]") - none.find("[environment.box2d]"));
+  const std::string d =
+      error_of([&] { Environment(profile_text(none, "none.toml"), EngineKind::box2d); });
+  EXPECT_NE(d.find("none.toml: environment.box2d.carried_mass (the default, no "
+                   "[environment.box2d] table): 1e-05"),
+            std::string::npos)
+      << d;
+  EXPECT_NO_THROW(Environment(profile_text(none, "none.toml"), EngineKind::analytic));
+}
+
 }  // namespace
 }  // namespace tooluse::sim

@@ -245,7 +245,6 @@ TEST(Trial, Box2dRunsEveryConditionOnceItIsBuilt) {
   }
   for (const Condition& cond : conditions()) {
     SCOPED_TRACE(cond.name);
-    if (iros(cond)) continue;  // the Box2D engine runs the classic scene only
     TrialConfig c = config(cond.name, 300);
     c.engine = "box2d";
     Trial t(c);
