@@ -74,3 +74,15 @@ def test_another_scene_has_its_own_layout_and_executes_a_batch(cli):
     # The cat walks: its final position is not its rest in every movement.
     cat = F[:, env.final_names.index("final_cat_x")]
     assert len(set(cat)) > 1
+
+
+def test_box2d_runs_a_scene_in_kinematic_contact_and_refuses_what_physical_cannot():
+    analytic = tooluse.Environment(profile="iros2016")
+    box2d = tooluse.Environment(profile="iros2016", engine="box2d")
+    a = dict(zip(analytic.final_names, analytic.execute(magnetic_movement()).final))
+    b = dict(zip(box2d.final_names, box2d.execute(magnetic_movement()).final))
+    assert b["held"] == a["held"] == 1
+    assert b["final_magnetic1_x"] == pytest.approx(a["final_magnetic1_x"], abs=1e-4)
+    with pytest.raises(tooluse.InputError, match=r"iros2016\.toml:\d+: environment\.objects\[0\]"
+                                                 r"\.moved_by: object 'magnetic1' is moved only"):
+        tooluse.Environment(profile="iros2016", engine="box2d", contact="physical")

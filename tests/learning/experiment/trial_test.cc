@@ -246,6 +246,7 @@ TEST(Trial, Box2dRunsEveryConditionOnceItIsBuilt) {
   for (const Condition& cond : conditions()) {
     SCOPED_TRACE(cond.name);
     TrialConfig c = config(cond.name, 300);
+    if (iros(cond)) c.profile = "iros2016";  // its scene, in kinematic contact
     c.engine = "box2d";
     Trial t(c);
     run(t);
