@@ -124,6 +124,7 @@ class Box2dSceneEngine final : public SceneRunner {
     objects_.resize(scene_.objects.size());
     for (std::size_t i = 0; i < objects_.size(); ++i) objects_[i] = scene_.objects[i].rest;
     object_bodies_.assign(objects_.size(), nullptr);
+    object_welds_.assign(objects_.size(), nullptr);
     caught_by_.assign(objects_.size(), -1);
     targets_.assign(scene_.arm.links(), 0.0);
     previous_.assign(scene_.arm.links(), 0.0);  // the arm starts at rest
@@ -272,8 +273,13 @@ class Box2dSceneEngine final : public SceneRunner {
         const bool grasped = grasps(i, change);
         if (!grasped && !st.held) continue;
         const double angle = held_angle(i, hand_angle);
+        // A weld keeps the relative angle it was made with: a noisy stick,
+        // turned to a new angle each step, is welded anew at it, or the
+        // weld would pull it back and twist the last link.
+        const bool noisy = st.held && scene_.sticks[i].angle_noise > 0;
+        if (noisy) world.DestroyJoint(st.weld);
         st.body->SetTransform(hand, static_cast<float>(angle));
-        if (grasped) {
+        if (grasped || noisy) {
           st.weld = weld(world, arm_.last_link(), hand_anchor, st.body);
           st.held = true;
         }
@@ -293,8 +299,12 @@ class Box2dSceneEngine final : public SceneRunner {
         if (by < 0) continue;
         b2Body* body = object_bodies_[i];
         const Vec2 end = frames_[by].end;
+        const bool noisy = !catches && sticks_[by].held && scene_.sticks[by].angle_noise > 0;
+        if (noisy) world.DestroyJoint(object_welds_[i]);  // its stick turned: welded anew
         body->SetTransform(to_b2(end), body->GetAngle());
-        if (catches) weld(world, sticks_[by].body, local_end(scene_.sticks[by]), body);
+        if (catches || noisy) {
+          object_welds_[i] = weld(world, sticks_[by].body, local_end(scene_.sticks[by]), body);
+        }
         objects_[i] = end;
       }
       end_of_step(t, record_states, out);
@@ -478,6 +488,7 @@ class Box2dSceneEngine final : public SceneRunner {
   std::vector<StickFrame> frames_;
   std::vector<Vec2> objects_;
   std::vector<b2Body*> object_bodies_;  // movable (kinematic) or pushed (physical) objects
+  std::vector<b2Joint*> object_welds_;  // kinematic: a caught object's weld to its stick
   std::vector<int> caught_by_;          // kinematic: the stick carrying each object, -1 none
   std::vector<double> targets_, previous_, substep_;
   double gripper_ = 0;
@@ -494,18 +505,27 @@ Box2dSceneRefusal box2d_scene_refusal(const SceneDef& scene, const Box2dSettings
     // one can be lighter than a carried stick, which then drags the hand
     // (measured on the 7-link example: 4 mm off the analytic hand with a
     // carried mass of 1.4 times the last link's, 0.1 mm with a hundredth).
+    // The most the hand can carry: a stick and every object its end can catch.
+    if (!scene.arm.gripper || scene.sticks.empty()) return {};  // nothing is ever welded
+    int bodies = 0;
+    for (const SceneStick& st : scene.sticks) {
+      int caught = 0;
+      for (const SceneObject& o : scene.objects) caught += o.movable() && moves(o, st);
+      bodies = std::max(bodies, 1 + caught);
+    }
     const double taper = std::pow(settings.link_taper, scene.arm.links() - 1);
     const double last_mass = settings.link_mass * taper, last_inertia = settings.link_inertia * taper;
     for (const auto& [key, carried, link] :
          {std::tuple{"carried_mass", settings.carried_mass, last_mass},
           std::tuple{"carried_inertia", settings.carried_inertia, last_inertia}}) {
-      if (carried > link / 10) {
+      if (bodies * carried > link / 10) {
         std::ostringstream m;
         m << carried << " is not light beside the last of the arm's " << scene.arm.links()
           << " links (" << link << ", link_" << (std::string(key) == "carried_mass" ? "mass" : "inertia")
-          << " x link_taper^" << scene.arm.links() - 1
-          << "): a welded stick would drag the hand; give [environment.box2d] a value of at most "
-             "a tenth of it";
+          << " x link_taper^" << scene.arm.links() - 1 << "): the hand may carry " << bodies
+          << " welded bodies (a stick and what its end catches), which would drag it; give "
+             "[environment.box2d] a value of at most a tenth of the link's over "
+          << bodies;
         return {"box2d", -1, key, m.str()};
       }
     }

@@ -51,18 +51,20 @@ Environment::Environment(std::shared_ptr<const Profile> profile, EngineKind engi
     if (const Box2dSceneRefusal r = box2d_scene_refusal(profile_->scene, box2d, *contact_);
         !r.why.empty()) {
       // Named where the element is: the profile's file and line.
+      bool defaulted = false;
       if (profile_->document) {
         core::TableReader env =
             core::TableReader(*profile_->document, profile_->source, "").table("environment");
         if (r.index < 0 && env.has(r.elements)) env.table(r.elements).fail(r.key, r.why);
         if (r.index >= 0) env.tables(r.elements).at(static_cast<std::size_t>(r.index)).fail(r.key, r.why);
+        defaulted = r.index < 0;
       }
       const std::string where = profile_->source.empty() ? "profile '" + profile_->name + "'"
                                                          : profile_->source;
-      const std::string key = r.index < 0 ? "environment." + r.elements + "." + r.key +
-                                                " (the default, no [environment." + r.elements +
-                                                "] table)"
-                                          : r.elements + "." + r.key;
+      std::string key = "environment." + r.elements;
+      if (r.index >= 0) key += "[" + std::to_string(r.index) + "]";
+      key += "." + r.key;
+      if (defaulted) key += " (the default, no [environment." + r.elements + "] table)";
       throw InputError(where + ": " + key + ": " + r.why);
     }
     scene_engine_ = make_box2d_scene_engine(profile_->scene, box2d, profile_->environment.dmp.dt,

@@ -14,17 +14,6 @@
 
 namespace tooluse::learning {
 
-namespace {
-
-// A key byte: 0 for a dim that varies, 1 + the value's position otherwise.
-constexpr char kVaries = 0;
-
-// The newest members of a bucket, scanned, before they become a tree.
-constexpr std::size_t kTail = 256;
-constexpr std::size_t kMergeFactor = 8;
-
-// The order of knn()'s answer: by squared distance, then index, a NaN
-// distance after every number.
 bool nearer(const Neighbour& a, const Neighbour& b) {
   const bool a_nan = std::isnan(a.squared_distance), b_nan = std::isnan(b.squared_distance);
   if (a_nan != b_nan) return b_nan;
@@ -33,6 +22,15 @@ bool nearer(const Neighbour& a, const Neighbour& b) {
   }
   return a.id < b.id;
 }
+
+namespace {
+
+// A key byte: 0 for a dim that varies, 1 + the value's position otherwise.
+constexpr char kVaries = 0;
+
+// The newest members of a bucket, scanned, before they become a tree.
+constexpr std::size_t kTail = 256;
+constexpr std::size_t kMergeFactor = 8;
 
 // The k best (squared distance, point index) pairs, compared exactly:
 // whatever proposed a point, its distance is recomputed over all dims in

@@ -40,6 +40,10 @@ struct Neighbour {
   std::uint32_t id = 0;  // insertion number, from 0
 };
 
+// The order of knn()'s answer: by squared distance, then id, a NaN
+// distance after every number.
+bool nearer(const Neighbour& a, const Neighbour& b);
+
 class BucketedSearch {
  public:
   explicit BucketedSearch(int dims);

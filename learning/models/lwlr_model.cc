@@ -66,10 +66,7 @@ void LwlrModel::neighbours_of(std::span<const double> x) const {
         }
         n.squared_distance = sum;
       }
-      std::sort(neighbours_.begin(), neighbours_.end(), [](const Neighbour& a, const Neighbour& b) {
-        return a.squared_distance < b.squared_distance ||
-               (a.squared_distance == b.squared_distance && a.id < b.id);
-      });
+      std::sort(neighbours_.begin(), neighbours_.end(), nearer);  // knn()'s order
       return;
     }
   }

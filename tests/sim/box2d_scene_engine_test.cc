@@ -352,5 +352,39 @@ TEST(Box2dSceneEngine, ALongArmAsksForALighterCarriedMass) {
   EXPECT_NO_THROW(Environment(profile_text(none, "none.toml"), EngineKind::analytic));
 }
 
+// A noisy stick (the authors' noise option 1) is turned by the same draws
+// in both engines (the scene's stream, in the same order): Box2D's stick
+// ends where the analytic engine's does, and the hand where the motors put
+// it (the stick, welded anew at each noisy angle, never pulls it back).
+TEST(Box2dSceneEngine, ANoisyStickTakesTheSameDrawsAndLeavesTheHandAlone) {
+  std::string text = read_text(assets_dir() + "/profiles/iros2016.toml");
+  const std::string noise = "# angle_noise = 0.1";
+  ASSERT_NE(text.find(noise), std::string::npos);
+  text.replace(text.find(noise), noise.size(), "angle_noise = 0.1");
+  const auto profile = profile_text(text, "noisy.toml");
+  Environment analytic(profile, EngineKind::analytic), box2d(profile, EngineKind::box2d);
+  const auto& names = analytic.final_column_names();
+  const std::size_t end = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), "final_stick1_x") - names.begin());
+  int held = 0;
+  double worst_hand = 0, worst_end = 0;
+  for (const Motor& m : authors_motors()) {
+    analytic.seed(2);
+    box2d.seed(2);
+    const auto fa = analytic.final_columns(analytic.execute(m));
+    const auto fb = box2d.final_columns(box2d.execute(m));
+    worst_hand = std::max(worst_hand, std::hypot(fa[0] - fb[0], fa[1] - fb[1]));
+    if (fa.back() != 1 || fb.back() != 1) continue;  // stick 1 held at the end
+    ++held;
+    worst_end = std::max(worst_end, std::hypot(fa[end] - fb[end], fa[end + 1] - fb[end + 1]));
+  }
+  std::cout << "[box2d scene] noisy stick 1 held at the end of " << held
+            << " movements: its end within " << worst_end << ", the hand within " << worst_hand
+            << " of the analytic engine's\n";
+  EXPECT_GT(held, 3);
+  EXPECT_LT(worst_end, 1e-4);
+  EXPECT_LT(worst_hand, 1e-4);
+}
+
 }  // namespace
 }  // namespace tooluse::sim
