@@ -17,6 +17,7 @@ add_library(sim STATIC
   catch_bound.cc
   analytic_engine.cc
   box2d_arm.cc
+  box2d_bodies.cc
   box2d_engine.cc
   box2d_scene_engine.cc
   environment.cc

@@ -27,37 +27,15 @@
 
 #include "core/error.h"
 #include "sim/box2d_arm.h"
+#include "sim/box2d_bodies.h"
 
 namespace tooluse::sim {
 
 namespace {
 
+using namespace box2d;  // NOLINT: the engine is made of these bodies
+
 constexpr double kPi = 3.14159265358979323846;
-
-b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-Vec2 to_vec(b2Vec2 v) { return {v.x, v.y}; }
-
-// A body's pose mirrored in double precision: Box2D works in float, but a
-// body that has not moved since we placed it reports the double pose we gave
-// it, so the rest state of every engine agrees to the last bit.
-struct Pose {
-  Vec2 position;
-  double angle = 0;  // radians, continuous (not wrapped)
-  void read(const b2Body& body) {
-    const b2Vec2 p = body.GetPosition();
-    if (!(p == to_b2(position))) position = to_vec(p);
-    const float a = body.GetAngle();
-    if (a != static_cast<float>(angle)) angle = a;
-  }
-};
-
-b2Body* make_static_body(b2World& world, Vec2 position, double angle) {
-  b2BodyDef bd;
-  bd.type = b2_staticBody;
-  bd.position = to_b2(position);
-  bd.angle = static_cast<float>(angle);
-  return world.CreateBody(&bd);
-}
 
 // One movement's commands, clipped as the arm clips them (docs/model.md §2.2).
 struct StepCommand {
@@ -164,28 +142,6 @@ class Box2dEngine final : public Engine {
 
   // ---- kinematic contact -------------------------------------------------
 
-  // Makes `body` a light dynamic body, rigidly welded to `parent` at
-  // parent's local point `anchor` with the current relative angle.
-  b2Joint* weld(b2World& world, b2Body* parent, b2Vec2 anchor, b2Body* body) {
-    body->SetType(b2_dynamicBody);
-    b2MassData mass;
-    mass.mass = static_cast<float>(s_.carried_mass);
-    mass.center.SetZero();
-    mass.I = static_cast<float>(s_.carried_inertia);
-    body->SetMassData(&mass);
-    // Moving with its parent from the start, so the weld has nothing to absorb.
-    const b2Vec2 at = parent->GetWorldPoint(anchor);
-    body->SetLinearVelocity(parent->GetLinearVelocityFromWorldPoint(at));
-    body->SetAngularVelocity(parent->GetAngularVelocity());
-    b2WeldJointDef wd;
-    wd.bodyA = parent;
-    wd.bodyB = body;
-    wd.localAnchorA = anchor;
-    wd.localAnchorB.SetZero();
-    wd.referenceAngle = body->GetAngle() - parent->GetAngle();
-    return world.CreateJoint(&wd);
-  }
-
   void run_kinematic(const CommandTrajectory& commands, bool record_states, Outcome& out) {
     b2World& world = arm_world_.emplace(b2Vec2(0, 0));
     world.SetAllowSleeping(false);      // the motors drive every step; nothing should freeze
@@ -233,7 +189,7 @@ class Box2dEngine final : public Engine {
       for (Stick& st : sticks_) {
         if (!st.held && c.change == 1 && squared_norm(to_vec(hand) - st.pose.position) < tol2) {
           st.body->SetTransform(hand, hand_angle);
-          st.weld = weld(world, arm_.last_link(), b2Vec2(l3, 0), st.body);
+          st.weld = weld(world, arm_.last_link(), b2Vec2(l3, 0), st.body, s_);
           st.held = true;
         } else if (st.held) {
           st.body->SetTransform(hand, hand_angle);
@@ -251,7 +207,7 @@ class Box2dEngine final : public Engine {
         sphere->SetTransform(to_b2(end), sphere->GetAngle());
         if (catches) {
           const float length = static_cast<float>(env_.sticks[i].length);
-          weld(world, sticks_[i].body, b2Vec2(length, 0), sphere);
+          weld(world, sticks_[i].body, b2Vec2(length, 0), sphere, s_);
           caught_by_ = id;
         }
         sphere_ = {end, sphere->GetAngle()};
@@ -284,90 +240,18 @@ class Box2dEngine final : public Engine {
   // There is no catch: the sphere goes where the contacts push it
   // (sphere_caught_by stays 0), and the sphere's friction joint to the ground
   // and its damping stop it once nothing pushes.
-  static constexpr uint16 kSphereBit = 0x0002;
-  static constexpr uint16 kStickBit = 0x0004;
-  static constexpr uint16 kWallBit = 0x0008;
-
-  void set_stick_contact(Stick& st, bool on) {
-    b2Filter f;
-    f.categoryBits = kStickBit;
-    f.maskBits = on ? kSphereBit : 0;
-    st.body->GetFixtureList()->SetFilterData(f);
-  }
-
-  // Velocities that bring a kinematic stick from its pose onto (p, a) in
-  // `time` seconds, turning the short way. Box2D caps a body's rotation at
-  // pi/2 and its translation at 2 per Step: a stick that has to go further
-  // catches up over the next sub-steps.
-  static void aim(b2Body* body, b2Vec2 p, float a, double time) {
-    const b2Vec2 d = p - body->GetPosition();
-    const double turn = std::remainder(static_cast<double>(a) - body->GetAngle(), 2 * kPi);
-    body->SetLinearVelocity(b2Vec2(static_cast<float>(d.x / time), static_cast<float>(d.y / time)));
-    body->SetAngularVelocity(static_cast<float>(turn / time));
-  }
-
   b2Body* build_table(b2World& world) {
     world.SetAllowSleeping(true);  // the sphere sleeps until a stick touches it
     world.SetContinuousPhysics(true);
     b2Body* ground = make_static_body(world, {}, 0);
-    // Four thick walls just outside [-e, e]^2: the sphere can never leave.
-    // They are a body of their own: the friction joint to the ground turns
-    // off the sphere's collisions with the ground body's shapes.
-    b2Body* walls = make_static_body(world, {}, 0);
-    const float e = static_cast<float>(s_.wall_half_extent);
-    const float thick = 1.0f;
-    const b2Vec2 centres[4] = {{e + thick, 0}, {-e - thick, 0}, {0, e + thick}, {0, -e - thick}};
-    for (int w = 0; w < 4; ++w) {
-      b2PolygonShape box;
-      const bool vertical = w < 2;
-      box.SetAsBox(vertical ? thick : e + 2 * thick, vertical ? e + 2 * thick : thick, centres[w],
-                   0);
-      b2FixtureDef fd;
-      fd.shape = &box;
-      fd.filter.categoryBits = kWallBit;
-      fd.filter.maskBits = kSphereBit;
-      walls->CreateFixture(&fd);
-    }
+    add_walls(world, s_);  // the sphere can never leave
     for (int i = 0; i < kSticks; ++i) {
       Stick& st = sticks_[i];
       st.body = make_static_body(world, st.pose.position, st.pose.angle);
       const float length = static_cast<float>(env_.sticks[i].length);
-      b2PolygonShape box;
-      box.SetAsBox(length / 2, static_cast<float>(s_.stick_width / 2), b2Vec2(length / 2, 0), 0);
-      b2FixtureDef fd;
-      fd.shape = &box;
-      fd.friction = static_cast<float>(s_.contact_friction);
-      fd.filter.categoryBits = kStickBit;
-      fd.filter.maskBits = 0;  // free: touches nothing
-      st.body->CreateFixture(&fd);
+      add_stick_box(st.body, b2Vec2(length / 2, 0), length / 2, 0, s_);
     }
-    b2BodyDef bd;
-    bd.type = b2_dynamicBody;
-    bd.position = to_b2(env_.sphere.rest);
-    bd.linearDamping = static_cast<float>(s_.sphere_linear_damping);
-    bd.angularDamping = static_cast<float>(s_.sphere_angular_damping);
-    bd.awake = false;  // at rest until touched: no island to solve until then
-    b2Body* sphere = world.CreateBody(&bd);
-    b2CircleShape disc;
-    disc.m_radius = static_cast<float>(s_.sphere_radius);
-    b2FixtureDef fd;
-    fd.shape = &disc;
-    fd.density = static_cast<float>(s_.sphere_density);
-    fd.friction = static_cast<float>(s_.contact_friction);
-    fd.filter.categoryBits = kSphereBit;
-    fd.filter.maskBits = kStickBit | kWallBit;
-    sphere->CreateFixture(&fd);
-    // Table friction: a friction joint to the ground with bounded force and
-    // torque, the top-down version of sliding friction.
-    b2FrictionJointDef fj;
-    fj.bodyA = ground;
-    fj.bodyB = sphere;
-    fj.localAnchorA = sphere->GetPosition();
-    fj.localAnchorB.SetZero();
-    fj.maxForce = static_cast<float>(s_.table_friction_force);
-    fj.maxTorque = static_cast<float>(s_.table_friction_torque);
-    world.CreateJoint(&fj);
-    return sphere;
+    return add_disc(world, ground, env_.sphere.rest, kStickBit | kWallBit, s_);
   }
 
   void run_physical(const CommandTrajectory& commands, bool record_states, Outcome& out) {
@@ -392,7 +276,7 @@ class Box2dEngine final : public Engine {
         for (Stick& st : sticks_) {
           if (!st.held) continue;
           st.body->SetType(b2_staticBody);
-          set_stick_contact(st, false);
+          set_stick_contact(st.body, false);
           st.held = false;
         }
       }
@@ -420,7 +304,7 @@ class Box2dEngine final : public Engine {
       for (Stick& st : sticks_) {
         if (!st.held && c.change == 1 && squared_norm(to_vec(hand) - st.pose.position) < tol2) {
           st.body->SetType(b2_kinematicBody);
-          set_stick_contact(st, true);
+          set_stick_contact(st.body, true);
           st.held = true;
           grasped = true;
         }

@@ -1,6 +1,6 @@
 #pragma once
-// The Box2D engine (docs/model.md §3), kinematic or physical contact. Box2D itself is
-// included only by box2d_engine.cc.
+// The Box2D engine of the classic scene (docs/model.md §3), kinematic or physical
+// contact. Box2D itself is included only by the sim/box2d_*.cc files.
 #include <memory>
 #include <string>
 

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "sim/box2d_arm.h"
+#include "sim/box2d_bodies.h"
 #include "sim/kinematics.h"
 #include "sim/scene_random.h"
 #include "sim/scene_readout.h"
@@ -27,30 +28,9 @@ namespace tooluse::sim {
 
 namespace {
 
+using namespace box2d;  // NOLINT: the engine is made of these bodies
+
 constexpr double kPi = 3.14159265358979323846;
-
-b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-Vec2 to_vec(b2Vec2 v) { return {v.x, v.y}; }
-
-// A body's pose mirrored in double precision, as in the classic engine.
-struct Pose {
-  Vec2 position;
-  double angle = 0;  // radians, continuous (not wrapped)
-  void read(const b2Body& body) {
-    const b2Vec2 p = body.GetPosition();
-    if (!(p == to_b2(position))) position = to_vec(p);
-    const float a = body.GetAngle();
-    if (a != static_cast<float>(angle)) angle = a;
-  }
-};
-
-b2Body* make_static_body(b2World& world, Vec2 position, double angle) {
-  b2BodyDef bd;
-  bd.type = b2_staticBody;
-  bd.position = to_b2(position);
-  bd.angle = static_cast<float>(angle);
-  return world.CreateBody(&bd);
-}
 
 // A pushable disc of physical contact: moved by any stick, drawn as a disc.
 bool pushed(const SceneObject& o) {
@@ -215,25 +195,6 @@ class Box2dSceneEngine final : public SceneRunner {
 
   // ---- kinematic contact -------------------------------------------------
 
-  b2Joint* weld(b2World& world, b2Body* parent, b2Vec2 anchor, b2Body* body) {
-    body->SetType(b2_dynamicBody);
-    b2MassData mass;
-    mass.mass = static_cast<float>(s_.carried_mass);
-    mass.center.SetZero();
-    mass.I = static_cast<float>(s_.carried_inertia);
-    body->SetMassData(&mass);
-    const b2Vec2 at = parent->GetWorldPoint(anchor);
-    body->SetLinearVelocity(parent->GetLinearVelocityFromWorldPoint(at));
-    body->SetAngularVelocity(parent->GetAngularVelocity());
-    b2WeldJointDef wd;
-    wd.bodyA = parent;
-    wd.bodyB = body;
-    wd.localAnchorA = anchor;
-    wd.localAnchorB.SetZero();
-    wd.referenceAngle = body->GetAngle() - parent->GetAngle();
-    return world.CreateJoint(&wd);
-  }
-
   void run_kinematic(std::span<const double> commands, int steps, bool record_states,
                      Outcome& out) {
     b2World& world = arm_world_.emplace(b2Vec2(0, 0));
@@ -280,7 +241,7 @@ class Box2dSceneEngine final : public SceneRunner {
         if (noisy) world.DestroyJoint(st.weld);
         st.body->SetTransform(hand, static_cast<float>(angle));
         if (grasped || noisy) {
-          st.weld = weld(world, arm_.last_link(), hand_anchor, st.body);
+          st.weld = weld(world, arm_.last_link(), hand_anchor, st.body, s_);
           st.held = true;
         }
         st.pose = {hand_, angle};
@@ -303,7 +264,7 @@ class Box2dSceneEngine final : public SceneRunner {
         if (noisy) world.DestroyJoint(object_welds_[i]);  // its stick turned: welded anew
         body->SetTransform(to_b2(end), body->GetAngle());
         if (catches || noisy) {
-          object_welds_[i] = weld(world, sticks_[by].body, local_end(scene_.sticks[by]), body);
+          object_welds_[i] = weld(world, sticks_[by].body, local_end(scene_.sticks[by]), body, s_);
         }
         objects_[i] = end;
       }
@@ -313,97 +274,31 @@ class Box2dSceneEngine final : public SceneRunner {
 
   // ---- physical contact --------------------------------------------------
 
-  static constexpr uint16 kDiscBit = 0x0002;
-  static constexpr uint16 kStickBit = 0x0004;
-  static constexpr uint16 kWallBit = 0x0008;
-
-  void set_stick_contact(Stick& st, bool on) {
-    b2Filter f;
-    f.categoryBits = kStickBit;
-    f.maskBits = on ? kDiscBit : 0;
-    for (b2Fixture* fx = st.body->GetFixtureList(); fx; fx = fx->GetNext()) fx->SetFilterData(f);
-  }
-
-  static void aim(b2Body* body, b2Vec2 p, float a, double time) {
-    const b2Vec2 d = p - body->GetPosition();
-    const double turn = std::remainder(static_cast<double>(a) - body->GetAngle(), 2 * kPi);
-    body->SetLinearVelocity(b2Vec2(static_cast<float>(d.x / time), static_cast<float>(d.y / time)));
-    body->SetAngularVelocity(static_cast<float>(turn / time));
-  }
-
-  void add_stick_box(b2Body* body, b2Vec2 centre, float half_length, float angle) {
-    b2PolygonShape box;
-    box.SetAsBox(half_length, static_cast<float>(s_.stick_width / 2), centre, angle);
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.friction = static_cast<float>(s_.contact_friction);
-    fd.filter.categoryBits = kStickBit;
-    fd.filter.maskBits = 0;  // free: touches nothing
-    body->CreateFixture(&fd);
-  }
-
   void build_table(b2World& world) {
     world.SetAllowSleeping(true);
     world.SetContinuousPhysics(true);
     b2Body* ground = make_static_body(world, {}, 0);
-    b2Body* walls = make_static_body(world, {}, 0);
-    const float e = static_cast<float>(s_.wall_half_extent);
-    const float thick = 1.0f;
-    const b2Vec2 centres[4] = {{e + thick, 0}, {-e - thick, 0}, {0, e + thick}, {0, -e - thick}};
-    for (int w = 0; w < 4; ++w) {
-      b2PolygonShape box;
-      const bool vertical = w < 2;
-      box.SetAsBox(vertical ? thick : e + 2 * thick, vertical ? e + 2 * thick : thick, centres[w],
-                   0);
-      b2FixtureDef fd;
-      fd.shape = &box;
-      fd.filter.categoryBits = kWallBit;
-      fd.filter.maskBits = kDiscBit;
-      walls->CreateFixture(&fd);
-    }
+    add_walls(world, s_);
     for (std::size_t i = 0; i < sticks_.size(); ++i) {
       Stick& st = sticks_[i];
       const SceneStick& def = scene_.sticks[i];
       st.body = make_static_body(world, st.pose.position, st.pose.angle);
       if (def.bend_at >= 1) {
         const float length = static_cast<float>(def.length);
-        add_stick_box(st.body, b2Vec2(length / 2, 0), length / 2, 0);
+        add_stick_box(st.body, b2Vec2(length / 2, 0), length / 2, 0, s_);
       } else {  // two boxes, the far one turned at the bend
         const float first = static_cast<float>(def.length * def.bend_at);
         const float rest = static_cast<float>(def.length * (1.0 - def.bend_at));
         const float turn = static_cast<float>(kPi * def.bend_angle);
-        add_stick_box(st.body, b2Vec2(first / 2, 0), first / 2, 0);
+        add_stick_box(st.body, b2Vec2(first / 2, 0), first / 2, 0, s_);
         add_stick_box(st.body, b2Vec2(first + rest / 2 * std::cos(turn), rest / 2 * std::sin(turn)),
-                      rest / 2, turn);
+                      rest / 2, turn, s_);
       }
     }
     for (std::size_t i = 0; i < objects_.size(); ++i) {
       if (!pushed(scene_.objects[i])) continue;
-      b2BodyDef bd;
-      bd.type = b2_dynamicBody;
-      bd.position = to_b2(objects_[i]);
-      bd.linearDamping = static_cast<float>(s_.sphere_linear_damping);
-      bd.angularDamping = static_cast<float>(s_.sphere_angular_damping);
-      bd.awake = false;  // at rest until touched
-      b2Body* disc_body = world.CreateBody(&bd);
-      b2CircleShape disc;
-      disc.m_radius = static_cast<float>(s_.sphere_radius);
-      b2FixtureDef fd;
-      fd.shape = &disc;
-      fd.density = static_cast<float>(s_.sphere_density);
-      fd.friction = static_cast<float>(s_.contact_friction);
-      fd.filter.categoryBits = kDiscBit;
-      fd.filter.maskBits = kStickBit | kWallBit | kDiscBit;
-      disc_body->CreateFixture(&fd);
-      b2FrictionJointDef fj;
-      fj.bodyA = ground;
-      fj.bodyB = disc_body;
-      fj.localAnchorA = disc_body->GetPosition();
-      fj.localAnchorB.SetZero();
-      fj.maxForce = static_cast<float>(s_.table_friction_force);
-      fj.maxTorque = static_cast<float>(s_.table_friction_torque);
-      world.CreateJoint(&fj);
-      object_bodies_[i] = disc_body;
+      // Discs push each other too.
+      object_bodies_[i] = add_disc(world, ground, objects_[i], kStickBit | kWallBit | kDiscBit, s_);
     }
   }
 
@@ -423,7 +318,7 @@ class Box2dSceneEngine final : public SceneRunner {
         for (Stick& st : sticks_) {
           if (!st.held) continue;
           st.body->SetType(b2_staticBody);
-          set_stick_contact(st, false);
+          set_stick_contact(st.body, false);
           st.held = false;
         }
       }
@@ -448,7 +343,7 @@ class Box2dSceneEngine final : public SceneRunner {
         if (!grasps(i, change)) continue;
         Stick& st = sticks_[i];
         st.body->SetType(b2_kinematicBody);
-        set_stick_contact(st, true);
+        set_stick_contact(st.body, true);
         st.held = true;
         grasped = true;
       }
