@@ -52,6 +52,19 @@ add_subdirectory(learning)
 add_subdirectory(render)
 add_subdirectory(apps)
 
+# nanoflann (header only): the yardstick of the nearest-neighbour index, which
+# its agreement test and its benchmark run beside it; the library does without
+# it (README, "Layout"), so only the tests and benchmarks look for it.
+if(TOOLUSE_BUILD_TESTS OR TOOLUSE_BUILD_BENCHMARKS)
+  find_package(nanoflann 1.4 QUIET)
+  if(NOT nanoflann_FOUND)
+    message(FATAL_ERROR "nanoflann 1.4 or later not found (Debian's libnanoflann-dev): the "
+                        "tests and benchmarks of the nearest-neighbour index need it. Run "
+                        "scripts/install-deps (or apt-get install libnanoflann-dev), or "
+                        "configure with -DTOOLUSE_BUILD_TESTS=OFF -DTOOLUSE_BUILD_BENCHMARKS=OFF")
+  endif()
+endif()
+
 if(TOOLUSE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
