@@ -1,6 +1,7 @@
 tooluse_test(learning_tests
   models/space_test.cc
   models/nearest_index_test.cc
+  models/nearest_index_nanoflann_test.cc
   models/neighbour_ties_test.cc
   models/row_distances_test.cc
   models/bucketed_search_test.cc
@@ -33,7 +34,8 @@ tooluse_test(learning_tests
   experiment/run_evaluation_test.cc
   experiment/sample_columns_test.cc
 )
-target_link_libraries(learning_tests PRIVATE learning)
+# nanoflann: the yardstick of models/nearest_index_nanoflann_test.cc.
+target_link_libraries(learning_tests PRIVATE learning nanoflann::nanoflann)
 
 # The built-ins' run folders, byte for byte as before conditions became files.
 add_test(NAME builtin_identity
