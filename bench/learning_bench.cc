@@ -2,11 +2,9 @@
 // engine). Figures in docs/benchmarks.md, section "Learning".
 #include <benchmark/benchmark.h>
 
-#include <map>
-#include <string>
-#include <utility>
 #include <vector>
 
+#include "bench/trial_outcomes.h"
 #include "learning/experiment/trial.h"
 #include "learning/models/nearest_index.h"
 #include "learning/models/random.h"
@@ -43,32 +41,8 @@ BENCHMARK_CAPTURE(BM_Trial, H1_CL, "H1-CL")->Arg(20000)->Unit(benchmark::kMillis
 // section "Learning: the nearest-neighbour index".
 namespace {
 
-struct SpaceData {
-  tooluse::learning::SpaceDef space;
-  std::vector<double> points;  // flat, iteration order
-  std::size_t count = 0;
-};
-
-// condition x space -> the trial's outcomes in that space (computed once).
-const SpaceData& space_data(const char* condition, const char* space) {
-  static std::map<std::pair<std::string, std::string>, SpaceData> cache;
-  auto [it, fresh] = cache.try_emplace({condition, space});
-  if (!fresh) return it->second;
-  tooluse::learning::TrialConfig c;
-  c.condition = condition;
-  c.iterations = 100000;
-  c.seed = 1;
-  tooluse::learning::Trial t(c);
-  SpaceData& d = it->second;
-  d.space = tooluse::learning::sensory_space(t.environment().layout(), space);
-  const std::vector<int> columns = d.space.columns();
-  while (!t.finished()) {
-    t.step();
-    for (int j : columns) d.points.push_back(t.last().sensory[j]);
-    ++d.count;
-  }
-  return d;
-}
+using tooluse::bench::SpaceData;
+using tooluse::bench::space_data;
 
 tooluse::learning::NearestIndex build_index(const SpaceData& d) {
   tooluse::learning::NearestIndex index(d.space.size, /*deduplicate=*/true);
