@@ -7,8 +7,11 @@ add_executable(tooluse_bench
   evaluation_bench.cc
   memory_bench.cc
   lwlr_bench.cc
+  nanoflann_bench.cc
 )
-target_link_libraries(tooluse_bench PRIVATE sim render learning benchmark::benchmark_main)
+# nanoflann: the yardstick that nanoflann_bench.cc times the index against.
+target_link_libraries(tooluse_bench PRIVATE sim render learning nanoflann::nanoflann
+                                            benchmark::benchmark_main)
 
 # The numerical soak (docs/reliability.md): a plain program, not a benchmark.
 add_executable(numerical_soak numerical_soak.cc)
