@@ -20,6 +20,7 @@
 #include "sim/box2d_arm.h"
 #include "sim/box2d_bodies.h"
 #include "sim/kinematics.h"
+#include "sim/scene_engine.h"
 #include "sim/scene_random.h"
 #include "sim/scene_readout.h"
 #include "sim/scene_rules.h"
@@ -61,6 +62,7 @@ class Box2dSceneEngine final : public SceneRunner {
         readout_(scene, steps),
         random_(seed),
         arm_(scene.arm.link_lengths, scene.arm.base, scene.arm.base_angle, settings),
+        rest_arm_(scene_rest_frame(scene).arm),
         h_(dt / settings.substeps) {}
 
   void run(std::span<const double> commands, bool record_states, Outcome& out) override {
@@ -110,15 +112,7 @@ class Box2dSceneEngine final : public SceneRunner {
     previous_.assign(scene_.arm.links(), 0.0);  // the arm starts at rest
     substep_.assign(scene_.arm.links(), 0.0);
     gripper_ = 0;
-    hand_ = rest_hand();
-  }
-
-  Vec2 rest_hand() const {
-    Vec2 p = scene_.arm.base;
-    for (double l : scene_.arm.link_lengths) {
-      p = {p.x + l * std::cos(kPi * scene_.arm.base_angle), p.y + l * std::sin(kPi * scene_.arm.base_angle)};
-    }
-    return p;
+    hand_ = rest_arm_.back();
   }
 
   // The frame of stick i from its pose: the far end from the angle in
@@ -137,12 +131,7 @@ class Box2dSceneEngine final : public SceneRunner {
       for (int j = 0; j < arm_.links(); ++j) frame.arm.push_back(arm_.joint(j));
       frame.arm.push_back(arm_.hand());
     } else {  // the rest, before the worlds are built
-      frame.arm.push_back(scene_.arm.base);
-      Vec2 p = scene_.arm.base;
-      for (double l : scene_.arm.link_lengths) {
-        p = {p.x + l * std::cos(kPi * scene_.arm.base_angle), p.y + l * std::sin(kPi * scene_.arm.base_angle)};
-        frame.arm.push_back(p);
-      }
+      frame.arm = rest_arm_;
     }
     frame.gripper = gripper_;
     frame.sticks = frames_;
@@ -376,6 +365,7 @@ class Box2dSceneEngine final : public SceneRunner {
   SceneReadout readout_;
   SceneRandom random_;
   Box2dArm arm_;
+  std::vector<Vec2> rest_arm_;  // base, joints and hand at rest (the analytic rest frame)
   double h_;  // seconds per world step
   std::optional<b2World> arm_world_;
   std::optional<b2World> table_world_;  // physical contact only
