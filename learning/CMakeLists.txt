@@ -51,6 +51,7 @@ add_library(learning STATIC
   experiment/checkpoint.cc
   experiment/run_evaluation.cc
   experiment/sample_columns.cc
+  experiment/run_session.cc
   experiment/experiment.cc
 )
 target_include_directories(learning PUBLIC ${PROJECT_SOURCE_DIR})

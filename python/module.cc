@@ -13,4 +13,5 @@ PYBIND11_MODULE(_tooluse, m) {
   tooluse::python::bind_assets(m);
   tooluse::python::bind_environment(m);
   tooluse::python::bind_run(m);
+  tooluse::python::bind_agent(m);
 }

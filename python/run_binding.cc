@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "learning/experiment/experiment.h"
 #include "python/bindings.h"
+#include "python/python_plugins.h"
 #include "python/python_terms.h"
 
 namespace tooluse::python {
@@ -33,7 +34,7 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
              std::int64_t measure_every, std::int64_t checkpoint_every, bool resume,
              bool log_samples, std::optional<std::string> evaluate_at,
              std::optional<std::string> goals, std::optional<std::string> answer,
-             py::object progress) {
+             py::object progress, py::object models, py::object interests) {
   learning::RunOptions o;
   learning::TrialConfig& t = o.trial;
   t.condition = std::move(condition);
@@ -49,6 +50,7 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
   t.rules.motor_clip = motor_clip.value_or("");
   t.rules.competence_floor = competence_floor;
   t.measure_every = measure_every;
+  t.plugins = plugins_of(models, interests);
   o.out = out;
   o.checkpoint_every = checkpoint_every;
   o.resume = resume;
@@ -112,7 +114,8 @@ void bind_run(py::module_& m) {
         py::arg("learning_rule"), py::arg("neighbour_ties"), py::arg("choice_ties"),
         py::arg("motor_clip"), py::arg("competence_floor"), py::arg("measure_every"),
         py::arg("checkpoint_every"), py::arg("resume"), py::arg("log_samples"), py::arg("evaluate_at"),
-        py::arg("goals"), py::arg("answer"), py::arg("progress"),
+        py::arg("goals"), py::arg("answer"), py::arg("progress"), py::arg("models"),
+        py::arg("interests"),
         "One trial into a run folder (see tooluse.run).");
 }
 

@@ -19,12 +19,15 @@ std::unique_ptr<InterestModel> flat_interest(FlatGoals goals, const SpaceDef& s,
 
 FlatAgent::FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties,
                      bool clip_noise, bool noise, double noise_fraction, SaggRiacParams sagg_riac,
-                     ModuleModel model)
+                     ModuleModel model, const Plugins& plugins)
     : goals_(goals),
       motor_(motor_space(motor_dims)),
-      module_("flat", motor_, space, flat_interest(goals, space, sagg_riac), ties, clip_noise,
-              noise, nullptr, model) {
+      module_("flat", motor_, space, flat_interest(goals, space, sagg_riac), ties,
+              clip_noise, noise, nullptr, model) {
   module_.set_noise_fraction(noise_fraction);
+  if (const auto it = plugins.models.find("flat"); it != plugins.models.end()) {
+    module_.plugin = it->second;
+  }
 }
 
 void FlatAgent::produce(bool bootstrap, Random& random, Production& out) {
@@ -47,7 +50,10 @@ void FlatAgent::learn(const Production& p, std::span<const double> sensory) {
   learners_ = 0;
   if (goals_ == FlatGoals::none) return;
   const std::span<const double> y = module_.output().values(p.motor, sensory, scratch_);
-  if (module_.lwlr) {
+  if (module_.plugin) {
+    module_.model.update(p.motor, y);
+    module_.plugin->update(p.motor, y);
+  } else if (module_.lwlr) {
     module_.lwlr->update(p.motor, y);
   } else {
     module_.model.update(p.motor, y);

@@ -18,10 +18,12 @@ class FlatAgent final : public Agent {
   // `ties`, `clip_noise`, `noise`, `noise_fraction`: its model's rules
   // (NearestNeighbourModel); `sagg_riac`: the tree's parameters for
   // FlatGoals::sagg_riac; `model`: the sensorimotor model (the module's
-  // `model` key).
+  // `model` key); `plugins`: a plug-in model for the module "flat"
+  // (plugins.h; a flat agent reads no interest).
   FlatAgent(FlatGoals goals, SpaceDef space, int motor_dims, TieBreaker ties, bool clip_noise,
             bool noise = true, double noise_fraction = NearestNeighbourModel::kNoiseFraction,
-            SaggRiacParams sagg_riac = {}, ModuleModel model = {});
+            SaggRiacParams sagg_riac = {}, ModuleModel model = {},
+            const Plugins& plugins = {});
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

@@ -9,13 +9,15 @@
 #include "core/error.h"
 #include "learning/agents/module_choice.h"
 #include "learning/agents/producer_choice.h"
+#include "learning/interest/plugin_interest_model.h"
 #include "learning/interest/progress_interest.h"
 
 namespace tooluse::learning {
 
 HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningParams& params,
                                      int motor_dims, const sim::SensoryLayout& layout,
-                                     std::vector<double> rest_sensory, std::uint64_t seed)
+                                     std::vector<double> rest_sensory, std::uint64_t seed,
+                                     const Plugins& plugins)
     : condition_(condition),
       params_(params),
       motor_(motor_space(motor_dims)),
@@ -40,14 +42,22 @@ HierarchicalAgent::HierarchicalAgent(const Condition& condition, const LearningP
       if (!store) store = std::make_shared<InputRows>(in.size, /*shared=*/true);
       inputs = store;
     }
-    auto interest = std::make_unique<ProgressInterest>(
-        out, params_.interest, params_.window(), params_.competence_floor,
-        params_.deviation_neighbours, params_.local_interest_neighbours);
+    std::unique_ptr<InterestModel> interest;
+    if (const auto it = plugins.interests.find(d.name); it != plugins.interests.end()) {
+      interest = std::make_unique<PluginInterestModel>(out, it->second);
+    } else {
+      interest = std::make_unique<ProgressInterest>(
+          out, params_.interest, params_.window(), params_.competence_floor,
+          params_.deviation_neighbours, params_.local_interest_neighbours);
+    }
     modules_.emplace_back(d.name, std::move(in), std::move(out), std::move(interest),
                           TieBreaker(params_.neighbour_ties, mix_seed(seed, k)),
                           params_.motor_clip == MotorClip::inverse, d.noise, std::move(inputs),
                           d.model);
     modules_.back().set_noise_fraction(params_.exploration_noise);
+    if (const auto it = plugins.models.find(d.name); it != plugins.models.end()) {
+      modules_.back().plugin = it->second;
+    }
   }
   // The modules a choice picks among, per module whose input several produce
   // (modules_ is complete: the pointers stay valid). A module whose input
@@ -123,7 +133,11 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   bool asked = true;  // point_ holds the value asked for (else only `link` names it)
   while (true) {
     const std::vector<int>& from = producers(m);
-    if (const LwlrModel* lwlr = modules_[m].lwlr.get()) {
+    if (PluginModel* plugin = modules_[m].plugin.get()) {
+      assert(asked);
+      next_.resize(static_cast<std::size_t>(modules_[m].input().size));
+      plugin->infer(point_, next_);
+    } else if (const LwlrModel* lwlr = modules_[m].lwlr.get()) {
       assert(asked);
       lwlr->inverse(point_, random, next_);
     } else {
@@ -206,6 +220,15 @@ void HierarchicalAgent::learn(const Production& p, std::span<const double> senso
   for (const int k : learn_order_) {
     if (!(learners_ & (1u << k))) continue;
     Module& mod = modules_[k];
+    if (mod.plugin) {
+      // Its store keeps the pairs (for what the agents read of it); no
+      // links into or out of it.
+      const std::span<const double> x = mod.input().values(p.motor, sensory, scratch_a_);
+      const std::span<const double> y = mod.output().values(p.motor, sensory, scratch_b_);
+      pairs_[k] = mod.model.update(x, y, NearestNeighbourModel::kNoPair);
+      mod.plugin->update(x, y);
+      continue;
+    }
     if (mod.lwlr) {
       pairs_[k] = mod.lwlr->update(mod.input().values(p.motor, sensory, scratch_a_),
                                    mod.output().values(p.motor, sensory, scratch_b_));

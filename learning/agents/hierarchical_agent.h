@@ -24,7 +24,7 @@ class HierarchicalAgent final : public Agent {
   // tie rule derives its own (no draw from the trial's random stream).
   HierarchicalAgent(const Condition& condition, const LearningParams& params, int motor_dims,
                     const sim::SensoryLayout& layout, std::vector<double> rest_sensory,
-                    std::uint64_t seed);
+                    std::uint64_t seed, const Plugins& plugins = {});
 
   void produce(bool bootstrap, Random& random, Production& out) override;
   void perceive(const Production& p, std::span<const double> sensory, bool bootstrap,

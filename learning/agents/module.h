@@ -7,6 +7,7 @@
 #include <string>
 
 #include "learning/agents/module_model.h"
+#include "learning/agents/plugins.h"
 #include "learning/interest/interest_model.h"
 #include "learning/models/lwlr_model.h"
 #include "learning/models/nearest_neighbour_model.h"
@@ -29,11 +30,16 @@ struct Module {
   // with model = "lwlr" keeps it empty and learns with `lwlr` instead.
   NearestNeighbourModel model;
   std::unique_ptr<LwlrModel> lwlr;
+  // A plug-in model (plugins.h): `model` keeps the pairs, the plug-in
+  // answers the inverses.
+  std::shared_ptr<PluginModel> plugin;
   std::unique_ptr<InterestModel> interest;
 
   const SpaceDef& input() const { return model.input(); }
   const SpaceDef& output() const { return model.output(); }
-  bool nearest_neighbour() const { return !lwlr; }
+  // Whether the nearest-neighbour model answers (links between modules
+  // serve only between two such).
+  bool nearest_neighbour() const { return !lwlr && !plugin; }
 
   // What an agent asks of the module's model, whichever it is.
   std::size_t size() const { return lwlr ? lwlr->size() : model.size(); }
@@ -50,7 +56,10 @@ struct Module {
   // LwlrModel::inverse()); `drawn`: the goal was drawn at random.
   void inverse(std::span<const double> goal, Random& random, std::vector<double>& x,
                bool drawn) const {
-    if (lwlr) {
+    if (plugin) {
+      x.resize(static_cast<std::size_t>(input().size));
+      plugin->infer(goal, x);
+    } else if (lwlr) {
       lwlr->inverse(goal, random, x);
     } else {
       model.inverse(goal, random, x, drawn);

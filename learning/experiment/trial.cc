@@ -1,6 +1,8 @@
 #include "learning/experiment/trial.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <istream>
 #include <ostream>
 
@@ -67,6 +69,41 @@ void validate(const TrialConfig& c) {
 }
 
 namespace {
+// Every plug-in names a module of the condition that can take it.
+void check_plugins(const Plugins& plugins, const Condition& condition) {
+  const ModuleGraph& g = *condition.graph;
+  const bool flat = condition.kind == AgentKind::flat;
+  std::string known;
+  for (const ModuleSpec& m : g.modules) known += (known.empty() ? "" : ", ") + (flat ? "flat" : m.name);
+  auto find = [&](const std::string& name, const char* what) -> const ModuleSpec& {
+    for (const ModuleSpec& m : g.modules) {
+      if ((flat ? std::string("flat") : m.name) == name) return m;
+    }
+    throw core::InputError(std::string(what) + ": condition '" + condition.name +
+                           "' has no module '" + name + "' (its modules: " + known + ")");
+  };
+  for (const auto& [name, model] : plugins.models) {
+    const ModuleSpec& m = find(name, "models");
+    if (flat && condition.flat_goals == FlatGoals::none) {
+      throw core::InputError("models: condition '" + condition.name +
+                             "' babbles motor commands and asks no model: nothing to plug in");
+    }
+    if (m.model.kind != ModelKind::nn) {
+      throw core::InputError("models: module '" + name + "' of condition '" + condition.name +
+                             "' learns with model = \"" + std::string(to_string(m.model.kind)) +
+                             "\"; a plug-in model stands for a nearest-neighbour one");
+    }
+  }
+  for (const auto& [name, interest] : plugins.interests) {
+    find(name, "interests");
+    if (flat) {
+      throw core::InputError("interests: condition '" + condition.name +
+                             "' is flat: no module choice reads an interest (a plug-in "
+                             "interest stands for a module's in a hierarchy)");
+    }
+  }
+}
+
 // The stream of the scene's own draws (mix_seed's streams 0.. are the modules').
 constexpr std::uint64_t kSceneStream = 0x5343454e45;  // "SCENE"
 }  // namespace
@@ -80,6 +117,7 @@ Trial::Trial(const TrialConfig& config)
       params_(resolve_params(env_.profile(), condition_, config_.rules)),
       random_(config.seed) {
   if (env_.contact()) config_.contact = std::string(sim::to_string(*env_.contact()));
+  check_plugins(config_.plugins, condition_);
   const bool classic = env_.profile().scene.classic;
   if (classic) {
     exploration_.emplace(env_.profile().environment, env_.layout(), params_.exploration_steps);
@@ -100,10 +138,11 @@ Trial::Trial(const TrialConfig& config)
         resolve_space(g, env_.layout(), env_.motor_dims(), condition_.flat_space, m.line),
         env_.motor_dims(), TieBreaker(params_.neighbour_ties, mix_seed(config_.seed, 0)),
         params_.motor_clip == MotorClip::inverse, m.noise, params_.exploration_noise,
-        params_.sagg_riac, m.model);
+        params_.sagg_riac, m.model, config_.plugins);
   } else {
     agent_ = std::make_unique<HierarchicalAgent>(condition_, params_, env_.motor_dims(),
-                                                 env_.layout(), rest_sensory_, config_.seed);
+                                                 env_.layout(), rest_sensory_, config_.seed,
+                                                 config_.plugins);
     for (std::size_t k = 0; k < g.modules.size(); ++k) {
       if (g.producers[k].size() < 2) continue;
       for (int j : g.producers[k]) tables_.choice_names.push_back(g.modules[j].input);
@@ -125,6 +164,14 @@ Trial::Trial(const TrialConfig& config)
 Trial::~Trial() = default;
 
 void Trial::evaluate(const EvaluationPlan& plan) {
+  // The exploit rule asks a module's own model the way the library knows
+  // its models; it cannot ask a plug-in.
+  if (!config_.plugins.models.empty() &&
+      std::find(plan.rules.begin(), plan.rules.end(), AnswerRule::exploit) != plan.rules.end()) {
+    throw core::InputError("--answer exploit: module '" + config_.plugins.models.begin()->first +
+                           "' has a plug-in model, which the exploit rule cannot ask; use "
+                           "--answer dataset");
+  }
   evaluation_ = std::make_unique<CompetenceEvaluation>(plan, condition_, env_, *agent_,
                                                        config_.iterations);
 }
@@ -190,6 +237,13 @@ nlohmann::json Trial::resolved_json() const {
                         : nlohmann::json();
   j["bootstrap_iterations"] = bootstrap();
   j["exploration_grids"] = to_json(goal_grids_);
+  // Only with plug-ins: the built-ins' configurations stay what they were.
+  if (!config_.plugins.empty()) {
+    nlohmann::json models = nlohmann::json::object(), interests = nlohmann::json::object();
+    for (const auto& [name, model] : config_.plugins.models) models[name] = model->description();
+    for (const auto& [name, i] : config_.plugins.interests) interests[name] = i->description();
+    j["plugins"] = {{"models", models}, {"interests", interests}};
+  }
   j["condition_fingerprint"] = condition_fingerprint(j);
   j["iterations"] = config_.iterations;
   j["seed"] = config_.seed;
@@ -203,6 +257,9 @@ std::string condition_fingerprint(const nlohmann::json& config) {
   c["modules"] = arch.at("modules");
   c["choice_space"] = arch.at("choice_space");
   for (const char* key : kConditionKeys) c[key] = config.at(key);
+  // A condition with plug-ins is another condition (absent otherwise, so
+  // the fingerprints of runs without are what they were).
+  if (config.contains("plugins")) c["plugins"] = config["plugins"];
   const nlohmann::json& own = config.at("condition_learning");
   for (const char* key : {"rule", "interest", "interest_window"}) {
     c[key] = own.contains(key) ? own[key] : nlohmann::json();
@@ -211,13 +268,32 @@ std::string condition_fingerprint(const nlohmann::json& config) {
 }
 
 void Trial::step() {
+  const Production& p = produce();
+  env_.execute(p.motor, false, outcome_);
+  perceive(p.motor, outcome_.sensory, outcome_.final);
+}
+
+const Production& Trial::produce() {
   IterationRecord& r = record_;
   r.bootstrap = completed_ < bootstrap();
   r.iteration = r.bootstrap ? completed_ + 1 : completed_ - bootstrap() + 1;
   agent_->produce(r.bootstrap, random_, r.production);
-  env_.execute(r.production.motor, false, outcome_);
-  r.sensory = outcome_.sensory;
-  r.final = outcome_.final;
+  produced_ = true;
+  return r.production;
+}
+
+void Trial::perceive(std::span<const double> motor, std::span<const double> sensory,
+                     const sim::FinalState& final) {
+  if (!produced_) throw std::logic_error("Trial::perceive() without produce()");
+  produced_ = false;
+  IterationRecord& r = record_;
+  // A caller may have executed another command than the one produced: the
+  // record (and what the models learn) is what was executed.
+  if (motor.data() != r.production.motor.data()) {
+    r.production.motor.assign(motor.begin(), motor.end());
+  }
+  r.sensory.assign(sensory.begin(), sensory.end());
+  r.final = final;
   agent_->perceive(r.production, r.sensory, r.bootstrap, random_);
   measure(r, false);
 }

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "learning/experiment/exploration_measure.h"
 #include "learning/experiment/goal_space_grids.h"
 #include "learning/agents/learning_params.h"
+#include "learning/agents/plugins.h"
 #include "learning/models/random.h"
 #include "sim/environment.h"
 
@@ -34,6 +36,9 @@ struct TrialConfig {
   std::int64_t iterations = 0;  // N, after the bootstrap
   std::uint64_t seed = 0;
   std::int64_t measure_every = 5000;  // exploration rows
+  // A researcher's own models and interests for some modules, by name
+  // (learning/agents/plugins.h); config.json records what they are.
+  Plugins plugins;
 };
 
 // Throws core::InputError on bad values (N <= 0, measure_every <= 0, names,
@@ -138,6 +143,17 @@ class Trial {
   // One iteration (docs/model.md §4.7); last() is its record.
   void step();
   const IterationRecord& last() const { return record_; }
+  // step() in two halves, for a caller that executes the command itself
+  // (an agent driven from Python): produce() decides the next command;
+  // perceive() learns from what executing `motor` gave and takes the
+  // measures. `final` is the classic scene's final state (its measures read
+  // it; other scenes' do not). perceive() without a produce() before it is
+  // a logic error (std::logic_error). step() is produce(), execute,
+  // perceive(): the same draws and the same records.
+  const Production& produce();
+  void perceive(std::span<const double> motor, std::span<const double> sensory,
+                const sim::FinalState& final);
+  bool produced() const { return produced_; }
 
   // Resuming: apply a logged iteration (the next one) without executing it.
   void replay(const IterationRecord& r);
@@ -175,6 +191,7 @@ class Trial {
   BehaviourMeasure behaviour_;
   TrialTables tables_;
   std::int64_t completed_ = 0;
+  bool produced_ = false;  // produce() was called and perceive() has not followed
   IterationRecord record_;
   sim::Outcome outcome_;
   std::vector<double> scratch_;

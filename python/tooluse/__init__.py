@@ -25,6 +25,8 @@ from ._tooluse import InputError, known_profiles
 from .environment import Environment, Execution
 from .runs import TABLES, Run, load_run, load_samples, run
 from .compare import compare
+from .conditions import condition_file
+from .agent import Agent, Production
 
 __version__: str = _tooluse.__version__
 
@@ -51,13 +53,16 @@ def _use_installed_assets() -> None:
 _use_installed_assets()
 
 __all__ = [
+    "Agent",
     "Environment",
     "Execution",
     "InputError",
     "Run",
     "TABLES",
+    "Production",
     "assets_dir",
     "compare",
+    "condition_file",
     "known_profiles",
     "load_run",
     "load_samples",

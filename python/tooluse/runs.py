@@ -11,7 +11,7 @@ import os
 import tokenize
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 import pandas as pd
@@ -190,7 +190,9 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
         evaluate_at: Optional[Sequence[int]] = None,
         goals: Optional[Sequence[Union[str, PathLike]]] = None,
         answer: Optional[Sequence[str]] = None,
-        progress: Optional[Callable[[int, int, float], None]] = None) -> Run:
+        progress: Optional[Callable[[int, int, float], None]] = None,
+        models: Optional[Mapping[str, Any]] = None,
+        interests: Optional[Mapping[str, Any]] = None) -> Run:
     """One trial of ``condition`` into the folder ``out``, as ``tooluse run``, then
     :func:`load_run` of it.
 
@@ -231,7 +233,9 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
                                       "profile's)")
     # In range, the library's own checks say the CLI's words (e.g. iterations 0).
     wide = (-_checks.INT64_MAX - 1, _checks.INT64_MAX)
-    _tooluse.run(os.fspath(condition), _checks.integer("iterations", iterations, *wide),
+    from .conditions import condition_source, in_dict_terms
+    try:
+        _tooluse.run(condition_source(condition), _checks.integer("iterations", iterations, *wide),
                  _checks.integer("seed", seed, 0, _checks.UINT64_MAX), os.fspath(out),
                  str(profile), engine, contact, interest, learning_rule, neighbour_ties,
                  choice_ties, motor_clip,
@@ -240,7 +244,10 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
                  _checks.integer("checkpoint_every", checkpoint_every, *wide),
                  bool(resume), bool(log_samples),
                  _list_text("evaluate_at", evaluate_at, int), _list_text("goals", goals, None),
-                 _list_text("answer", answer, str), progress)
+                 _list_text("answer", answer, str), progress,
+                 dict(models) if models else None, dict(interests) if interests else None)
+    except _tooluse.InputError as e:
+        raise _tooluse.InputError(in_dict_terms(str(e))) from None
     return load_run(out)
 
 
