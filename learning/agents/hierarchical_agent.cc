@@ -133,7 +133,10 @@ void HierarchicalAgent::produce(bool bootstrap, Random& random, Production& out)
   bool asked = true;  // point_ holds the value asked for (else only `link` names it)
   while (true) {
     const std::vector<int>& from = producers(m);
-    if (PluginModel* plugin = modules_[m].plugin.get()) {
+    // A plug-in is asked once it holds a pair; before, the module draws a
+    // random input as the built-in model does (the nearest-neighbour path
+    // below: an empty model, no link).
+    if (PluginModel* plugin = modules_[m].plugin.get(); plugin && modules_[m].model.size() > 0) {
       assert(asked);
       next_.resize(static_cast<std::size_t>(modules_[m].input().size));
       plugin->infer(point_, next_);

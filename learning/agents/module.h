@@ -56,7 +56,7 @@ struct Module {
   // LwlrModel::inverse()); `drawn`: the goal was drawn at random.
   void inverse(std::span<const double> goal, Random& random, std::vector<double>& x,
                bool drawn) const {
-    if (plugin) {
+    if (plugin && model.size() > 0) {  // before its first pair: the built-in's draw
       x.resize(static_cast<std::size_t>(input().size));
       plugin->infer(goal, x);
     } else if (lwlr) {

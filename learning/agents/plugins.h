@@ -9,8 +9,10 @@
 //
 // A module with a plug-in model keeps its nearest-neighbour store of the
 // pairs it learns (what the agents and the dataset answer read: distances
-// to its outputs, its nearest pair) and asks the plug-in for every inverse;
-// a module above it reads no links into it (as above an LWLR module). A
+// to its outputs, its nearest pair) and asks the plug-in for every inverse
+// once it holds a pair (before, it draws a random input, as the built-in
+// model does); a module above it reads no links into it (as above an LWLR
+// module). A
 // plug-in interest stands for the module's interest measure: the module
 // still draws its goals uniformly in its output space, from the trial's
 // random stream, and the module choice reads the plug-in's interest.

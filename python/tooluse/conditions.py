@@ -27,7 +27,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 _BARE = re.compile(r"^[A-Za-z0-9_-]+$")
 # What a dict's file was written from, by path: each line's key path.
-_WRITTEN: dict[str, tuple[str, list[str]]] = {}
+_WRITTEN: dict[str, tuple[str, list[tuple[str, str]]]] = {}
 
 
 def _key(k: Any, where: str) -> str:
@@ -65,18 +65,18 @@ def _is_table_list(v: Any) -> bool:
     return isinstance(v, (list, tuple)) and len(v) > 0 and all(isinstance(x, Mapping) for x in v)
 
 
-def _toml(d: Mapping[str, Any], root: str) -> tuple[str, list[str]]:
+def _toml(d: Mapping[str, Any], root: str) -> tuple[str, list[tuple[str, str]]]:
     """The TOML text of ``d`` and, per line (1-based: index 0 is line 1), the
-    dict path it holds."""
+    dict path it holds and that of its table."""
     lines: list[str] = []
-    paths: list[str] = []
+    paths: list[tuple[str, str]] = []
 
     def table(t: Mapping[str, Any], header: Optional[str], path: str, dotted: str) -> None:
         if not isinstance(t, Mapping):
             raise _tooluse.InputError(f"{path}: expected a dict, got {type(t).__name__}")
         if header is not None:
             lines.append(header)
-            paths.append(path)
+            paths.append((path, path))
         nested = []
         for k, v in t.items():
             where = f"{path}[{k!r}]"
@@ -85,7 +85,7 @@ def _toml(d: Mapping[str, Any], root: str) -> tuple[str, list[str]]:
                 nested.append((k, key, v))
                 continue
             lines.append(f"{key} = {_value(v, where)}")
-            paths.append(where)
+            paths.append((where, path))
         for k, key, v in nested:
             name = f"{dotted}.{key}" if dotted else key
             if isinstance(v, Mapping):
@@ -99,7 +99,7 @@ def _toml(d: Mapping[str, Any], root: str) -> tuple[str, list[str]]:
     table(d, None, root, "")
     if not lines:
         lines.append("")
-        paths.append(root)
+        paths.append((root, root))
     return "\n".join(lines) + "\n", paths
 
 
@@ -163,6 +163,7 @@ def condition_source(condition: Any) -> str:
                               f"{type(condition).__name__}")
 
 
+_DOTTED = re.compile(r"^[A-Za-z0-9_.\[\]-]+$")
 _LOCATED = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+): (?P<key>[^:]+): (?P<rest>.*)$", re.S)
 
 
@@ -180,13 +181,15 @@ def in_dict_terms(message: str) -> str:
         return message
     root, paths = written
     line = int(m["line"])
-    path = paths[line - 1] if 0 < line <= len(paths) else root
+    path, table = paths[line - 1] if 0 < line <= len(paths) else (root, root)
     key = m["key"]
-    # A key the dict lacks is named under the table the message names.
-    if key != "top level" and not path.endswith(f"[{key.split('.')[-1]!r}]"):
-        last = key.split(".")[-1]
-        if "[" not in last:
-            path = f"{path}[{last!r}]"
+    if key == "top level":
+        return f"{root}: {m['rest']}"
+    if not _DOTTED.match(key):  # not a key: a name the message quotes ("space 'x'")
+        return f"{table}: {key}: {m['rest']}"
+    last = key.split(".")[-1].split("[")[0]
+    if not path.endswith(f"[{last!r}]"):  # a key the dict lacks, in the line's table
+        path = f"{table}[{last!r}]"
     return f"{path}: {m['rest']}"
 
 
