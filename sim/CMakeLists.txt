@@ -12,6 +12,8 @@ add_library(sim STATIC
   scene_engine.cc
   sensory.cc
   outcome.cc
+  classic_frame.cc
+  rest_outcome.cc
   motor_columns.cc
   engine_kind.cc
   catch_bound.cc

@@ -152,6 +152,34 @@ Outcome Environment::execute_commands(const CommandTrajectory& commands, bool re
   return out;
 }
 
+Outcome Environment::execute_flat_commands(std::span<const double> commands, bool record_states) {
+  const int steps = profile_->environment.dmp.steps;
+  const int columns = dofs();
+  if (commands.size() != static_cast<std::size_t>(steps) * columns) {
+    throw InputError("command trajectory has " + std::to_string(commands.size()) +
+                     " values, expected " + std::to_string(steps) + " rows of " +
+                     std::to_string(columns));
+  }
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (!std::isfinite(commands[i])) {
+      throw InputError("command trajectory row " + std::to_string(i / columns) + " column " +
+                       std::to_string(i % columns + 1) + " is not finite");
+    }
+  }
+  Outcome out;
+  if (scene_engine_) {
+    scene_engine_->run(commands, record_states, out);
+    return out;
+  }
+  // The classic engines take rows of the classic arm's four DOFs.
+  CommandTrajectory rows(static_cast<std::size_t>(steps));
+  for (int t = 0; t < steps; ++t) {
+    for (int d = 0; d < kDofs; ++d) rows[t][d] = commands[static_cast<std::size_t>(t) * kDofs + d];
+  }
+  engine_->run(rows, record_states, out);
+  return out;
+}
+
 std::vector<std::string> Environment::final_column_names() const {
   if (scene_engine_) return scene_final_column_names(profile_->scene);
   const auto& names = final_state_column_names();

@@ -41,6 +41,10 @@ class Environment {
   // Executes a command trajectory directly (tests: degenerate commands).
   // It must have exactly `steps` rows of finite values.
   Outcome execute_commands(const CommandTrajectory& commands, bool record_states = false);
+  // The same for an arm of any number of DOFs: `steps` rows of dofs()
+  // finite values, row-major (DOF d of step k at k * dofs() + d), as
+  // Dmp::rollout_flat gives them (the Python module's step-by-step driving).
+  Outcome execute_flat_commands(std::span<const double> commands, bool record_states = false);
 
   CommandTrajectory commands(std::span<const double> motor) const;  // the DMP rollout (4 DOFs)
 
@@ -60,6 +64,7 @@ class Environment {
   std::shared_ptr<const Profile> shared_profile() const { return profile_; }
   const SensoryLayout& layout() const { return layout_; }
   int motor_dims() const { return profile_->environment.dmp.motor_dims(); }
+  int dofs() const { return profile_->environment.dmp.dofs; }  // columns of a command row
   EngineKind engine() const { return kind_; }
   std::optional<ContactMode> contact() const { return contact_; }
 

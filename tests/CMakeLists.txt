@@ -34,6 +34,7 @@ tooluse_test(sim_tests
   sim/environment_test.cc
   sim/box2d_engine_test.cc
   sim/box2d_scene_engine_test.cc
+  sim/rest_outcome_test.cc
 )
 target_link_libraries(sim_tests PRIVATE sim)
 
