@@ -48,6 +48,7 @@ pybind11_add_module(_tooluse NO_EXTRAS
   environment_binding.cc
   run_binding.cc
   python_terms.cc
+  trajectory.cc
 )
 target_include_directories(_tooluse PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_tooluse PRIVATE cli sim render learning core)
@@ -59,7 +60,9 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
-set(python_files __init__.py environment.py runs.py compare.py _checks.py _tooluse.pyi py.typed)
+set(python_files __init__.py environment.py trajectory.py goal_sets.py runs.py
+                 compare.py _checks.py
+                 _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)
   add_custom_command(OUTPUT ${package_dir}/${file}

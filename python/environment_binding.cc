@@ -2,6 +2,11 @@
 // EnvironmentOptions::make, so the same names and errors), executed one
 // vector or a whole array at a time, and rendered into a NumPy array.
 //
+// It also gives a movement's positions at every step (python/trajectory.h),
+// runs command trajectories directly (the step-by-step gym environment
+// drives the arm so), the scene at rest, the scene's random stream as text
+// (pickling) and the test goal sets resolved against its layout.
+//
 // Threads: an Environment keeps scratch state (one per thread: sim/environment.h),
 // so each is guarded by its own mutex; a caller that has to wait for it
 // waits with the GIL released. Batch execution releases the GIL for the
@@ -25,8 +30,11 @@
 #include "apps/environment_options.h"
 #include "apps/motor_csv.h"
 #include "core/error.h"
+#include "learning/agents/module_graph.h"
+#include "learning/evaluation/test_goal_set.h"
 #include "python/bindings.h"
 #include "python/python_terms.h"
+#include "python/trajectory.h"
 #include "render/caption.h"
 #include "render/gl_context.h"
 #include "render/painter.h"
@@ -37,9 +45,12 @@
 #include "sim/scene_engine.h"
 #include "render/style.h"
 #include "render/view.h"
+#include "sim/classic_frame.h"
+#include "sim/dmp.h"
 #include "sim/environment.h"
 #include "sim/motor_columns.h"
 #include "sim/outcome.h"
+#include "sim/rest_outcome.h"
 
 namespace tooluse::python {
 
@@ -99,7 +110,8 @@ class Renderer {
 class PyEnvironment {
  public:
   PyEnvironment(std::string profile, std::string engine, std::optional<std::string> contact)
-      : env_(make(std::move(profile), std::move(engine), contact.value_or(""))) {}
+      : env_(make(std::move(profile), std::move(engine), contact.value_or(""))),
+        dmp_(env_.profile().environment.dmp) {}
 
   // (sensory (S,), final (10,)) for one motor vector.
   py::tuple execute(const Motors& m) {
@@ -189,7 +201,8 @@ class PyEnvironment {
     const std::span<std::uint8_t> out(pixels.mutable_data(),
                                       static_cast<std::size_t>(pixels.size()));
     const std::string path = style.value_or(render::default_style_path());
-    paint(motor, std::vector<render::PictureSpec>{spec}, box, width, height, path,
+    paint(Movement{motor, std::nullopt}, std::vector<render::PictureSpec>{spec}, box, width,
+          height, path,
           [&](const render::Image& image, std::size_t) { render::copy_rgb_top_down(image, out); });
     return pixels;
   }
@@ -211,15 +224,141 @@ class PyEnvironment {
     std::uint8_t* base = pixels.mutable_data();
     const std::size_t frame = static_cast<std::size_t>(width) * height * 3;
     const std::string path = style.value_or(render::default_style_path());
-    paint(motor, specs, box, width, height, path, [&](const render::Image& image, std::size_t k) {
-      render::copy_rgb_top_down(image, std::span<std::uint8_t>(base + k * frame, frame));
-    });
+    paint(Movement{motor, std::nullopt}, specs, box, width, height, path,
+          [&](const render::Image& image, std::size_t k) {
+            render::copy_rgb_top_down(image, std::span<std::uint8_t>(base + k * frame, frame));
+          });
     return pixels;
   }
 
   void seed(std::uint64_t seed) {
     auto lock = lock_environment();
     env_.seed(seed);
+  }
+
+  // The stream's state as text ("" in a scene that draws nothing), and back.
+  std::string random_state() {
+    auto lock = lock_environment();
+    return env_.random_state();
+  }
+  void set_random_state(const std::string& state) {
+    auto lock = lock_environment();
+    env_.set_random_state(state);
+  }
+
+  // (sensory, final, trajectory arrays) of one movement: execute(m) with
+  // every step recorded.
+  py::tuple trajectory(const Motors& m) {
+    const std::optional<std::vector<double>> motor = motor_of(m);
+    sim::Outcome o;
+    {
+      auto lock = lock_environment();
+      std::optional<py::gil_scoped_release> release;
+      if (env_.engine() == sim::EngineKind::box2d) release.emplace();
+      o = env_.execute(*motor, /*record_states=*/true);
+    }
+    return outcome_tuple(o);
+  }
+
+  // The same for a command trajectory: `steps` rows of `dofs` commanded
+  // positions (what the DMP gives a movement: commands(m)), not clipped.
+  py::tuple command_trajectory(const Motors& c) {
+    check_commands(c);
+    const std::span<const double> rows(c.data(), static_cast<std::size_t>(c.size()));
+    sim::Outcome o;
+    {
+      auto lock = lock_environment();
+      std::optional<py::gil_scoped_release> release;
+      if (env_.engine() == sim::EngineKind::box2d) release.emplace();
+      o = env_.execute_flat_commands(rows, /*record_states=*/true);
+    }
+    return outcome_tuple(o);
+  }
+
+  // The DMP rollout of a motor vector: steps x dofs (clipped motor values
+  // in, unclipped commands out), as execute() runs it.
+  py::array_t<double> commands(const Motors& m) {
+    const std::optional<std::vector<double>> motor = motor_of(m);
+    std::vector<double> flat;
+    dmp_.rollout_flat(*motor, flat);
+    const int steps = env_.profile().environment.dmp.steps;
+    py::array_t<double> out(
+        {static_cast<py::ssize_t>(steps), static_cast<py::ssize_t>(env_.dofs())});
+    std::memcpy(out.mutable_data(), flat.data(), flat.size() * sizeof(double));
+    return out;
+  }
+
+  // (sensory, final, trajectory arrays of one step) of the scene at rest:
+  // the classic rest state, or the scene's rest frame; no draw, no engine.
+  py::tuple rest() const {
+    const sim::Profile& profile = env_.profile();
+    const int steps = profile.environment.dmp.steps;
+    sim::Outcome o;
+    if (profile.scene.classic) {
+      // The classic rest state, with the classic kinematics (as a classic
+      // engine's first recorded state).
+      const sim::SceneState rest = sim::rest_state(profile.environment);
+      o = sim::rest_outcome(profile.scene, sim::classic_frame(profile.environment, rest), steps);
+      o.states = {rest};
+    } else {
+      o = sim::rest_outcome(profile.scene, sim::scene_rest_frame(profile.scene), steps);
+    }
+    py::array_t<double> sensory(static_cast<py::ssize_t>(o.sensory.size()));
+    std::memcpy(sensory.mutable_data(), o.sensory.data(), o.sensory.size() * sizeof(double));
+    py::array_t<double> final(static_cast<py::ssize_t>(o.final_columns.size()));
+    std::memcpy(final.mutable_data(), o.final_columns.data(),
+                o.final_columns.size() * sizeof(double));
+    return py::make_tuple(std::move(sensory), std::move(final), trajectory_arrays(profile, o));
+  }
+
+  // A test goal set (assets/test-goals/<name>.toml or a path) resolved
+  // against this scene's layout, as `tooluse evaluate` resolves it for a
+  // run whose architecture declares no space of its own.
+  py::dict test_goal_set(const std::string& name_or_path) const {
+    const auto set = learning::load_test_goal_set(name_or_path);
+    const learning::ModuleGraph no_declared_spaces;
+    const learning::SpaceDef space =
+        learning::resolve_goal_space(*set, no_declared_spaces, env_.layout(), env_.motor_dims());
+    const auto n = static_cast<py::ssize_t>(set->points.size());
+    const auto d = static_cast<py::ssize_t>(space.size);
+    py::array_t<double> points({n, d});
+    double* p = points.mutable_data();
+    for (const std::vector<double>& point : set->points) {
+      for (double v : point) *p++ = v;
+    }
+    py::list columns;
+    for (int c : space.columns()) columns.append(c);
+    py::dict out;
+    out["name"] = set->name;
+    out["file"] = set->file;
+    out["description"] = set->description;
+    out["space"] = set->space;
+    out["columns"] = columns;
+    out["points"] = points;
+    return out;
+  }
+
+  // Pictures of a command trajectory (as render() draws a movement's).
+  py::array_t<std::uint8_t> render_commands(const Motors& c, const py::object& step, int width,
+                                            int height,
+                                            const std::optional<std::vector<double>>& view,
+                                            bool caption, const std::optional<std::string>& style) {
+    check_size(width, height);
+    check_commands(c);
+    const int steps = env_.profile().environment.dmp.steps;
+    render::PictureSpec spec;
+    spec.caption = caption;
+    spec.state = state_index(step, steps);
+    const std::optional<render::ViewBox> box = view_box(view);
+    py::array_t<std::uint8_t> pixels({height, width, 3});
+    const std::span<std::uint8_t> out(pixels.mutable_data(),
+                                      static_cast<std::size_t>(pixels.size()));
+    const std::string path = style.value_or(render::default_style_path());
+    const std::vector<double> rows(c.data(), c.data() + c.size());
+    paint(Movement{std::nullopt, rows}, std::vector<render::PictureSpec>{spec}, box, width, height,
+          path,
+          [&](const render::Image& image, std::size_t) { render::copy_rgb_top_down(image, out); });
+    return pixels;
   }
 
   py::list sensory_names() const {
@@ -251,6 +390,42 @@ class PyEnvironment {
   const sim::Environment& environment() const { return env_; }
 
  private:
+  // What paint() draws: a motor vector, a command trajectory or (neither)
+  // the scene at rest.
+  struct Movement {
+    std::optional<std::vector<double>> motor;
+    std::optional<std::vector<double>> commands;
+  };
+
+  py::tuple outcome_tuple(const sim::Outcome& o) const {
+    py::array_t<double> sensory(env_.layout().dims());
+    py::array_t<double> final(final_dims());
+    copy_outcome(o, sensory.mutable_data(), final.mutable_data());
+    return py::make_tuple(std::move(sensory), std::move(final),
+                          trajectory_arrays(env_.profile(), o));
+  }
+
+  void check_commands(const Motors& c) const {
+    const int steps = env_.profile().environment.dmp.steps;
+    const int dofs = env_.dofs();
+    if (c.ndim() != 2 || c.shape(0) != steps || c.shape(1) != dofs) {
+      throw core::InputError("commands: expected a " + std::to_string(steps) + " x " +
+                             std::to_string(dofs) +
+                             " array (a row of commanded positions per step, one per DOF), got "
+                             "shape " +
+                             shape_text(c));
+    }
+    const double* p = c.data();
+    for (py::ssize_t i = 0; i < c.size(); ++i) {
+      if (!std::isfinite(p[i])) {
+        throw core::InputError("commands[" + std::to_string(i / dofs) + ", " +
+                               std::to_string(i % dofs) + "]: '" +
+                               py::repr(py::float_(p[i])).cast<std::string>() +
+                               "' is not finite");
+      }
+    }
+  }
+
   py::ssize_t final_dims() const {
     return static_cast<py::ssize_t>(env_.final_column_names().size());
   }
@@ -341,8 +516,7 @@ class PyEnvironment {
   // Executes the movement (if any) and paints each spec, handing every
   // image to `take` with its index; the GIL is released throughout.
   template <typename Take>
-  void paint(const std::optional<std::vector<double>>& motor,
-             const std::vector<render::PictureSpec>& specs,
+  void paint(const Movement& movement, const std::vector<render::PictureSpec>& specs,
              const std::optional<render::ViewBox>& box, int width, int height,
              const std::string& style_path, Take take) {
     auto lock = lock_environment();
@@ -351,8 +525,10 @@ class PyEnvironment {
     const sim::SceneDef& scene = env_.profile().scene;
     std::vector<sim::SceneState> states;
     std::vector<sim::SceneFrame> frames;  // a scene other than the classic one
-    if (motor) {
-      sim::Outcome o = env_.execute(*motor, /*record_states=*/true);
+    if (movement.motor || movement.commands) {
+      sim::Outcome o = movement.motor
+                           ? env_.execute(*movement.motor, /*record_states=*/true)
+                           : env_.execute_flat_commands(*movement.commands, /*record_states=*/true);
       states = std::move(o.states);
       frames = std::move(o.frames);
     } else if (scene.classic) {
@@ -381,6 +557,7 @@ class PyEnvironment {
   }
 
   sim::Environment env_;
+  sim::Dmp dmp_;          // the environment's own rollout, for commands()
   sim::Outcome outcome_;  // reused between executions, as the learning loop does
   std::mutex mutex_;
 };
@@ -394,6 +571,16 @@ void bind_environment(py::module_& m) {
            py::arg("engine"), py::arg("contact"))
       .def("execute", &PyEnvironment::execute, py::arg("m"))
       .def("seed", &PyEnvironment::seed, py::arg("seed"))
+      .def("random_state", &PyEnvironment::random_state)
+      .def("set_random_state", &PyEnvironment::set_random_state, py::arg("state"))
+      .def("trajectory", &PyEnvironment::trajectory, py::arg("m"))
+      .def("command_trajectory", &PyEnvironment::command_trajectory, py::arg("commands"))
+      .def("commands", &PyEnvironment::commands, py::arg("m"))
+      .def("rest", &PyEnvironment::rest)
+      .def("test_goal_set", &PyEnvironment::test_goal_set, py::arg("name_or_path"))
+      .def("render_commands", &PyEnvironment::render_commands, py::arg("commands"),
+           py::arg("step"), py::arg("width"), py::arg("height"), py::arg("view"),
+           py::arg("caption"), py::arg("style"))
       .def("execute_batch", &PyEnvironment::execute_batch, py::arg("M"))
       .def("render", &PyEnvironment::render, py::arg("m"), py::arg("step"), py::arg("snapshots"),
            py::arg("width"), py::arg("height"), py::arg("view"), py::arg("caption"),
@@ -410,6 +597,10 @@ void bind_environment(py::module_& m) {
       .def_property_readonly("sensory_bounds", &PyEnvironment::sensory_bounds)
       .def_property_readonly("motor_dims",
                              [](const PyEnvironment& e) { return e.environment().motor_dims(); })
+      .def_property_readonly("dofs",
+                             [](const PyEnvironment& e) { return e.environment().dofs(); })
+      .def_property_readonly(
+          "dt", [](const PyEnvironment& e) { return e.environment().profile().environment.dmp.dt; })
       .def_property_readonly(
           "steps",
           [](const PyEnvironment& e) { return e.environment().profile().environment.dmp.steps; })

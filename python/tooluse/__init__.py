@@ -7,10 +7,14 @@ so the same numbers and the same error messages::
     env = tooluse.Environment(profile="paper", engine="analytic")
     sensory, final = env.execute(m)            # one motor vector (12 values in [-1, 1])
     S, F = env.execute_batch(M)                # N x 12 -> N x 25, N x 10 (GIL released)
+    traj = env.trajectory(m)                   # every element's position at every step
     image = env.render(m, snapshots=8)         # H x W x 3 uint8
     run = tooluse.run("H1", 5000, seed=1, out="runs/h1")   # pandas tables
     run.exploration.head()
     tests = tooluse.compare("sweeps/mine", reference="H1")   # the report's U tests, a DataFrame
+
+``tooluse.gym`` (``import tooluse.gym``) poses the scene as gymnasium-style
+environments: ``MovementEnv``, ``GoalMovementEnv``, ``StepEnv``.
 
 Bad input raises :class:`InputError` (a ``ValueError``) whose message is what
 ``tooluse`` prints after ``tooluse: error:``. See docs/python.md.
@@ -23,6 +27,8 @@ from pathlib import Path as _Path
 from . import _tooluse
 from ._tooluse import InputError, known_profiles
 from .environment import Environment, Execution
+from .goal_sets import TestGoalSet
+from .trajectory import Sticks, Trajectory
 from .runs import TABLES, Run, load_run, load_samples, run
 from .compare import compare
 
@@ -55,7 +61,10 @@ __all__ = [
     "Execution",
     "InputError",
     "Run",
+    "Sticks",
     "TABLES",
+    "TestGoalSet",
+    "Trajectory",
     "assets_dir",
     "compare",
     "known_profiles",

@@ -1,13 +1,17 @@
-"""The simulated scene: motor vectors in, sensory vectors and final states out, pictures."""
+"""The simulated scene: motor vectors in, sensory vectors and final states out, pictures,
+and the positions of every element at every step."""
 
 from __future__ import annotations
 
-from typing import NamedTuple, Optional, Sequence, Tuple, Union
+import os
+from typing import Any, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from . import _checks, _tooluse
+from .goal_sets import TestGoalSet
+from .trajectory import Trajectory, from_arrays
 
 ArrayLike = npt.ArrayLike
 Step = Union[int, str, None]
@@ -53,11 +57,31 @@ class Environment:
     An Environment may be shared between threads: calls on it are
     serialised (it keeps scratch state); use one per thread to run in
     parallel. :meth:`execute_batch` releases the GIL while it runs.
+
+    It pickles (so it can be sent to the processes of a
+    ``multiprocessing`` pool): the copy reads the same profile (by name, or
+    by the file's absolute path), with the same engine and contact mode, its
+    scene's random stream where this one's was.
     """
 
     def __init__(self, profile: str = "paper", engine: str = "analytic",
                  contact: Optional[str] = None) -> None:
         self._env = _tooluse.Environment(str(profile), engine, contact)
+        # What a copy made by pickle reads: a shipped profile by its name, a
+        # file by its absolute path (the copy may run in another folder).
+        name = str(profile)
+        self._profile_arg = (name if "/" not in name and not name.endswith(".toml")
+                             else os.path.abspath(name))
+
+    # -- pickling -----------------------------------------------------------
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"profile": self._profile_arg, "engine": self.engine,
+                "contact": self.contact, "random_state": self.random_state()}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__init__(state["profile"], state["engine"], state["contact"])
+        self.set_random_state(state["random_state"])
 
     # -- the layout ---------------------------------------------------------
 
@@ -85,6 +109,17 @@ class Environment:
     def motor_dims(self) -> int:
         """Length of a motor vector (12 for both shipped profiles)."""
         return self._env.motor_dims
+
+    @property
+    def dofs(self) -> int:
+        """The arm's degrees of freedom: its joints, then its gripper if it has
+        one (4 in the classic scene): the columns of a command row."""
+        return self._env.dofs
+
+    @property
+    def dt(self) -> float:
+        """Seconds per movement step (0.04 in the shipped profiles)."""
+        return self._env.dt
 
     @property
     def sensory_dims(self) -> int:
@@ -139,6 +174,20 @@ class Environment:
             raise _tooluse.InputError(f"seed: expected a non-negative integer, got {seed!r}")
         self._env.seed(seed)
 
+    def random_state(self) -> str:
+        """The scene's random stream as text (``""`` in a scene that draws
+        nothing): :meth:`set_random_state` puts it back, so the executions
+        after it repeat the draws of those after this call."""
+        return self._env.random_state()
+
+    def set_random_state(self, state: str) -> None:
+        """Restore the stream from :meth:`random_state`'s text (a no-op in a
+        scene that draws nothing). A malformed text raises :class:`InputError`."""
+        if not isinstance(state, str):
+            raise _tooluse.InputError(
+                f"state: expected the text of random_state(), got {type(state).__name__}")
+        self._env.set_random_state(state)
+
     def execute(self, m: ArrayLike) -> Execution:
         """Execute one motor vector.
 
@@ -167,6 +216,65 @@ class Environment:
         """
         sensory, final = self._env.execute_batch(_checks.motors("M", M))
         return Execution(sensory, final)
+
+    # -- trajectories -------------------------------------------------------
+
+    def trajectory(self, m: ArrayLike) -> Trajectory:
+        """Execute one motor vector and return where every element was at every
+        step: a :class:`Trajectory` of ``steps + 1`` rows (the rest, then one
+        per step), its ``execution`` the :class:`Execution` that
+        :meth:`execute` returns for ``m`` (the same numbers; like it, this
+        draws from the scene's random stream). Checks ``m`` as :meth:`execute`.
+        """
+        sensory, final, arrays = self._env.trajectory(_checks.motors("m", m))
+        return from_arrays(arrays, Execution(sensory, final))
+
+    def commands(self, m: ArrayLike) -> np.ndarray:
+        """The command trajectory the DMPs roll a motor vector out to, which
+        :meth:`execute` runs: float64 ``(steps, dofs)``, row ``t`` the commanded
+        positions of step ``t`` (each joint's, units of pi, then the
+        gripper's: open where >= 0), not clipped (the arm clips them)."""
+        return self._env.commands(_checks.motors("m", m))
+
+    def command_trajectory(self, commands: ArrayLike) -> Trajectory:
+        """Run a command trajectory (``steps x dofs`` finite numbers, as
+        :meth:`commands` gives) from rest and return its :class:`Trajectory`,
+        with its :class:`Execution`. ``command_trajectory(commands(m))`` is
+        ``trajectory(m)``. The engines are causal: the rows after step ``t``
+        change nothing up to row ``t + 1`` of the trajectory.
+
+        Raises :class:`InputError` on another shape
+        (``"commands: expected a 50 x 4 array ..."``) or a value that is not
+        finite (``"commands[3, 1]: 'nan' is not finite"``).
+        """
+        sensory, final, arrays = self._env.command_trajectory(
+            _checks.motors("commands", commands))
+        return from_arrays(arrays, Execution(sensory, final))
+
+    def rest(self) -> Trajectory:
+        """The scene at rest, without a movement and without a draw: a
+        :class:`Trajectory` of one row (the classic rest state, or the scene's
+        rest frame), its ``execution`` what the sensors read of the scene at
+        rest (the sensory vector of a movement that would leave everything
+        where it is, the gripper at 0 as before step 0, without sensory
+        noise) and its final columns. Not the outcome of a zero motor
+        vector, which is a movement."""
+        sensory, final, arrays = self._env.rest()
+        return from_arrays(arrays, Execution(sensory, final))
+
+    def test_goal_set(self, name_or_path: str) -> TestGoalSet:
+        """A test goal set (docs/competence.md) for this scene: ``"hand"`` or
+        ``"object"`` (``assets/test-goals/<name>.toml``) or the path of a set
+        file (``assets/test-goals/iros2016/magnetic1.toml``), read and
+        resolved as ``tooluse run --goals`` does, its columns in this scene's
+        sensory vector. A missing or malformed file, or a space the scene
+        lacks, raises :class:`InputError` (``file:line: key: message``)."""
+        d = self._env.test_goal_set(os.fspath(name_or_path))
+        columns = tuple(d["columns"])
+        return TestGoalSet(
+            name=d["name"], file=d["file"], description=d["description"], space=d["space"],
+            columns=columns, column_names=tuple(self.sensory_names[c] for c in columns),
+            points=d["points"], bounds=self.sensory_bounds[list(columns)])
 
     # -- pictures -----------------------------------------------------------
 
@@ -221,6 +329,22 @@ class Environment:
         return self._env.render_frames(_checks.motors("m", m), width, height,
                                        None if view is None else [float(v) for v in view],
                                        bool(caption), None if style is None else str(style))
+
+    def render_commands(self, commands: ArrayLike, *, step: Step = None,
+                        size: Tuple[int, int] = (800, 800),
+                        view: Optional[Sequence[float]] = None, caption: bool = True,
+                        style: Optional[str] = None) -> np.ndarray:
+        """A frame of a command trajectory (as :meth:`command_trajectory` runs
+        it), as :meth:`render` draws a movement's: ``step`` ``0..steps-1``,
+        ``"rest"`` or ``None`` (the last). Like a movement, it draws from the
+        scene's random stream."""
+        width, height = _size(size)
+        if step is not None and not isinstance(step, str):
+            step = _checks.integer("step", step, -_checks.INT32_MAX, _checks.INT32_MAX)
+        return self._env.render_commands(_checks.motors("commands", commands), step, width,
+                                         height,
+                                         None if view is None else [float(v) for v in view],
+                                         bool(caption), None if style is None else str(style))
 
     def __repr__(self) -> str:
         contact = f", contact={self.contact!r}" if self.contact else ""

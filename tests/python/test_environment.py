@@ -4,12 +4,13 @@ shapes, dtypes, names, and the very numbers of `tooluse execute`."""
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import tooluse
-from conftest import motor_text
+from conftest import SOURCE_DIR, motor_text
 
 SETTINGS = [
     ("paper", "analytic", None),
@@ -103,3 +104,76 @@ def test_batch_is_independent_of_history(tool_movements):
     S, _ = env.execute_batch(M)
     R, _ = env.execute_batch(M[::-1])
     np.testing.assert_array_equal(S, R[::-1])
+
+
+# -- pickling ---------------------------------------------------------------
+
+PICKLED = [
+    ("paper", "analytic", None),
+    ("cogsci2016", "box2d", "physical"),
+    ("iros2016", "analytic", None),
+    ("iros2016", "box2d", "kinematic"),
+]
+
+
+@pytest.mark.parametrize("profile,engine,contact", PICKLED)
+def test_an_environment_pickles_with_its_stream(profile, engine, contact):
+    import pickle
+
+    env = tooluse.Environment(profile, engine, contact)
+    env.seed(9)
+    env.execute(np.zeros(env.motor_dims))  # the stream moves on from its seed
+    copy = pickle.loads(pickle.dumps(env))
+    assert isinstance(copy, tooluse.Environment)
+    assert (copy.profile, copy.profile_source, copy.engine, copy.contact) == (
+        env.profile, env.profile_source, env.engine, env.contact)
+    assert copy.random_state() == env.random_state()
+    M = np.random.default_rng(2).uniform(-1, 1, size=(5, env.motor_dims))
+    np.testing.assert_array_equal(copy.execute_batch(M).sensory, env.execute_batch(M).sensory)
+    assert copy.random_state() == env.random_state()
+
+
+def test_a_profile_file_pickles_by_its_absolute_path(tmp_path, monkeypatch):
+    import pickle
+    import shutil
+
+    shutil.copy(SOURCE_DIR / "assets/profiles/paper.toml", tmp_path / "mine.toml")
+    monkeypatch.chdir(tmp_path)
+    env = tooluse.Environment("mine.toml")
+    data = pickle.dumps(env)
+    monkeypatch.chdir(SOURCE_DIR)
+    copy = pickle.loads(data)
+    assert copy.profile == "mine" and Path(copy.profile_source).resolve() == (
+        tmp_path / "mine.toml").resolve()
+
+
+def test_a_pool_executes_as_the_process_does():
+    # The environment travels to the pool's processes with its stream: each
+    # task executes on a copy at the state the environment had when mapped.
+    import multiprocessing
+    import pickle
+
+    for profile in ("paper", "iros2016"):
+        env = tooluse.Environment(profile)
+        env.seed(4)
+        M = list(np.random.default_rng(6).uniform(-1, 1, size=(6, env.motor_dims)))
+        expected = [pickle.loads(pickle.dumps(env)).execute(m) for m in M]
+        with multiprocessing.get_context("spawn").Pool(2) as pool:
+            results = pool.map(env.execute, M)
+        for got, want in zip(results, expected):
+            assert isinstance(got, tooluse.Execution)
+            np.testing.assert_array_equal(got.sensory, want.sensory)
+            np.testing.assert_array_equal(got.final, want.final)
+
+
+def test_random_state_round_trips_and_refuses_bad_text():
+    env = tooluse.Environment("iros2016")
+    state = env.random_state()
+    a = env.execute(np.zeros(12))
+    env.set_random_state(state)
+    np.testing.assert_array_equal(env.execute(np.zeros(12)).sensory, a.sensory)
+    assert tooluse.Environment().random_state() == ""  # the classic scene draws nothing
+    with pytest.raises(tooluse.InputError):
+        env.set_random_state("not a state")
+    with pytest.raises(tooluse.InputError, match="state: expected the text"):
+        env.set_random_state(5)
