@@ -60,7 +60,7 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
-set(python_files __init__.py environment.py trajectory.py goal_sets.py runs.py
+set(python_files __init__.py environment.py trajectory.py goal_sets.py gym.py _spaces.py runs.py
                  compare.py _checks.py
                  _tooluse.pyi py.typed)
 set(copied)
