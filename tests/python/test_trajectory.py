@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import tooluse
+from conftest import SOURCE_DIR
 
 ASSETS = Path(__file__).resolve().parents[2] / "assets"
 
@@ -30,7 +31,12 @@ def final_of(env, execution):
 
 
 def movements(env, n=6, seed=1):
+    """Random movements, after some that grasp a stick and carry an object."""
     M = np.random.default_rng(seed).uniform(-1, 1, size=(n, env.motor_dims))
+    if env.profile == "paper":
+        tools = np.loadtxt(SOURCE_DIR / "tests/data/tool_movements_paper.csv", delimiter=",",
+                           comments="#", ndmin=2)
+        M = np.vstack([tools[[9, 14, 17]], M])  # these move the sphere with stick 2
     if env.profile == "iros2016":
         magnetic = np.loadtxt(ASSETS / "examples/scenes/iros2016-magnetic.csv", delimiter=",",
                               comments="#", skiprows=3)
@@ -178,12 +184,11 @@ def test_the_engines_are_causal(profile, engine, contact):
     # draws repeat.
     env = tooluse.Environment(profile, engine, contact)
     env.seed(11)
-    stride = 1 if engine == "analytic" else 7
     for m in movements(env, 3, seed=5):
         C = env.commands(m)
         state = env.random_state()
         full = env.command_trajectory(C)
-        for t in range(0, env.steps, stride):
+        for t in range(env.steps):
             env.set_random_state(state)
             part = env.command_trajectory(padded(C, t))
             k = t + 2  # rows 0..t+1: the rest and steps 0..t
