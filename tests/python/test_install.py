@@ -23,6 +23,10 @@ env = tooluse.Environment("cogsci2016", "box2d")
 s, f = env.execute(np.zeros(12))
 assert s.shape == (25,)
 assert env.render(size=(32, 32)).shape == (32, 32, 3)
+import tooluse.gym  # the gym environments, their goals from the installed test goal sets
+goal = tooluse.gym.GoalMovementEnv()
+assert goal.goal_set.points.shape == (1000, 2) and goal.reset(seed=0)[0]["desired_goal"].shape == (2,)
+assert goal.goal_set.file.startswith(tooluse.assets_dir()), goal.goal_set.file
 print(tooluse.known_profiles())
 """
 
