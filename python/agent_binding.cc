@@ -334,6 +334,9 @@ void bind_agent(py::module_& m) {
                                a.trial().agent().interests(v);
                                return v;
                              })
+      .def_property_readonly(
+          "scene_random_state",
+          [](const PyAgent& a) { return a.trial().environment().random_state(); })
       .def_property_readonly("config_json",
                              [](const PyAgent& a) { return a.trial().resolved_json().dump(); });
 }

@@ -25,7 +25,7 @@ import numpy as np
 
 from . import _checks, _tooluse
 from .conditions import condition_source, in_dict_terms
-from .environment import Execution
+from .environment import Environment, Execution
 from .runs import PathLike, Run, load_run
 
 #: A trial without an end: a folder-less agent produces as long as it is asked.
@@ -132,6 +132,7 @@ class Agent:
             raise _tooluse.InputError(in_dict_terms(str(e))) from None
         self._names = list(self._agent.module_names)
         self._tools = None
+        self._arguments = arguments
 
     @classmethod
     def _of(cls, core: Any, models: Optional[dict], interests: Optional[dict]) -> "Agent":
@@ -141,6 +142,7 @@ class Agent:
         agent._interests = interests
         agent._names = list(core.module_names)
         agent._tools = None
+        agent._arguments = dict(core.arguments)
         return agent
 
     # -- the loop -----------------------------------------------------------
@@ -176,6 +178,18 @@ class Agent:
             s = s.sensory
         self._agent.perceive(_checks.motors("m", m), _checks.motors("s", s),
                              _checks.motors("final", final))
+
+    def environment(self) -> Environment:
+        """A new :class:`tooluse.Environment` of the agent's profile, engine and
+        contact mode, its scene's random stream where the trial's is: the
+        environment ``tooluse run`` executes this trial in. Driven with it,
+        a fresh agent gives ``tooluse run``'s files also in a scene that
+        draws (iros2016's distractors, noise), whose stream is derived from
+        the seed and has drawn for the rest values."""
+        c = self.config
+        env = Environment(self._arguments["profile"], c["engine"], c["contact"])
+        env.set_random_state(self._agent.scene_random_state)
+        return env
 
     # -- where it is --------------------------------------------------------
 
