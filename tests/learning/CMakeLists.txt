@@ -21,6 +21,7 @@ tooluse_test(learning_tests
   agents/condition_test.cc
   agents/condition_examples_test.cc
   agents/hierarchical_agent_test.cc
+  agents/plugins_test.cc
   evaluation/test_goal_set_test.cc
   evaluation/goal_answer_test.cc
   evaluation/competence_evaluation_test.cc
@@ -30,6 +31,7 @@ tooluse_test(learning_tests
   experiment/behaviour_measure_test.cc
   experiment/trial_test.cc
   experiment/experiment_test.cc
+  experiment/run_session_test.cc
   experiment/run_writer_test.cc
   experiment/run_evaluation_test.cc
   experiment/sample_columns_test.cc
