@@ -27,6 +27,7 @@
 
 #include "apps/motor_csv.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_session.h"
 #include "python/bindings.h"
@@ -251,7 +252,8 @@ class PyAgent {
         vector_of(sensory, "s", static_cast<std::size_t>(env.layout().dims()));
     for (std::size_t j = 0; j < s.size(); ++j) {
       if (!std::isfinite(s[j])) {
-        throw core::InputError("s: value " + std::to_string(j) + " is not finite");
+        throw core::InputError("s: value " + std::to_string(j + 1) + " '" +
+                               core::format_number(s[j]) + "' is not finite");
       }
     }
     const bool classic = env.profile().scene.classic;

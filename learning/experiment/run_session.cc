@@ -327,6 +327,7 @@ void RunSession::finish() {
   write_json(out / "provenance.json", prov);
   checkpoint_->remove();
   complete_ = true;
+  lock_->remove();  // the folder's work is done: it is a finished run from here
 }
 
 }  // namespace tooluse::learning

@@ -210,6 +210,12 @@ class Agent:
         return int(self._agent.total)
 
     @property
+    def bootstrap(self) -> int:
+        """The iterations of motor babbling before the condition (100, or the
+        condition's ``bootstrap_iterations``)."""
+        return int(self._agent.bootstrap)
+
+    @property
     def module_names(self) -> list[str]:
         """The modules (empty for a flat condition)."""
         return list(self._names)
