@@ -26,7 +26,7 @@ import numpy as np
 from . import _checks, _tooluse
 from .conditions import condition_source, in_dict_terms
 from .environment import Environment, Execution
-from .runs import PathLike, Run, load_run
+from .runs import PathLike, Run, _plugins, load_run
 
 #: A trial without an end: a folder-less agent produces as long as it is asked.
 UNBOUNDED = 2**62
@@ -124,8 +124,8 @@ class Agent:
             "out": None if out is None else os.fspath(out),
             "resume": bool(resume), "log_samples": bool(log_samples),
         }
-        self._models = dict(models) if models else None
-        self._interests = dict(interests) if interests else None
+        self._models = _plugins(models)
+        self._interests = _plugins(interests)
         try:
             self._agent = _tooluse.Agent(arguments, self._models, self._interests)
         except _tooluse.InputError as e:
@@ -263,8 +263,7 @@ class Agent:
         """The agent :meth:`to_bytes` saved, continuing where it was: the same
         commands and learning as the original from there on. Plug-ins given
         here learn the saved record again (give fresh ones)."""
-        models = dict(models) if models else None
-        interests = dict(interests) if interests else None
+        models, interests = _plugins(models), _plugins(interests)
         return cls._of(_tooluse.Agent.from_state(bytes(state), models, interests, False),
                        models, interests)
 

@@ -245,10 +245,17 @@ def run(condition: Union[str, PathLike], iterations: int, seed: int, out: PathLi
                  bool(resume), bool(log_samples),
                  _list_text("evaluate_at", evaluate_at, int), _list_text("goals", goals, None),
                  _list_text("answer", answer, str), progress,
-                 dict(models) if models else None, dict(interests) if interests else None)
+                 _plugins(models), _plugins(interests))
     except _tooluse.InputError as e:
         raise _tooluse.InputError(in_dict_terms(str(e))) from None
     return load_run(out)
+
+
+def _plugins(given: Any) -> Any:
+    """A plug-in mapping as the binding takes it (anything else is refused there)."""
+    if not given:
+        return None
+    return dict(given) if isinstance(given, Mapping) else given
 
 
 def _list_text(name: str, values: Optional[Sequence[Any]], kind: Any) -> Optional[str]:
