@@ -48,6 +48,7 @@ pybind11_add_module(_tooluse NO_EXTRAS
   environment_binding.cc
   run_binding.cc
   agent_binding.cc
+  learners_binding.cc
   python_plugins.cc
   python_terms.cc
   trajectory.cc
@@ -63,7 +64,7 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
 set(python_files __init__.py environment.py trajectory.py goal_sets.py gym.py _spaces.py runs.py
-                 agent.py conditions.py compare.py _checks.py
+                 agent.py conditions.py learners.py compare.py _checks.py
                  _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)

@@ -15,6 +15,8 @@ void bind_environment(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
 // Agent: a trial driven from outside, produce() / perceive(), its state as bytes.
 void bind_agent(pybind11::module_& m);
+// The learners' parts alone: sensorimotor and interest models.
+void bind_learners(pybind11::module_& m);
 // Where the profiles and the style are found (sim::assets_dir).
 void bind_assets(pybind11::module_& m);
 

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_tooluse, m) {
   tooluse::python::bind_environment(m);
   tooluse::python::bind_run(m);
   tooluse::python::bind_agent(m);
+  tooluse::python::bind_learners(m);
 }
