@@ -97,3 +97,46 @@ def test_bad_input_is_refused_naming_it():
         LwlrModel(UNIT2, UNIT2, k=0)
     with pytest.raises(tooluse.InputError, match=r"^split_size=0"):
         SaggRiac(UNIT2, split_size=0)
+
+
+def test_the_parts_plugged_into_a_trial_give_the_built_in_trial(tmp_path):
+    # The classes here are the trial's own: plugged in for mod2 and mod5
+    # (model) or as their interests, they give H1's tables unchanged.
+    env = tooluse.Environment()
+
+    def bounds(space):
+        offset, size = env.spaces[space]
+        return env.sensory_bounds[offset:offset + size]
+
+    class Model:
+        def __init__(self, output):
+            self.m = NearestNeighbourModel(bounds("hand"), bounds(output))
+
+        def update(self, x, y):
+            self.m.update(x, y)
+
+        def infer(self, goal):
+            return self.m.inverse(goal)
+
+    class Interest:
+        def __init__(self, output):
+            self.i = ProgressInterest(bounds(output))
+
+        def update(self, goal, reached):
+            self.i.update(goal, reached)
+
+        def interest(self):
+            return self.i.interest
+
+    def tables(folder):
+        return {p.name: p.read_bytes() for p in folder.iterdir() if p.suffix == ".csv"}
+
+    args = dict(seed=1, neighbour_ties="oldest")
+    tooluse.run("H1", 3000, out=tmp_path / "builtin", **args)
+    tooluse.run("H1", 3000, out=tmp_path / "models", **args,
+                models={"mod2": Model("stick1"), "mod5": Model("stick2")})
+    tooluse.run("H1", 3000, out=tmp_path / "interests", **args,
+                interests={"mod2": Interest("stick1"), "mod5": Interest("stick2")})
+    builtin = tables(tmp_path / "builtin")
+    assert tables(tmp_path / "models") == builtin
+    assert tables(tmp_path / "interests") == builtin
