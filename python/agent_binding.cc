@@ -262,9 +262,28 @@ class PyAgent {
       f = final_state_of(vector_of(*final, "final",
                                    static_cast<std::size_t>(env.final_column_names().size())));
     } else if (classic && session_) {
-      throw core::InputError(
-          "perceive(): a run folder's measures need the final state: pass the Execution that "
-          "Environment.execute(m) returned (or final=its .final)");
+      // The run's measures read the final state, which the sensory vector
+      // does not hold: the movement again in an environment like the
+      // trial's (the classic scene draws nothing), if it gives this very
+      // sensory vector; otherwise the caller's environment is another.
+      if (!shadow_) {
+        shadow_ = std::make_unique<sim::Environment>(env.shared_profile(), env.engine(),
+                                                     env.contact());
+      }
+      shadow_->execute(motor, false, shadow_outcome_);
+      const std::vector<double>& mine = shadow_outcome_.sensory;
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        if (mine[j] != s[j]) {
+          throw core::InputError(
+              "perceive(): s is not what this agent's environment (profile '" +
+              env.profile().name + "', " + std::string(sim::to_string(env.engine())) +
+              ") gives for m (value " + std::to_string(j + 1) + ": " +
+              core::format_number(s[j]) + ", not " + core::format_number(mine[j]) +
+              "), and a run folder's measures need the final state: pass the Execution that "
+              "Environment.execute(m) returned (or final=its .final)");
+        }
+      }
+      f = shadow_outcome_.final;
     }
     // Copies: the records keep what was executed, and Python may reuse its arrays.
     motor_.assign(motor.begin(), motor.end());
@@ -308,6 +327,10 @@ class PyAgent {
   std::vector<double> motor_;
   std::string log_, record_;
   bool closed_ = false;
+  // perceive() of a bare sensory vector into a folder: the final state by
+  // executing the movement again here.
+  std::unique_ptr<sim::Environment> shadow_;
+  sim::Outcome shadow_outcome_;
 };
 
 }  // namespace

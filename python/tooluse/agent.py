@@ -167,7 +167,10 @@ class Agent:
         returned (its sensory vector and final state), or the sensory vector
         alone (``Environment.execute(m).sensory``). A run into a folder of
         the classic scene measures the final state (behaviours, the sphere's
-        moves): there pass the Execution, or ``final=``.
+        moves): given a bare sensory vector there, the agent executes ``m``
+        again in an environment like its trial's and takes its final state,
+        if that gives this very ``s`` (else :class:`tooluse.InputError`);
+        the Execution (or ``final=``) saves that second movement.
 
         ``m`` may differ from the command produced: the agent learns what
         was executed.

@@ -64,6 +64,21 @@ def test_the_environment_of_the_classic_scene_needs_no_seed(tmp_path):
     assert files(tmp_path / "py") == files(tmp_path / "run")
 
 
+def test_the_bare_sensory_vector_drives_a_run_folder_too(tmp_path, cli):
+    # The loop as Explauto writes it: perceive(m, s) with s the sensory
+    # vector alone; the agent executes m again for the final state.
+    agent = tooluse.Agent("H1", seed=4, iterations=600, out=tmp_path / "py")
+    env = tooluse.Environment()
+    while not agent.finished:
+        m = agent.produce().motor
+        s = env.execute(m).sensory
+        agent.perceive(m, s)
+    r = cli("run", "--condition", "H1", "--iterations", 600, "--seed", 4, "--out",
+            tmp_path / "cli")
+    assert r.returncode == 0, r.stderr
+    assert files(tmp_path / "py") == files(tmp_path / "cli")
+
+
 def test_productions_say_where_the_command_came_from():
     agent = tooluse.Agent("H1", seed=1)
     env = tooluse.Environment()
@@ -123,8 +138,12 @@ def test_a_run_into_a_folder_is_checked(tmp_path):
         tooluse.Agent("H1", iterations=0, out=tmp_path / "x")
     agent = tooluse.Agent("H1", seed=1, iterations=10, out=tmp_path / "run")
     p = agent.produce()
-    with pytest.raises(tooluse.InputError, match="a run folder's measures need the final state"):
-        agent.perceive(p.motor, tooluse.Environment().execute(p.motor).sensory)
+    other = tooluse.Environment("paper", "box2d").execute(p.motor).sensory
+    with pytest.raises(tooluse.InputError, match=r"s is not what this agent's environment "
+                                                 r"\(profile 'paper', analytic\) gives for m "
+                                                 r"\(value \d+: .*a run folder's measures need "
+                                                 r"the final state"):
+        agent.perceive(p.motor, other)
     with pytest.raises(tooluse.InputError, match="does not pickle"):
         pickle.dumps(agent)
     with pytest.raises(tooluse.InputError, match="is not finished"):
