@@ -37,13 +37,31 @@ void require_methods(const py::object& obj, const std::string& what,
   }
 }
 
-class PyPluginModel final : public learning::PluginModel {
+// The Python object a plug-in wraps, and the key it was given under (for
+// messages). Released with the GIL: the last reference may go from a
+// thread that does not hold it (the trial's, after a run).
+class Held {
  public:
-  PyPluginModel(py::object obj, std::string key) : obj_(std::move(obj)), key_(std::move(key)) {}
-  ~PyPluginModel() override {
+  Held(py::object obj, std::string key) : obj_(std::move(obj)), key_(std::move(key)) {}
+  ~Held() {
     py::gil_scoped_acquire gil;
     obj_ = py::object();
   }
+  Held(const Held&) = delete;
+  Held& operator=(const Held&) = delete;
+  std::string described() const {
+    py::gil_scoped_acquire gil;
+    return description_of(obj_);
+  }
+
+ protected:
+  py::object obj_;
+  std::string key_;
+};
+
+class PyPluginModel final : public learning::PluginModel, Held {
+ public:
+  using Held::Held;
   void update(std::span<const double> x, std::span<const double> y) override {
     if (muted) return;
     py::gil_scoped_acquire gil;
@@ -72,24 +90,13 @@ class PyPluginModel final : public learning::PluginModel {
       x[j] = p[j];
     }
   }
-  std::string description() const override {
-    py::gil_scoped_acquire gil;
-    return description_of(obj_);
-  }
+  std::string description() const override { return described(); }
   bool muted = false;
-
- private:
-  py::object obj_;
-  std::string key_;
 };
 
-class PyPluginInterest final : public learning::PluginInterest {
+class PyPluginInterest final : public learning::PluginInterest, Held {
  public:
-  PyPluginInterest(py::object obj, std::string key) : obj_(std::move(obj)), key_(std::move(key)) {}
-  ~PyPluginInterest() override {
-    py::gil_scoped_acquire gil;
-    obj_ = py::object();
-  }
+  using Held::Held;
   void update(std::span<const double> goal, std::span<const double> reached) override {
     if (muted) return;
     py::gil_scoped_acquire gil;
@@ -112,15 +119,8 @@ class PyPluginInterest final : public learning::PluginInterest {
     }
     return v;
   }
-  std::string description() const override {
-    py::gil_scoped_acquire gil;
-    return description_of(obj_);
-  }
+  std::string description() const override { return described(); }
   bool muted = false;
-
- private:
-  py::object obj_;
-  std::string key_;
 };
 
 template <typename Wrapper, typename Map>

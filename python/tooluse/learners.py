@@ -37,7 +37,27 @@ def _real(name: str, value: Any) -> float:
     return v
 
 
-class NearestNeighbourModel:
+class _Model:
+    """A sensorimotor model: ``update(x, y)`` stores a pair, ``inverse(goal)``
+    answers an input for a goal, ``forward(x)`` predicts an output,
+    ``len()`` counts the pairs."""
+
+    _m: Any
+
+    def update(self, x: Any, y: Any) -> None:
+        self._m.update(_checks.motors("x", x), _checks.motors("y", y))
+
+    def forward(self, x: Any):
+        return self._m.forward(_checks.motors("x", x))
+
+    def inverse(self, goal: Any):
+        return self._m.inverse(_checks.motors("goal", goal))
+
+    def __len__(self) -> int:
+        return len(self._m)
+
+
+class NearestNeighbourModel(_Model):
     """The study's sensorimotor model: pairs (x, y) stored as they come.
 
     ``inverse(goal)`` takes the x of the stored y nearest the goal (``ties``:
@@ -57,23 +77,11 @@ class NearestNeighbourModel:
             _real("noise_fraction", noise_fraction), str(ties),
             _checks.integer("seed", seed, *_SEED))
 
-    def update(self, x: Any, y: Any) -> None:
-        self._m.update(_checks.motors("x", x), _checks.motors("y", y))
-
-    def forward(self, x: Any):
-        return self._m.forward(_checks.motors("x", x))
-
-    def inverse(self, goal: Any):
-        return self._m.inverse(_checks.motors("goal", goal))
-
     def nearest_output_distance(self, point: Any):
         return self._m.nearest_output_distance(_checks.motors("point", point))
 
-    def __len__(self) -> int:
-        return len(self._m)
 
-
-class LwlrModel:
+class LwlrModel(_Model):
     """explauto's locally weighted linear regression (the IROS 2016 study's
     model): ``forward(x)`` from the ``k`` nearest pairs, Gaussian kernel of
     width ``sigma``; ``inverse(goal)`` by L-BFGS-B from the input of the
@@ -88,17 +96,6 @@ class LwlrModel:
             _checks.integer("k", k, *_INT), _real("sigma", sigma),
             _checks.integer("seed", seed, *_SEED))
 
-    def update(self, x: Any, y: Any) -> None:
-        self._m.update(_checks.motors("x", x), _checks.motors("y", y))
-
-    def forward(self, x: Any):
-        return self._m.forward(_checks.motors("x", x))
-
-    def inverse(self, goal: Any):
-        return self._m.inverse(_checks.motors("goal", goal))
-
-    def __len__(self) -> int:
-        return len(self._m)
 
 
 class _Interest:
