@@ -35,3 +35,17 @@ install(TARGETS tooluse RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY report/tooluse_report DESTINATION ${CMAKE_INSTALL_DATADIR}/tooluse/report
         PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY ${TOOLUSE_ASSETS_DIR}/ DESTINATION ${TOOLUSE_ASSETS_INSTALL_DIR})
+
+# The man page, tooluse(1): written at build time from the command's own
+# --help texts (apps/man/make_man_page.py), so it lists exactly the options
+# this build has; gzip-compressed, as Debian installs man pages.
+set(man_page ${CMAKE_CURRENT_BINARY_DIR}/man/tooluse.1.gz)
+add_custom_command(OUTPUT ${man_page}
+                   COMMAND ${TOOLUSE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/man/make_man_page.py
+                           $<TARGET_FILE:tooluse> ${CMAKE_CURRENT_SOURCE_DIR}/man/tooluse.1.in
+                           ${man_page}
+                   DEPENDS tooluse ${CMAKE_CURRENT_SOURCE_DIR}/man/make_man_page.py
+                           ${CMAKE_CURRENT_SOURCE_DIR}/man/tooluse.1.in
+                   COMMENT "man page: tooluse.1 from tooluse --help")
+add_custom_target(tooluse_man_page ALL DEPENDS ${man_page})
+install(FILES ${man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
