@@ -84,3 +84,7 @@ endif()
 
 # The Python module (docs/python.md), when pybind11 and python3-dev are found.
 add_subdirectory(python)
+
+# The Debian package (`cpack -G DEB`): after every subdirectory, so it sees
+# what they built (the Python module or not).
+include(cmake/packaging.cmake)

@@ -24,6 +24,9 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "tooluse Python module: for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+# The extension is built for this Python's ABI only: the Debian package
+# (cmake/packaging.cmake) depends on this minor version of python3.
+set(TOOLUSE_PYTHON_MODULE_VERSION "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}" PARENT_SCOPE)
 
 set(TOOLUSE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where `cmake --install` puts the tooluse package, relative to the prefix")
