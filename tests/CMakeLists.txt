@@ -84,3 +84,14 @@ add_test(NAME slurm_sweep
          COMMAND ${TOOLUSE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_sweep_test.py
                  $<TARGET_FILE:tooluse> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
+
+# The Debian package (cmake/packaging.cmake): cpack makes it in this build
+# tree, then it is unpacked and run here, and installed by dpkg into a clean
+# root and run there (the script says what that proves and what not; exit
+# 77 = skipped, only when cpack or dpkg's tools are missing).
+add_test(NAME deb_package
+         COMMAND ${TOOLUSE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_package_test.py
+                 --cpack ${CMAKE_CPACK_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --version ${PROJECT_VERSION}
+                 --python-module $<IF:$<TARGET_EXISTS:_tooluse>,yes,no>)
+set_tests_properties(deb_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
