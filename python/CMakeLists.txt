@@ -62,7 +62,8 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
-set(python_files __init__.py environment.py runs.py compare.py _checks.py _tooluse.pyi py.typed)
+set(python_files __init__.py environment.py runs.py compare.py _checks.py _command.py
+                 _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)
   add_custom_command(OUTPUT ${package_dir}/${file}
@@ -83,11 +84,15 @@ file(RELATIVE_PATH assets_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/too
      /prefix/${assets_install_dir})
 file(RELATIVE_PATH report_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
      /prefix/${CMAKE_INSTALL_DATADIR}/tooluse/report)
+file(RELATIVE_PATH command_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
+     /prefix/${CMAKE_INSTALL_BINDIR}/tooluse)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/install/_installed.py
      "# Written by python/CMakeLists.txt for the installed package: the assets\n"
-     "# folder and the report's (tooluse.compare) relative to this package's folder.\n"
+     "# folder, the report's (tooluse.compare) and the command (the console script\n"
+     "# of a pip install, _command.py) relative to this package's folder.\n"
      "ASSETS_FROM_PACKAGE = \"${assets_from_package}\"\n"
-     "REPORT_FROM_PACKAGE = \"${report_from_package}\"\n")
+     "REPORT_FROM_PACKAGE = \"${report_from_package}\"\n"
+     "COMMAND_FROM_PACKAGE = \"${command_from_package}\"\n")
 # The build tree's package reads the source tree's report.
 file(WRITE ${package_dir}/_report_dir.py
      "# Written by python/CMakeLists.txt for the build tree's package: the report's\n"

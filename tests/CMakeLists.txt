@@ -95,3 +95,11 @@ add_test(NAME deb_package
                  --version ${PROJECT_VERSION}
                  --python-module $<IF:$<TARGET_EXISTS:_tooluse>,yes,no>)
 set_tests_properties(deb_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# pip install --no-build-isolation . into a new venv, and the package used
+# from there: only with TOOLUSE_TEST_PIP=1 (pip compiles the whole library
+# again, minutes); otherwise skipped (77).
+add_test(NAME pip_install
+         COMMAND ${TOOLUSE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/pip_install_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(pip_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 3600)
