@@ -60,6 +60,7 @@ dpkg's tools are missing.
 from __future__ import annotations
 
 import argparse
+import functools
 import gzip
 import os
 import re
@@ -221,6 +222,12 @@ def installed_packages() -> dict[str, dict[str, str]]:
     return packages
 
 
+@functools.cache
+def version_holds(have: str, op: str, version: str) -> bool:
+    relation = {"<<": "lt", "<=": "le", "=": "eq", ">=": "ge", ">>": "gt"}[op]
+    return subprocess.run(["dpkg", "--compare-versions", have, relation, version]).returncode == 0
+
+
 def satisfied_by(alternative, packages, providers) -> str | None:
     name, op, version = alternative
     candidates = []
@@ -231,9 +238,7 @@ def satisfied_by(alternative, packages, providers) -> str | None:
     for package, have in candidates:
         if not op:
             return package
-        if have and subprocess.run(["dpkg", "--compare-versions", have,
-                                    {"<<": "lt", "<=": "le", "=": "eq", ">=": "ge",
-                                     ">>": "gt"}[op], version]).returncode == 0:
+        if have and version_holds(have, op, version):
             return package
     return None
 
