@@ -24,6 +24,9 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "tooluse Python module: for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+# The extension is built for this Python's ABI only: the Debian package
+# (cmake/packaging.cmake) depends on this minor version of python3.
+set(TOOLUSE_PYTHON_MODULE_VERSION "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}" PARENT_SCOPE)
 
 set(TOOLUSE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where `cmake --install` puts the tooluse package, relative to the prefix")
@@ -64,7 +67,7 @@ set_target_properties(_tooluse PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir
 # The pure-Python half, copied beside the extension so <build>/python is an
 # importable package folder.
 set(python_files __init__.py environment.py trajectory.py goal_sets.py gym.py _spaces.py runs.py
-                 agent.py conditions.py learners.py compare.py _checks.py
+                 agent.py conditions.py learners.py compare.py _checks.py _command.py
                  _tooluse.pyi py.typed)
 set(copied)
 foreach(file IN LISTS python_files)
@@ -86,11 +89,15 @@ file(RELATIVE_PATH assets_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/too
      /prefix/${assets_install_dir})
 file(RELATIVE_PATH report_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
      /prefix/${CMAKE_INSTALL_DATADIR}/tooluse/report)
+file(RELATIVE_PATH command_from_package /prefix/${TOOLUSE_PYTHON_INSTALL_DIR}/tooluse
+     /prefix/${CMAKE_INSTALL_BINDIR}/tooluse)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/install/_installed.py
      "# Written by python/CMakeLists.txt for the installed package: the assets\n"
-     "# folder and the report's (tooluse.compare) relative to this package's folder.\n"
+     "# folder, the report's (tooluse.compare) and the command (the console script\n"
+     "# of a pip install, _command.py) relative to this package's folder.\n"
      "ASSETS_FROM_PACKAGE = \"${assets_from_package}\"\n"
-     "REPORT_FROM_PACKAGE = \"${report_from_package}\"\n")
+     "REPORT_FROM_PACKAGE = \"${report_from_package}\"\n"
+     "COMMAND_FROM_PACKAGE = \"${command_from_package}\"\n")
 # The build tree's package reads the source tree's report.
 file(WRITE ${package_dir}/_report_dir.py
      "# Written by python/CMakeLists.txt for the build tree's package: the report's\n"
