@@ -110,7 +110,7 @@ rest = frame_env.reset(seed=0)[0]  # the sensory vector at rest
 end = [env.sensory_names.index(c) for c in ("stick1_x_37", "stick1_y_37")]
 moved = np.linalg.norm(samples[["stick1_x_37", "stick1_y_37"]].to_numpy() - rest[end], axis=1)
 best = int(np.argmax(moved))
-print(f"iteration {best}: stick 1's end moved {moved[best]:.2f}")
+print(f"sample row {best} (the bootstrap's included): stick 1's end moved {moved[best]:.2f}")
 frame_env.reset(seed=0)
 frame_env.step(motor[best])
 image = frame_env.render()

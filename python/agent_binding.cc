@@ -27,6 +27,7 @@
 
 #include "apps/motor_csv.h"
 #include "core/error.h"
+#include "core/fingerprint.h"
 #include "core/number_text.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_session.h"
@@ -103,6 +104,30 @@ sim::FinalState final_state_of(std::span<const double> c) {
   return f;
 }
 
+// The classic scene's ten final-state columns, checked: finite, `held` in
+// 0..3 and `box` a box's id or 0 (the measures index by them).
+sim::FinalState checked_final_state(std::span<const double> c) {
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    if (!std::isfinite(c[j])) {
+      throw core::InputError("final: value " + std::to_string(j + 1) + " '" +
+                             core::format_number(c[j]) + "' is not finite");
+    }
+  }
+  if (c[8] != std::floor(c[8]) || c[8] < 0 || c[8] > 3) {
+    throw core::InputError("final: held is " + core::format_number(c[8]) +
+                           ", not 0 (none), 1, 2 (a stick) or 3 (both)");
+  }
+  if (c[9] != std::floor(c[9]) || c[9] < 0 || c[9] > 1e6) {
+    throw core::InputError("final: box is " + core::format_number(c[9]) +
+                           ", not a box's id (or 0: none)");
+  }
+  return final_state_of(c);
+}
+
+std::string describe_plugins(const nlohmann::json& p) {
+  return p.is_object() && !p.empty() ? p.dump() : "none";
+}
+
 py::array_t<double> array_of(std::span<const double> v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
 }
@@ -146,7 +171,7 @@ class PyAgent {
     }
   }
 
-  // A folder-less agent from to_bytes()' state. `restore_plugins`: the
+  // A folder-less agent from to_bytes()' state. `plugins_restored`: the
   // plug-ins were pickled with their state (no replay into them).
   static std::unique_ptr<PyAgent> from_state(const py::bytes& state, const py::object& models,
                                              const py::object& interests, bool plugins_restored) {
@@ -155,50 +180,85 @@ class PyAgent {
     if (s.compare(0, magic, kMagic) != 0) {
       throw core::InputError("state: not an Agent's state (to_bytes() makes one)");
     }
+    // The checksum last, over everything before it: a damaged state is
+    // refused before any of it is read.
+    std::uint64_t sum = 0;
+    if (s.size() < magic + sizeof sum) throw core::InputError("state: truncated");
+    std::memcpy(&sum, s.data() + s.size() - sizeof sum, sizeof sum);
+    const std::size_t body = s.size() - sizeof sum;
+    if (core::fnv1a(s.data(), body) != sum) {
+      throw core::InputError("state: damaged or truncated (its checksum does not match)");
+    }
     std::size_t at = magic;
     auto read_size = [&](const char* what) {
       std::uint64_t n = 0;
-      if (at + sizeof n > s.size()) throw core::InputError(std::string("state: truncated ") + what);
+      if (at + sizeof n > body) throw core::InputError(std::string("state: truncated ") + what);
       std::memcpy(&n, s.data() + at, sizeof n);
       at += sizeof n;
-      if (n > s.size() - at) throw core::InputError(std::string("state: truncated ") + what);
+      if (n > body - at) throw core::InputError(std::string("state: truncated ") + what);
       return static_cast<std::size_t>(n);
     };
     const std::size_t config_bytes = read_size("arguments");
     const nlohmann::json j = nlohmann::json::parse(s.substr(at, config_bytes), nullptr, false);
     at += config_bytes;
     if (j.is_discarded() || !j.is_object()) throw core::InputError("state: damaged arguments");
-    py::dict arguments = py::module_::import("json").attr("loads")(j.dump());
-    arguments["out"] = py::none();
-    auto agent = std::make_unique<PyAgent>(arguments, models, interests);
+    const nlohmann::json saved_plugins = j.value("plugins", nlohmann::json());
+    nlohmann::json args = j;
+    args.erase("plugins");
+    std::unique_ptr<PyAgent> agent;
+    py::dict arguments;
+    try {
+      arguments = py::module_::import("json").attr("loads")(args.dump());
+      arguments["out"] = py::none();
+      agent = std::make_unique<PyAgent>(arguments, models, interests);
+    } catch (const py::cast_error&) {
+      throw core::InputError("state: damaged arguments");
+    } catch (const py::error_already_set& e) {
+      if (!e.matches(PyExc_KeyError) && !e.matches(PyExc_TypeError)) throw;
+      throw core::InputError("state: damaged arguments");
+    }
+    // The plug-ins stand for parts of the learner: the same modules must
+    // have them, of the same classes.
+    const nlohmann::json given = agent->plugins_json();
+    if (given != saved_plugins) {
+      throw core::InputError("state: the agent was saved with the plug-ins " +
+                             describe_plugins(saved_plugins) + ", not " +
+                             describe_plugins(given) + ": give from_bytes() the same");
+    }
     const std::size_t log_bytes = read_size("log");
     const char* p = s.data() + at;
     const char* end = p + log_bytes;
     at += log_bytes;
+    learning::Trial& t = *agent->trial_;
     set_plugins_muted(agent->plugins_, plugins_restored);
     learning::IterationRecord r;
     try {
-      while (p < end && learning::decode_record(p, end, r)) agent->trial_->replay(r);
-      std::istringstream in(s.substr(at));
-      agent->trial_->load_state(in);
+      while (p < end && learning::decode_record(p, end, r)) {
+        if (t.finished()) throw core::InputError("state: more records than the trial's iterations");
+        t.replay(r);
+      }
+      std::istringstream in(s.substr(at, body - at));
+      t.load_state(in);
     } catch (...) {
       set_plugins_muted(agent->plugins_, false);
       throw;
     }
     set_plugins_muted(agent->plugins_, false);
-    agent->log_.assign(s.data() + magic + sizeof(std::uint64_t) + config_bytes + sizeof(std::uint64_t),
+    agent->log_.assign(s.data() + magic + sizeof(std::uint64_t) + config_bytes +
+                           sizeof(std::uint64_t),
                        log_bytes);
     return agent;
   }
 
   py::bytes to_bytes() const {
+    const learning::Trial& t = trial();
     if (session_) {
       throw core::InputError("to_bytes(): this agent records into '" +
                              session_->options().out.string() +
                              "', which holds its state: Agent(..., out=the folder, resume=True) "
                              "continues it");
     }
-    if (trial_->produced()) {
+    if (t.produced()) {
       throw core::InputError("to_bytes(): produce() was called and perceive() has not followed: "
                              "the state is that of whole iterations");
     }
@@ -207,9 +267,10 @@ class PyAgent {
     j["condition"] = portable(j["condition"].get<std::string>());
     j["profile"] = portable(j["profile"].get<std::string>());
     j.erase("out");
+    j["plugins"] = plugins_json();
     const std::string config = j.dump();
     std::ostringstream state;
-    trial_->save_state(state);
+    t.save_state(state);
     std::string s = kMagic;
     auto put_size = [&](std::uint64_t n) { s.append(reinterpret_cast<const char*>(&n), sizeof n); };
     put_size(config.size());
@@ -217,6 +278,8 @@ class PyAgent {
     put_size(log_.size());
     s += log_;
     s += state.str();
+    const std::uint64_t sum = core::fnv1a(s.data(), s.size());
+    s.append(reinterpret_cast<const char*>(&sum), sizeof sum);
     return py::bytes(s);
   }
 
@@ -231,7 +294,9 @@ class PyAgent {
       throw core::InputError("produce(): the trial's " + std::to_string(t.total()) +
                              " iterations are done");
     }
-    const learning::Production& p = session_ ? session_->produce() : t.produce();
+    const learning::Production& p = guarded([&]() -> const learning::Production& {
+      return session_ ? session_->produce() : t.produce();
+    });
     const learning::IterationRecord& r = t.last();
     return py::make_tuple(array_of(p.motor), p.babbling,
                           p.goal.empty() ? py::object(py::none()) : py::object(array_of(p.goal)),
@@ -240,7 +305,11 @@ class PyAgent {
                           r.bootstrap, r.iteration);
   }
 
-  void perceive(const Values& m, const Values& sensory, const std::optional<Values>& final) {
+  // `scene_state`: the random stream of the environment that executed m
+  // (agent.environment()'s), in a scene that draws, when the iteration ends
+  // with a snapshot (snapshot_next()): what the snapshot holds.
+  void perceive(const Values& m, const Values& sensory, const std::optional<Values>& final,
+                const std::optional<std::string>& scene_state) {
     learning::Trial& t = trial();
     if (!t.produced()) {
       throw core::InputError("perceive(): no command was produced: call produce() first");
@@ -259,9 +328,14 @@ class PyAgent {
     const bool classic = env.profile().scene.classic;
     sim::FinalState f;
     if (final) {
-      f = final_state_of(vector_of(*final, "final",
-                                   static_cast<std::size_t>(env.final_column_names().size())));
-    } else if (classic && session_) {
+      const std::span<const double> c =
+          vector_of(*final, "final", static_cast<std::size_t>(env.final_column_names().size()));
+      if (classic) f = checked_final_state(c);
+    } else if (classic && !session_) {
+      // Without a folder nothing reads the final-state measures: a final
+      // state that moved nothing keeps them empty.
+      f.sphere = env.profile().environment.sphere.rest;
+    } else if (classic) {
       // The run's measures read the final state, which the sensory vector
       // does not hold: the movement again in an environment like the
       // trial's (the classic scene draws nothing), if it gives this very
@@ -287,17 +361,67 @@ class PyAgent {
     }
     // Copies: the records keep what was executed, and Python may reuse its arrays.
     motor_.assign(motor.begin(), motor.end());
-    if (session_) {
-      session_->perceive(motor_, s, f);
-    } else {
-      t.perceive(motor_, s, f);
-      learning::encode_record(t.last(), record_);
-      log_ += record_;
+    guarded([&] {
+      if (scene_state && !scene_state->empty()) t.set_scene_random_state(*scene_state);
+      if (session_) {
+        session_->perceive(motor_, s, f);
+      } else {
+        t.perceive(motor_, s, f);
+        learning::encode_record(t.last(), record_);
+        log_ += record_;
+      }
+    });
+  }
+
+  // Runs a step of the trial; an error from within it (a plug-in's, a
+  // disk's) leaves the iteration half done, so the agent refuses to go on:
+  // a folder resumes from its last snapshot, as after a kill.
+  template <typename F>
+  auto guarded(F f) -> decltype(f()) {
+    try {
+      return f();
+    } catch (...) {
+      const learning::Trial& t = session_ ? session_->trial() : *trial_;
+      broken_ = "the agent stopped at an error in its iteration " +
+                std::to_string(t.completed() + 1) + " and cannot go on" +
+                (session_ ? ": close() it; Agent(..., out='" + session_->options().out.string() +
+                                "', resume=True) continues from the folder's last snapshot"
+                          : std::string(": restore an earlier to_bytes() state"));
+      throw;
     }
+  }
+
+  // Whether the next perceive() ends with a snapshot of a folder (or its
+  // last iteration): the caller then passes its scene's stream.
+  bool snapshot_next() const {
+    if (!session_ || closed_) return false;
+    const learning::Trial& t = session_->trial();
+    const std::int64_t done = t.completed() + 1;
+    const std::int64_t main_done = done - t.bootstrap();
+    const std::int64_t every = session_->options().checkpoint_every;
+    return done >= t.total() || (every > 0 && main_done > 0 && main_done % every == 0);
+  }
+  void set_scene_random_state(const std::string& state) {
+    if (!state.empty()) trial().set_scene_random_state(state);
+  }
+
+  // config.json's contents for a folder, else the trial's resolved configuration.
+  std::string config_json() const {
+    const learning::Trial& t = trial();
+    return (session_ ? learning::run_config_json(t, session_->options()) : t.resolved_json())
+        .dump();
+  }
+
+  nlohmann::json plugins_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [name, m] : plugins_.models) j["models"][name] = m->description();
+    for (const auto& [name, i] : plugins_.interests) j["interests"][name] = i->description();
+    return j;
   }
 
   learning::Trial& trial() {
     if (closed_) throw core::InputError("the agent was closed");
+    if (!broken_.empty()) throw core::InputError(broken_);
     return session_ ? session_->trial() : *trial_;
   }
   const learning::Trial& trial() const {
@@ -327,6 +451,7 @@ class PyAgent {
   std::vector<double> motor_;
   std::string log_, record_;
   bool closed_ = false;
+  std::string broken_;  // why the agent refuses to go on (an error midway through a call)
   // perceive() of a bare sensory vector into a folder: the final state by
   // executing the movement again here.
   std::unique_ptr<sim::Environment> shadow_;
@@ -342,8 +467,11 @@ void bind_agent(py::module_& m) {
       .def_static("from_state", &PyAgent::from_state, py::arg("state"), py::arg("models"),
                   py::arg("interests"), py::arg("plugins_restored"))
       .def("produce", &PyAgent::produce)
-      .def("perceive", &PyAgent::perceive, py::arg("m"), py::arg("s"), py::arg("final"))
+      .def("perceive", &PyAgent::perceive, py::arg("m"), py::arg("s"), py::arg("final"),
+           py::arg("scene_state"))
       .def("to_bytes", &PyAgent::to_bytes)
+      .def_property_readonly("snapshot_next", &PyAgent::snapshot_next)
+      .def("set_scene_random_state", &PyAgent::set_scene_random_state, py::arg("state"))
       .def("close", &PyAgent::close)
       .def_property_readonly("closed", &PyAgent::closed)
       .def_property_readonly("out", &PyAgent::out)
@@ -362,8 +490,7 @@ void bind_agent(py::module_& m) {
       .def_property_readonly(
           "scene_random_state",
           [](const PyAgent& a) { return a.trial().environment().random_state(); })
-      .def_property_readonly("config_json",
-                             [](const PyAgent& a) { return a.trial().resolved_json().dump(); });
+      .def_property_readonly("config_json", &PyAgent::config_json);
 }
 
 }  // namespace tooluse::python

@@ -84,7 +84,7 @@ class PyPluginModel final : public learning::PluginModel, Held {
     const double* p = static_cast<const double*>(a.data());
     for (std::size_t j = 0; j < x.size(); ++j) {
       if (!std::isfinite(p[j])) {
-        throw core::InputError(what + " returned value " + std::to_string(j) + " '" +
+        throw core::InputError(what + " returned value " + std::to_string(j + 1) + " '" +
                                core::format_number(p[j]) + "', which is not finite");
       }
       x[j] = p[j];
@@ -105,10 +105,18 @@ class PyPluginInterest final : public learning::PluginInterest, Held {
   double interest() override {
     py::gil_scoped_acquire gil;
     const py::object r = obj_.attr("interest")();
+    // A real number (int, float, NumPy's), not a bool or a text.
+    const bool real = !py::isinstance<py::bool_>(r) && !py::isinstance<py::str>(r) &&
+                      !py::isinstance<py::bytes>(r) && PyNumber_Check(r.ptr()) &&
+                      !PyComplex_Check(r.ptr());
     double v = 0;
     try {
+      if (!real) throw py::type_error("not a real number");
       v = py::float_(r).cast<double>();
     } catch (const py::error_already_set&) {
+      throw core::InputError(key_ + ".interest() returned " + py::repr(r).cast<std::string>() +
+                             ": expected a number >= 0");
+    } catch (const py::type_error&) {
       throw core::InputError(key_ + ".interest() returned " + py::repr(r).cast<std::string>() +
                              ": expected a number >= 0");
     }

@@ -56,8 +56,10 @@ py::dict run(std::string condition, std::int64_t iterations, std::uint64_t seed,
   o.resume = resume;
   o.log_samples = log_samples;
   // The words of the evaluation's messages, in its parameters' names.
-  const std::vector<PythonName> evaluation_names = {
-      {"--evaluate-at", "evaluate_at"}, {"--goals", "goals"}, {"--answer", "answer"}};
+  const std::vector<PythonName> evaluation_names = {{"--evaluate-at", "evaluate_at"},
+                                                     {"--goals", "goals"},
+                                                     {"--answer dataset", "answer=['dataset']"},
+                                                     {"--answer", "answer"}};
   try {
     if (evaluate_at) {
       learning::EvaluationPlan plan;

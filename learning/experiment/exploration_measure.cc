@@ -40,7 +40,8 @@ ExplorationMeasure::ExplorationMeasure(const sim::EnvironmentDef& env,
 
 int ExplorationMeasure::cell(double v) {
   const double c = std::trunc((v - kGridMin) / kCell);
-  return static_cast<int>(std::clamp(c, 0.0, double(kGrid - 1)));
+  if (!(c >= 0)) return 0;  // NaN too: a cast of NaN to int is undefined
+  return static_cast<int>(std::min(c, double(kGrid - 1)));
 }
 
 void ExplorationMeasure::mark(int space, int index) {

@@ -53,7 +53,8 @@ SpaceGrid::SpaceGrid(std::string space, std::vector<int> cells, std::vector<sim:
 
 int SpaceGrid::cell(int j, double v) const {
   const double c = std::trunc((v - bounds_[j].min) / width_[j]);
-  return static_cast<int>(std::clamp(c, 0.0, double(cells_[j] - 1)));
+  if (!(c >= 0)) return 0;  // NaN too: a cast of NaN to int is undefined
+  return static_cast<int>(std::min(c, double(cells_[j] - 1)));
 }
 
 void SpaceGrid::observe(std::span<const double> point) {

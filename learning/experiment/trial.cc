@@ -168,9 +168,9 @@ void Trial::evaluate(const EvaluationPlan& plan) {
   // its models; it cannot ask a plug-in.
   if (!config_.plugins.models.empty() &&
       std::find(plan.rules.begin(), plan.rules.end(), AnswerRule::exploit) != plan.rules.end()) {
-    throw core::InputError("--answer exploit: module '" + config_.plugins.models.begin()->first +
-                           "' has a plug-in model, which the exploit rule cannot ask; use "
-                           "--answer dataset");
+    throw core::InputError("module '" + config_.plugins.models.begin()->first +
+                           "' has a plug-in model, which the exploit answer to test goals "
+                           "cannot ask: use --answer dataset");
   }
   evaluation_ = std::make_unique<CompetenceEvaluation>(plan, condition_, env_, *agent_,
                                                        config_.iterations);

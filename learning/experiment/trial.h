@@ -154,6 +154,11 @@ class Trial {
   void perceive(std::span<const double> motor, std::span<const double> sensory,
                 const sim::FinalState& final);
   bool produced() const { return produced_; }
+  // Where the scene's random stream of the environment that executes the
+  // trial is, for a caller that executes elsewhere (an agent driven from
+  // Python): the snapshots then hold that stream, not this environment's
+  // own, which nothing moves.
+  void set_scene_random_state(const std::string& state) { env_.set_random_state(state); }
 
   // Resuming: apply a logged iteration (the next one) without executing it.
   void replay(const IterationRecord& r);

@@ -133,6 +133,7 @@ class Agent:
         self._names = list(self._agent.module_names)
         self._tools = None
         self._arguments = arguments
+        self._env: Optional[Environment] = None
 
     @classmethod
     def _of(cls, core: Any, models: Optional[dict], interests: Optional[dict]) -> "Agent":
@@ -143,6 +144,7 @@ class Agent:
         agent._names = list(core.module_names)
         agent._tools = None
         agent._arguments = dict(core.arguments)
+        agent._env = None
         return agent
 
     # -- the loop -----------------------------------------------------------
@@ -179,8 +181,13 @@ class Agent:
             if final is None:
                 final = s.final
             s = s.sensory
+        # A scene that draws: the snapshot after this iteration holds the
+        # stream of the environment that executed it (environment()'s).
+        state = None
+        if self._env is not None and self._agent.snapshot_next:
+            state = self._env.random_state()
         self._agent.perceive(_checks.motors("m", m), _checks.motors("s", s),
-                             _checks.motors("final", final))
+                             _checks.motors("final", final), state)
 
     def environment(self) -> Environment:
         """A new :class:`tooluse.Environment` of the agent's profile, engine and
@@ -188,10 +195,16 @@ class Agent:
         environment ``tooluse run`` executes this trial in. Driven with it,
         a fresh agent gives ``tooluse run``'s files also in a scene that
         draws (iros2016's distractors, noise), whose stream is derived from
-        the seed and has drawn for the rest values."""
+        the seed and has drawn for the rest values. In such a scene the
+        agent follows the environment returned (the last one, if called
+        again): its folder's snapshots and :meth:`to_bytes` hold that
+        environment's stream, so a resume or a restored agent goes on with
+        the draws the trial would have made."""
         c = self.config
         env = Environment(self._arguments["profile"], c["engine"], c["contact"])
         env.set_random_state(self._agent.scene_random_state)
+        if env.random_state():  # a scene that draws: snapshots and to_bytes() follow it
+            self._env = env
         return env
 
     # -- where it is --------------------------------------------------------
@@ -257,7 +270,10 @@ class Agent:
     def to_bytes(self) -> bytes:
         """The agent's state (a folder-less agent's): its arguments, the record
         of every iteration and the state that record does not rebuild. Plug-ins
-        are not in it: :meth:`from_bytes` is given them again."""
+        are not in it: :meth:`from_bytes` is given them again (the state
+        names their classes, which must be the same)."""
+        if self._env is not None:
+            self._agent.set_scene_random_state(self._env.random_state())
         return self._agent.to_bytes()
 
     @classmethod

@@ -8,13 +8,12 @@ config.json names it, and a resume compares it. A condition's
 ``architecture`` may itself be a dict (written beside it). The library then
 reads the file as any other; its messages, which name a file's line and
 key, are given back naming the dict's keys:
-``condition['learning']['exploration_noise']: must be >= 0 (got -1)``.
+``condition['learning']['exploration_noise']: must be in [0, 10] (...)``.
 """
 
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 import os
 import re
@@ -30,10 +29,29 @@ _BARE = re.compile(r"^[A-Za-z0-9_-]+$")
 _WRITTEN: dict[str, tuple[str, list[tuple[str, str]]]] = {}
 
 
+def _string(text: str, where: str) -> str:
+    """A TOML basic string: quotes, backslashes and the control characters
+    (DEL included) escaped, any other character as it is."""
+    out = ['"']
+    for ch in text:
+        code = ord(ch)
+        if 0xD800 <= code <= 0xDFFF:
+            raise _tooluse.InputError(f"{where}: {text!r} holds a lone surrogate "
+                                      f"(U+{code:04X}), which no file can hold")
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif code < 0x20 or code == 0x7F:
+            out.append(f"\\u{code:04X}")
+        else:
+            out.append(ch)
+    out.append('"')
+    return "".join(out)
+
+
 def _key(k: Any, where: str) -> str:
     if not isinstance(k, str) or not k:
         raise _tooluse.InputError(f"{where}: a key is {k!r}, not a non-empty string")
-    return k if _BARE.match(k) else json.dumps(k)
+    return k if _BARE.match(k) else _string(k, where)
 
 
 def _value(v: Any, where: str) -> str:
@@ -48,7 +66,7 @@ def _value(v: Any, where: str) -> str:
             return "inf" if v > 0 else "-inf"
         return repr(v)
     if isinstance(v, str):
-        return json.dumps(v, ensure_ascii=False)
+        return _string(v, where)
     if isinstance(v, (list, tuple)):
         return "[" + ", ".join(_value(x, f"{where}[{i}]") for i, x in enumerate(v)) + "]"
     try:  # NumPy scalars
@@ -136,6 +154,10 @@ def condition_file(condition: Mapping[str, Any], *, name: str = "dict",
     d = dict(condition)
     arch = d.get("architecture")
     arch_text = None
+    if isinstance(arch, str) and ("/" in arch or arch.endswith(".toml")):
+        # A path is the caller's (relative to where Python runs), not the
+        # written file's folder.
+        d["architecture"] = os.path.abspath(arch)
     if isinstance(arch, Mapping):
         arch_text, arch_paths = _toml(arch, "condition['architecture']")
         d["architecture"] = f"{name}.architecture.toml"

@@ -148,9 +148,22 @@ def test_a_run_into_a_folder_is_checked(tmp_path):
         pickle.dumps(agent)
     with pytest.raises(tooluse.InputError, match="is not finished"):
         agent.run
-    # A second agent on the same folder waits for nobody: it is refused.
+    # A second agent on the same folder is refused: without resume, as not
+    # empty; with it, by the folder's lock, which the first holds.
     with pytest.raises(tooluse.InputError, match="is not empty; pass resume=True"):
         tooluse.Agent("H1", seed=1, iterations=10, out=tmp_path / "run")
+    with pytest.raises(tooluse.InputError, match="in use by another tooluse process"):
+        tooluse.Agent("H1", seed=1, iterations=10, out=tmp_path / "run", resume=True)
+    p = agent.produce() if False else p
+    bad = tooluse.Environment().execute(p.motor).final.copy()
+    for j, value, message in ((0, np.nan, r"^final: value 1 'nan' is not finite"),
+                              (8, 7.0, r"^final: held is 7, not 0"),
+                              (9, 1e20, r"^final: box is 1e\+20, not a box's id")):
+        f = tooluse.Environment().execute(p.motor).final.copy()
+        f[j] = value
+        with pytest.raises(tooluse.InputError, match=message):
+            agent.perceive(p.motor, tooluse.Environment().execute(p.motor).sensory, final=f)
+    agent.perceive(p.motor, tooluse.Environment().execute(p.motor), final=bad)
     with pytest.raises(tooluse.InputError, match="no condition 'H7'|unknown condition 'H7'"):
         tooluse.Agent("H7")
 
@@ -193,8 +206,50 @@ def test_state_to_bytes_and_back_continues_the_same_learner():
     a.perceive(p.motor, env.execute(p.motor))
     with pytest.raises(tooluse.InputError, match="not an Agent's state"):
         tooluse.Agent.from_bytes(b"hello")
-    with pytest.raises(tooluse.InputError, match="truncated"):
-        tooluse.Agent.from_bytes(state[:40])
+    for cut in (40, len(state) // 2, len(state) - 1):
+        with pytest.raises(tooluse.InputError, match="truncated"):
+            tooluse.Agent.from_bytes(state[:cut])
+    rng = np.random.default_rng(0)
+    for _ in range(50):  # any byte changed: refused by the checksum, before it is read
+        damaged = bytearray(state)
+        at = int(rng.integers(len(b"tooluse-agent-1\n"), len(state)))
+        damaged[at] ^= 1 << int(rng.integers(8))
+        with pytest.raises(tooluse.InputError, match="state: damaged or truncated"):
+            tooluse.Agent.from_bytes(bytes(damaged))
+    closed = tooluse.Agent("H1")
+    closed.close()
+    with pytest.raises(tooluse.InputError, match="the agent was closed"):
+        closed.to_bytes()
+    with pytest.raises(tooluse.InputError, match="the agent was closed"):
+        pickle.dumps(closed)
+
+
+def test_a_scene_that_draws_resumes_and_restores_along_the_agents_environment(tmp_path):
+    # iros2016's distractors walk: the snapshots and the state hold the
+    # stream of agent.environment(), which executes the movements.
+    args = dict(seed=3, profile="iros2016", iterations=1200, checkpoint_every=500)
+    agent = tooluse.Agent("M-NN-LP-AMB", out=tmp_path / "a", **args)
+    env = agent.environment()
+    drive(agent, env, 900)
+    agent.close()
+    again = tooluse.Agent("M-NN-LP-AMB", out=tmp_path / "a", resume=True, **args)
+    drive(again, again.environment())
+    tooluse.run("M-NN-LP-AMB", 1200, seed=3, profile="iros2016", checkpoint_every=500,
+                out=tmp_path / "b")
+    assert files(tmp_path / "a") == files(tmp_path / "b")
+    # Without a folder: to_bytes() holds the environment's stream too.
+    free = tooluse.Agent("M-NN-LP-AMB", seed=3, profile="iros2016")
+    fenv = free.environment()
+    drive(free, fenv, 300)
+    copy = tooluse.Agent.from_bytes(free.to_bytes())
+    cenv = copy.environment()
+    for _ in range(200):
+        pa, pc = free.produce(), copy.produce()
+        assert np.array_equal(pa.motor, pc.motor)
+        ea, ec = fenv.execute(pa.motor), cenv.execute(pc.motor)
+        assert np.array_equal(ea.sensory, ec.sensory)
+        free.perceive(pa.motor, ea)
+        copy.perceive(pc.motor, ec)
 
 
 def _continue(args):

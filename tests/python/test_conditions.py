@@ -79,3 +79,21 @@ def test_what_a_file_cannot_hold_is_refused_before_it_is_written(tmp_path):
     with pytest.raises(tooluse.InputError, match="exists with other contents"):
         tooluse.condition_file(H1, name="mine", folder=tmp_path / "c")
     assert (tmp_path / "c" / "mine.toml").read_text() == "# a user's file\n"
+
+
+def test_texts_and_paths_are_written_as_given(tmp_path, monkeypatch):
+    import tomllib
+    odd = 'quote " backslash \\ tab \t del \x7f emoji \U0001F600 accent é'
+    path = tooluse.condition_file(dict(H1, description=odd))
+    assert tomllib.loads(path.read_text())["description"] == odd
+    with pytest.raises(tooluse.InputError, match="lone surrogate"):
+        tooluse.condition_file(dict(H1, description="a \ud800 b"))
+    # A relative architecture path is the caller's, not the written file's folder.
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "arch.toml").write_text(
+        'description = "one module"\n[[module]]\nname = "m"\ninput = "motor"\n'
+        'output = "hand"\n')
+    monkeypatch.chdir(tmp_path)
+    agent = tooluse.Agent({"description": "x", "goals": "random",
+                           "architecture": "mine/arch.toml"})
+    assert agent.config["architecture"]["modules"][0]["name"] == "m"

@@ -70,6 +70,40 @@ def test_a_python_interest_is_what_the_module_choice_reads(tmp_path):
     assert set(run.interests[run.interests.module == "mod1"].interest) == {1.0}
 
 
+def test_an_error_in_a_plug_in_stops_an_agent_for_good(tmp_path):
+    class Once(NearestInput):
+        failed = False
+
+        def update(self, x, y):
+            if len(self.X) == 300 and not Once.failed:
+                Once.failed = True
+                raise RuntimeError("my model broke")
+            super().update(x, y)
+
+    env = tooluse.Environment()
+    agent = tooluse.Agent("H1", seed=2, iterations=1000, out=tmp_path / "run",
+                          checkpoint_every=200, models={"mod2": Once()})
+    with pytest.raises(RuntimeError, match="my model broke"):
+        while not agent.finished:
+            p = agent.produce()
+            agent.perceive(p.motor, env.execute(p.motor))
+    for call in (agent.produce, lambda: agent.perceive(p.motor, env.execute(p.motor))):
+        with pytest.raises(tooluse.InputError, match=r"the agent stopped at an error in its "
+                                                     r"iteration 301 and cannot go on: close"):
+            call()
+    agent.close()
+    again = tooluse.Agent("H1", seed=2, iterations=1000, out=tmp_path / "run",
+                          checkpoint_every=200, resume=True, models={"mod2": Once()})
+    assert again.completed == 300  # the last snapshot: 100 + 200, just before the error
+    while not again.finished:
+        p = again.produce()
+        again.perceive(p.motor, env.execute(p.motor))
+    whole = tooluse.run("H1", 1000, seed=2, out=tmp_path / "whole", checkpoint_every=200,
+                        models={"mod2": Once()})
+    assert tables(tmp_path / "run") == tables(tmp_path / "whole")
+    assert whole.config == again.config
+
+
 def test_an_agent_takes_plug_ins_too():
     model = NearestInput()
     agent = tooluse.Agent("H1", seed=3, models={"mod2": model},
@@ -87,6 +121,15 @@ def test_an_agent_takes_plug_ins_too():
     assert [x.tolist() for x in fresh.X] == [x.tolist() for x in model.X]
     import pickle
     copy = pickle.loads(pickle.dumps(agent))
+    # The state names the plug-ins' classes: restored without them, or with
+    # others, it is refused.
+    state = agent.to_bytes()
+    with pytest.raises(tooluse.InputError, match=r"state: the agent was saved with the plug-ins "
+                                                 r".*mod2.*, not none: give from_bytes"):
+        tooluse.Agent.from_bytes(state)
+    with pytest.raises(tooluse.InputError, match="state: the agent was saved with the plug-ins"):
+        tooluse.Agent.from_bytes(state, models={"mod2": NearestInput()},
+                                 interests={"mod4": Constant(1.0)})
     for _ in range(100):
         pa, pb, pc = agent.produce(), again.produce(), copy.produce()
         assert np.array_equal(pa.motor, pb.motor) and np.array_equal(pa.motor, pc.motor)
@@ -125,13 +168,18 @@ def test_bad_plug_ins_are_refused_naming_the_module(tmp_path):
             return np.full_like(x, np.nan)
 
     assert error(models={"mod2": Nan()}).startswith(
-        "models['mod2'].infer() returned value 0 'nan', which is not finite")
+        "models['mod2'].infer() returned value 1 'nan', which is not finite")
     assert error(interests={"mod1": Constant(-1.0)}).startswith(
         "interests['mod1'].interest() returned -1: expected a finite number >= 0")
-    assert error(interests={"mod1": Constant("high")}).startswith(
-        "interests['mod1'].interest() returned 'high': expected a number >= 0")
-    assert "use answer" in error(models={"mod2": NearestInput()}, evaluate_at=[0]) or \
-        "--answer dataset" in error(models={"mod2": NearestInput()}, evaluate_at=[0])
+    assert error(models={"mod2": NearestInput()}, evaluate_at=[0]) == (
+        "module 'mod2' has a plug-in model, which the exploit answer to test goals cannot ask: "
+        "use answer=['dataset']")
+    for odd in ("0.5", True, 1j):
+        assert error(interests={"mod1": Constant(odd)}).startswith(
+            f"interests['mod1'].interest() returned {odd!r}: expected a number >= 0")
+    run = tooluse.run("H1", 300, seed=1, out=tmp_path / "dataset", evaluate_at=[0, 300],
+                      answer=["dataset"], models={"mod2": NearestInput()})
+    assert set(run.competence.answer) == {"dataset"}
 
 
 class Fails(NearestInput):

@@ -122,8 +122,8 @@ TEST(RunSession, ACompleteRunIsRefusedMoreIterations) {
 }
 
 TEST(RunSession, ExecutingAnotherCommandIsLearntAsExecuted) {
-  // The record is what was executed: the dataset log, hence samples.npy,
-  // holds the caller's command, not the one produced.
+  // The record is what was executed (the dataset log and samples.npy are
+  // made of the records): the caller's command, not the one produced.
   const fs::path a = fresh("other_command");
   RunSession s(options(a, "H0-GB", 100));
   sim::Environment env(s.trial().environment().shared_profile(), sim::EngineKind::analytic);
