@@ -477,7 +477,11 @@ void bind_agent(py::module_& m) {
       .def_property_readonly("out", &PyAgent::out)
       .def_property_readonly("complete", &PyAgent::complete)
       .def_property_readonly("arguments", &PyAgent::arguments)
-      .def_property_readonly("completed", [](const PyAgent& a) { return a.trial().completed(); })
+      // A folder found finished is not replayed: its iterations are all done.
+      .def_property_readonly("completed",
+                             [](const PyAgent& a) {
+                               return a.complete() ? a.trial().total() : a.trial().completed();
+                             })
       .def_property_readonly("total", [](const PyAgent& a) { return a.trial().total(); })
       .def_property_readonly("bootstrap", [](const PyAgent& a) { return a.trial().bootstrap(); })
       .def_property_readonly("module_names", [](const PyAgent& a) { return a.trial().module_names(); })

@@ -53,6 +53,13 @@ def test_a_python_loop_gives_the_files_of_tooluse_run(tmp_path, cli, condition, 
     for name in ours:
         assert ours[name] == theirs[name], name
     assert agent.run.config["seed"] == 11
+    # Opened again, the finished folder is read, not run.
+    done = tooluse.Agent(condition, seed=11, profile=profile, engine=engine, iterations=n,
+                         out=tmp_path / "py", measure_every=200, checkpoint_every=500,
+                         log_samples=True, resume=True)
+    assert done.finished and done.completed == done.total
+    with pytest.raises(tooluse.InputError, match="iterations are done"):
+        done.produce()
 
 
 def test_the_environment_of_the_classic_scene_needs_no_seed(tmp_path):
