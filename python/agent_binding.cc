@@ -163,7 +163,6 @@ class PyAgent {
         session_ = std::make_unique<learning::RunSession>(o);
       } else {
         learning::validate(t);
-        trial_config_ = t;
         trial_ = std::make_unique<learning::Trial>(t);
       }
     } catch (const core::InputError& e) {
@@ -446,7 +445,6 @@ class PyAgent {
   py::dict arguments_;
   learning::Plugins plugins_;
   std::unique_ptr<learning::RunSession> session_;
-  learning::TrialConfig trial_config_;
   std::unique_ptr<learning::Trial> trial_;
   std::vector<double> motor_;
   std::string log_, record_;

@@ -1,11 +1,7 @@
 #include "learning/experiment/experiment.h"
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
 #include <cmath>
-#include <ctime>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -14,23 +10,12 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/folder_lock.h"
-#include "core/output_folder.h"
-#include "core/host.h"
 #include "learning/experiment/checkpoint.h"
 #include "learning/experiment/run_session.h"
-#include "learning/experiment/run_evaluation.h"
-#include "learning/experiment/run_writer.h"
-#include "learning/experiment/sample_columns.h"
-
-#ifndef TOOLUSE_VERSION
-#define TOOLUSE_VERSION "unknown"
-#endif
 
 namespace tooluse::learning {
 
 namespace fs = std::filesystem;
-
 
 nlohmann::json run_config_json(const Trial& trial, const RunOptions& options) {
   nlohmann::json j = trial.resolved_json();
